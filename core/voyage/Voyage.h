@@ -1,0 +1,101 @@
+#pragma once
+
+#include "geo/LatLon.h"
+#include "ship/ShipModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace passage::core {
+
+struct Port {
+    std::string name;
+    LatLon position;
+};
+
+struct Range {
+    double min = 0.0;
+    double max = 0.0;
+    double step = 0.0;
+    /// The levels min, min+step, ..., max (max included when it falls on a step
+    /// within 1e-9 of it).
+    std::vector<double> levels() const;
+};
+
+struct GridSettings {
+    int stages = 40;
+    int lateralNodes = 10;          ///< per side of the great circle
+    double lateralSpacing_nm = 30.0;
+    int maxLateralStep = 2;
+};
+
+enum class WeatherDirection { Head, Bow, Beam, Quarter, Following, Data };
+enum class CurrentModel { Exact, PaperLinear };
+enum class PowerModel { Propeller, Paper };
+enum class SearchKind { AStar, Dijkstra, PaperAStar };
+enum class AngleUnit { Degrees, Radians };
+
+struct SpeedLossSettings {
+    double cformK = 2.7;
+    WeatherDirection weatherDirection = WeatherDirection::Head;
+    bool clipGain = false;
+};
+
+struct EnvironmentSettings {
+    std::string source = "paper";      ///< "paper", "calm" (and "files" in a later issue)
+    AngleUnit bnAngleUnit = AngleUnit::Radians;
+    double currentSpeed_mps = 0.2;
+    double gyreCentreLat_deg = 40.0;
+    double gyreCentreLon_deg = 180.0;
+    double gyreSemiAxisLon_deg = 40.0;
+    double gyreSemiAxisLat_deg = 15.0;
+    int samplesPerLeg = 1;
+    nlohmann::json extra;              ///< keys for file-based environments (issue 4)
+};
+
+/// A validated voyage: every field in range. Units as named.
+struct Voyage {
+    std::string preset;                ///< the preset it started from, if any
+    Port departure;
+    Port arrival;
+    double timeLimit_h = 240.0;
+    ShipModel ship;
+    std::vector<std::string> strategies;
+    Range speed_kn{17.0, 25.0, 0.1};
+    Range rpm{65.0, 90.0, 0.5};
+    GridSettings grid;
+    EnvironmentSettings environment;
+    SpeedLossSettings speedLoss;
+    CurrentModel currentModel = CurrentModel::Exact;
+    PowerModel powerModel = PowerModel::Propeller;
+    SearchKind search = SearchKind::AStar;
+    double sfoc_g_per_kWh = 170.0;
+    std::string departureTime;         ///< ISO 8601 UTC, empty = not given
+};
+
+/// All strategy names, in the order results are reported.
+const std::vector<std::string>& allStrategyNames();
+
+/// Names of the built-in presets ("paper", "paper-smooth").
+std::vector<std::string> voyagePresetNames();
+/// The JSON voyage file of a preset; throws InputError for an unknown name.
+nlohmann::json voyagePresetJson(const std::string& name);
+
+/// Parses and validates a voyage document. `where` names the source (a file
+/// name) for messages. Throws InputError naming the key and what was expected.
+Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where);
+/// The effective voyage as JSON (the same keys voyageFromJson reads).
+nlohmann::json voyageToJson(const Voyage& voyage);
+
+/// Reads a voyage file (JSON). Throws InputError with the file, line and column.
+nlohmann::json readVoyageFile(const std::string& path);
+
+/// Applies "a.b.c=value" to a JSON document (value parsed as JSON when it
+/// parses, otherwise as a string). Throws InputError for a malformed setting
+/// or an unknown key.
+void applySetting(nlohmann::json& doc, const std::string& keyEqualsValue);
+
+} // namespace passage::core

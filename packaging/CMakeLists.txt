@@ -1,0 +1,1 @@
+# Packaging (CPack .deb) is configured here.
