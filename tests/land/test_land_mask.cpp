@@ -1,0 +1,168 @@
+#include "land/LandMask.h"
+#include "util/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+using namespace passage::core;
+
+namespace {
+
+const LandMask& naturalEarth50m()
+{
+    static const LandMask mask = LandMask::load(defaultLandPath());
+    return mask;
+}
+
+LandPolygon box(double lonW, double latS, double lonE, double latN)
+{
+    return {{{latS, lonW}, {latS, lonE}, {latN, lonE}, {latN, lonW}, {latS, lonW}}};
+}
+
+} // namespace
+
+TEST(LandMask, DefaultPathIsTheShippedFile)
+{
+    const std::string path = defaultLandPath();
+    EXPECT_NE(path.find("land-50m.am_split.geojson"), std::string::npos);
+    EXPECT_TRUE(std::ifstream(path).good());
+}
+
+TEST(LandMask, LoadsFastEnough)
+{
+    const auto start = std::chrono::steady_clock::now();
+    const LandMask mask = LandMask::load(defaultLandPath());
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    RecordProperty("load_time_s", std::to_string(elapsed_s));
+    std::printf("land-50m load: %.3f s, %zu polygons, %zu edges\n", elapsed_s, mask.polygons().size(),
+                mask.vertexCount());
+    // The file holds 1420 polygons (shared/data SOURCE.md); 1421 rings in all.
+    EXPECT_EQ(mask.polygons().size(), 1420u);
+    // Generous bound so a loaded shared machine does not fail it; the budget
+    // is 0.3 s and the measured figure is printed above.
+    EXPECT_LT(elapsed_s, 1.0);
+}
+
+TEST(LandMask, KnownLandPoints)
+{
+    const LandMask& land = naturalEarth50m();
+    EXPECT_TRUE(land.isLand({36.0, 138.0}));    // central Honshu
+    EXPECT_TRUE(land.isLand({35.0, 140.0}));    // Boso peninsula
+    EXPECT_TRUE(land.isLand({35.68, 139.69}));  // Tokyo
+    EXPECT_TRUE(land.isLand({37.5, -120.5}));   // California, Central Valley
+    EXPECT_TRUE(land.isLand({55.75, 37.62}));   // Moscow
+    // Both sides of 180° on the pieces cut by the repair:
+    EXPECT_TRUE(land.isLand({66.0, -175.0}));   // Chukotka, west longitude
+    EXPECT_TRUE(land.isLand({66.0, 175.0}));    // Chukotka, east longitude
+    EXPECT_TRUE(land.isLand({71.2, -179.5}));   // Wrangel Island
+    EXPECT_TRUE(land.isLand({-16.6, 179.3}));   // Vanua Levu, Fiji
+    EXPECT_TRUE(land.isLand({-80.0, 0.0}));     // Antarctica
+    EXPECT_TRUE(land.isLand({-85.0, -179.9}));  // Antarctica at the meridian
+    EXPECT_TRUE(land.isLand({51.8, -176.6}));   // Adak
+    EXPECT_TRUE(land.isLand({51.8, 183.4}));    // Adak, 0..360 longitude
+}
+
+TEST(LandMask, KnownSeaPoints)
+{
+    const LandMask& land = naturalEarth50m();
+    EXPECT_FALSE(land.isLand({30.0, -160.0}));   // mid-Pacific
+    EXPECT_FALSE(land.isLand({40.0, 180.0}));    // on the meridian
+    EXPECT_FALSE(land.isLand({40.0, -180.0}));
+    EXPECT_FALSE(land.isLand({40.0, -150.0}));
+    EXPECT_FALSE(land.isLand({45.0, 170.0}));
+    EXPECT_FALSE(land.isLand({34.80, 140.20}));  // Tokyo departure
+    EXPECT_FALSE(land.isLand({37.75, -122.70})); // San Francisco approach
+    EXPECT_FALSE(land.isLand({35.3, 139.8}));    // Tokyo Bay
+    EXPECT_FALSE(land.isLand({42.0, 50.5}));     // Caspian Sea (a hole-free lake polygon gap)
+}
+
+TEST(LandMask, SegmentsAcrossHonshuAndOpenSea)
+{
+    const LandMask& land = naturalEarth50m();
+    // Sea of Japan to the Pacific straight over Honshu.
+    EXPECT_TRUE(land.segmentCrossesLand({37.5, 136.0}, {35.5, 141.5}));
+    // Open Pacific, a long geodesic far from any coast.
+    EXPECT_FALSE(land.segmentCrossesLand({30.0, 150.0}, {35.0, -150.0}));
+    // Tokyo departure out to sea.
+    EXPECT_FALSE(land.segmentCrossesLand({34.80, 140.20}, {34.0, 145.0}));
+    // An end on land counts.
+    EXPECT_TRUE(land.segmentCrossesLand({36.0, 138.0}, {30.0, 150.0}));
+}
+
+TEST(LandMask, SegmentsAcrossTheAntimeridian)
+{
+    const LandMask& land = naturalEarth50m();
+    // Bering Sea south of Chukotka, crossing 180° in open water.
+    EXPECT_FALSE(land.segmentCrossesLand({58.0, 178.0}, {58.0, -178.0}));
+    // Through Chukotka across 180° (65.5 N 177 E → 65.5 N 177 W at sea? no: both ends inland).
+    EXPECT_TRUE(land.segmentCrossesLand({64.5, 176.0}, {65.8, -176.0}));
+    // Across Vanua Levu (Fiji) from the north to the south, over 180°.
+    EXPECT_TRUE(land.segmentCrossesLand({-15.5, 179.5}, {-17.5, -179.5}));
+    // South of Fiji, open water over 180°.
+    EXPECT_FALSE(land.segmentCrossesLand({-25.0, 178.0}, {-25.0, -178.0}));
+}
+
+TEST(LandMask, SafetyDistance)
+{
+    // A square island 1° a side at the equator (60 nm), sea all around.
+    const LandMask land({box(10.0, -0.5, 11.0, 0.5)}, "test island");
+    // A leg 0.1° (6 nm) north of the island's north coast.
+    const LatLon a{0.6, 9.0}, b{0.6, 12.0};
+    EXPECT_FALSE(land.segmentCrossesLand(a, b));
+    EXPECT_FALSE(land.segmentCrossesLand(a, b, 5.0));
+    EXPECT_TRUE(land.segmentCrossesLand(a, b, 7.0));
+    EXPECT_NEAR(land.distanceToLand_nm({0.6, 10.5}), 6.0, 0.05);
+    EXPECT_NEAR(land.distanceToLand_nm({0.0, 12.0}), 60.0, 0.1);
+    EXPECT_EQ(land.distanceToLand_nm({0.0, 10.5}), 0.0);
+    EXPECT_TRUE(std::isinf(land.distanceToLand_nm({0.0, 40.0}, 500.0)));
+}
+
+TEST(LandMask, SafetyDistanceAcrossTheMeridian)
+{
+    // An island on the east side of 180°, cut at the meridian like am_split.
+    const LandMask land({box(-180.0, -0.5, -179.0, 0.5)}, "test island at 180");
+    EXPECT_TRUE(land.isLand({0.0, -179.5}));
+    EXPECT_TRUE(land.isLand({0.0, 180.5}));
+    EXPECT_FALSE(land.isLand({0.0, 179.5}));
+    // 0.1° west of the cut edge lies 6 nm from "land" across the meridian.
+    EXPECT_NEAR(land.distanceToLand_nm({0.0, 179.9}), 6.0, 0.05);
+    EXPECT_FALSE(land.segmentCrossesLand({-2.0, 179.9}, {2.0, 179.9}));
+    EXPECT_TRUE(land.segmentCrossesLand({-2.0, 179.9}, {2.0, 179.9}, 7.0));
+    EXPECT_TRUE(land.segmentCrossesLand({0.0, 179.0}, {0.0, -178.0}));
+}
+
+TEST(LandMask, NearCoastDistanceIsPlausible)
+{
+    const LandMask& land = naturalEarth50m();
+    // Off the Golden Gate, a few miles from the coast.
+    const double d = land.distanceToLand_nm({37.75, -122.70});
+    EXPECT_GT(d, 1.0);
+    EXPECT_LT(d, 15.0);
+}
+
+TEST(LandMask, RawAntimeridianRingsAreRefused)
+{
+    const std::string raw = PASSAGE_TEST_DATA_DIR "/../../../shared/data/natural_earth_world_atlas/land-50m.raw.geojson";
+    if (!std::ifstream(raw).good())
+        GTEST_SKIP() << "shared data not present";
+    try {
+        LandMask::load(raw);
+        FAIL() << "the raw file paints the Pacific as land and must be refused";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("land-50m.raw.geojson"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("180"), std::string::npos);
+    }
+}
+
+TEST(LandMask, MissingFileNamesIt)
+{
+    try {
+        LandMask::load("/nonexistent/coast.shp");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/coast.shp"), std::string::npos);
+    }
+}
