@@ -1,0 +1,167 @@
+#include "environment/GriddedField.h"
+
+#include "environment/Environment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace passage::core {
+namespace {
+
+/// Tolerance for "the grid spans 360°" and for points on an edge, in cells.
+constexpr double kEdgeTolerance_cells = 1e-6;
+
+} // namespace
+
+GriddedField::GriddedField(std::string name, Kind kind, GridAxis lon, GridAxis lat,
+                           std::vector<UtcSeconds> validTimes, std::vector<float> values)
+    : name_(std::move(name)), kind_(kind), lon_(lon), lat_(lat), validTimes_(std::move(validTimes)),
+      values_(std::move(values))
+{
+    if (lon_.count < 1 || lat_.count < 1 || !(lon_.step_deg > 0.0) || lat_.step_deg == 0.0 ||
+        !std::isfinite(lat_.step_deg))
+        throw std::invalid_argument("GriddedField " + name_ + ": bad grid axes");
+    if (validTimes_.empty())
+        throw std::invalid_argument("GriddedField " + name_ + ": no time steps");
+    if (!std::is_sorted(validTimes_.begin(), validTimes_.end()) ||
+        std::adjacent_find(validTimes_.begin(), validTimes_.end()) != validTimes_.end())
+        throw std::invalid_argument("GriddedField " + name_ + ": valid times must be strictly ascending");
+    const std::size_t expected = validTimes_.size() * static_cast<std::size_t>(lon_.count) * lat_.count;
+    if (values_.size() != expected)
+        throw std::invalid_argument("GriddedField " + name_ + ": value count does not match the grid");
+    wraps_ = lon_.count * lon_.step_deg >= 360.0 - lon_.step_deg * kEdgeTolerance_cells;
+}
+
+double GriddedField::columnOf(double lon_deg) const
+{
+    // Offset east of the west edge of the first cell, in [0, 360).
+    const double westEdge = lon_.first_deg - lon_.step_deg / 2.0;
+    double offset = std::fmod(lon_deg - westEdge, 360.0);
+    if (offset < 0.0)
+        offset += 360.0;
+    if (offset > 360.0 - lon_.step_deg * kEdgeTolerance_cells)
+        offset = 0.0;
+    const double column = offset / lon_.step_deg - 0.5;
+    if (wraps_)
+        return column < 0.0 ? column + lon_.count : column;
+    if (column > lon_.count - 0.5 + kEdgeTolerance_cells)
+        return kNaN;
+    return std::clamp(column, 0.0, static_cast<double>(lon_.count - 1));
+}
+
+double GriddedField::rowOf(double lat_deg) const
+{
+    const double row = (lat_deg - lat_.first_deg) / lat_.step_deg;
+    if (row < -0.5 - kEdgeTolerance_cells || row > lat_.count - 0.5 + kEdgeTolerance_cells)
+        return kNaN;
+    return std::clamp(row, 0.0, static_cast<double>(lat_.count - 1));
+}
+
+bool GriddedField::covers(const LatLon& position) const
+{
+    return !std::isnan(columnOf(position.lon_deg)) && !std::isnan(rowOf(position.lat_deg));
+}
+
+bool GriddedField::coversTime(double time_s) const
+{
+    return validTimes_.size() == 1 ||
+           (time_s >= static_cast<double>(validTimes_.front()) && time_s <= static_cast<double>(validTimes_.back()));
+}
+
+GeoExtent GriddedField::extent() const
+{
+    GeoExtent e;
+    e.global = wraps_;
+    if (wraps_) {
+        e.west_deg = -180.0;
+        e.east_deg = 180.0;
+    } else {
+        e.west_deg = normaliseLongitude(lon_.first_deg - lon_.step_deg / 2.0);
+        e.east_deg = e.west_deg + lon_.count * lon_.step_deg;
+    }
+    const double a = lat_.first_deg - lat_.step_deg / 2.0;
+    const double b = lat_.first_deg + (lat_.count - 0.5) * lat_.step_deg;
+    e.south_deg = std::max(-90.0, std::min(a, b));
+    e.north_deg = std::min(90.0, std::max(a, b));
+    return e;
+}
+
+double GriddedField::sample(std::size_t step, int row, int column) const
+{
+    const std::size_t index = (step * static_cast<std::size_t>(lat_.count) + static_cast<std::size_t>(row)) *
+                                  static_cast<std::size_t>(lon_.count) +
+                              static_cast<std::size_t>(column);
+    return values_.at(index);
+}
+
+double GriddedField::valueAt(const LatLon& position, UtcSeconds time_s) const
+{
+    return valueAt(position, static_cast<double>(time_s));
+}
+
+double GriddedField::valueAt(const LatLon& position, double time_s) const
+{
+    const double column = columnOf(position.lon_deg);
+    const double row = rowOf(position.lat_deg);
+    if (std::isnan(column) || std::isnan(row) || !coversTime(time_s))
+        return kNaN;
+
+    // Time: the two steps around time_s and their weights.
+    std::size_t step0 = 0, step1 = 0;
+    double timeWeight1 = 0.0;
+    if (validTimes_.size() > 1) {
+        const auto upper = std::upper_bound(validTimes_.begin(), validTimes_.end(), time_s,
+                                            [](double t, UtcSeconds v) { return t < static_cast<double>(v); });
+        step1 = std::min<std::size_t>(static_cast<std::size_t>(upper - validTimes_.begin()), validTimes_.size() - 1);
+        step0 = step1 > 0 ? step1 - 1 : 0;
+        const double t0 = static_cast<double>(validTimes_[step0]);
+        const double t1 = static_cast<double>(validTimes_[step1]);
+        timeWeight1 = t1 > t0 ? std::clamp((time_s - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+    }
+
+    // Space: the 4 surrounding cells; column wraps on global grids.
+    const int c0 = static_cast<int>(std::floor(column));
+    const int r0 = std::min(static_cast<int>(std::floor(row)), lat_.count - 1);
+    const double fc = column - c0;
+    const double fr = row - r0;
+    const int c1 = wraps_ ? (c0 + 1) % lon_.count : std::min(c0 + 1, lon_.count - 1);
+    const int r1 = std::min(r0 + 1, lat_.count - 1);
+    const int columns[2] = {std::min(c0, lon_.count - 1), c1};
+    const int rows[2] = {r0, r1};
+    const double columnWeights[2] = {1.0 - fc, fc};
+    const double rowWeights[2] = {1.0 - fr, fr};
+    const std::size_t steps[2] = {step0, step1};
+    const double stepWeights[2] = {1.0 - timeWeight1, timeWeight1};
+
+    double weightPresent = 0.0, sum = 0.0, sumSin = 0.0, sumCos = 0.0;
+    for (int s = 0; s < 2; ++s) {
+        for (int r = 0; r < 2; ++r) {
+            for (int c = 0; c < 2; ++c) {
+                const double w = stepWeights[s] * rowWeights[r] * columnWeights[c];
+                if (w <= 0.0)
+                    continue;
+                const double v = sample(steps[s], rows[r], columns[c]);
+                if (std::isnan(v))
+                    continue;
+                weightPresent += w;
+                if (kind_ == Kind::DirectionDeg) {
+                    sumSin += w * std::sin(v * kDegToRad);
+                    sumCos += w * std::cos(v * kDegToRad);
+                } else {
+                    sum += w * v;
+                }
+            }
+        }
+    }
+    if (weightPresent < 0.5)
+        return kNaN;
+    if (kind_ == Kind::DirectionDeg) {
+        // A tiny negative angle would otherwise wrap to exactly 360.
+        const double bearing = normaliseBearing(std::atan2(sumSin, sumCos) * kRadToDeg);
+        return bearing >= 360.0 ? 0.0 : bearing;
+    }
+    return sum / weightPresent;
+}
+
+} // namespace passage::core

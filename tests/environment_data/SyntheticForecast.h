@@ -1,0 +1,52 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace passage::test {
+
+/// A regular grid of cell centres for files the tests write themselves.
+struct SyntheticGrid {
+    double lon0_deg, dlon_deg;
+    int nx;
+    double lat0_deg, dlat_deg; ///< dlat < 0: north-up rows, as GDAL writes them
+    int ny;
+    double lon(int column) const { return lon0_deg + column * dlon_deg; }
+    double lat(int row) const { return lat0_deg + row * dlat_deg; }
+};
+
+/// value(lon_deg, lat_deg, step)
+using FieldFunction = std::function<double(double, double, int)>;
+
+/// One variable of a CF NetCDF file with a time axis "hours since <epoch>",
+/// written through GDAL's netCDF driver (NETCDF_DIM_EXTRA metadata). With
+/// scale != 1 the values are stored as Int16 with scale_factor/add_offset and
+/// _FillValue -32768 (NaN from `value` becomes the fill).
+struct NetcdfVariable {
+    std::string name;
+    std::string standardName;
+    std::string units;
+    FieldFunction value;
+    double scale = 1.0;
+    double offset = 0.0;
+};
+void writeNetcdf(const std::string& path, const SyntheticGrid& grid, const std::vector<double>& hours,
+                 const std::string& timeEpoch, const NetcdfVariable& variable);
+
+/// One GRIB2 field (product template 4.0) per band, written through GDAL's
+/// GRIB driver with IEEE float packing so the values read back exactly.
+struct GribField {
+    int category;      ///< e.g. 2 (momentum) for UGRD
+    int parameter;     ///< e.g. 2 UGRD, 3 VGRD
+    int forecastHours;
+    int levelType;     ///< 103 height above ground, 1 surface
+    int levelValue;    ///< 10 for 10 m
+};
+void writeGrib2(const std::string& path, const SyntheticGrid& grid, int discipline, const std::string& refTime,
+                const std::vector<GribField>& fields, const FieldFunction& value);
+
+/// A fresh directory under the build tree for one test's files.
+std::string scratchDirectory(const std::string& testName);
+
+} // namespace passage::test

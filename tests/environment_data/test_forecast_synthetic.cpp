@@ -1,0 +1,254 @@
+// Files the tests write themselves through GDAL with known fields: the
+// value read back must be the analytic value.
+#include "SyntheticForecast.h"
+
+#include "environment/ForecastFile.h"
+#include "environment/GriddedEnvironment.h"
+#include "util/Error.h"
+
+#include <gdal_priv.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+
+using namespace passage::core;
+using passage::test::GribField;
+using passage::test::NetcdfVariable;
+using passage::test::SyntheticGrid;
+
+namespace {
+
+constexpr double kTol = 1e-5;
+constexpr UtcSeconds kEpoch2026 = 1780272000; // 2026-06-01T00:00:00Z
+
+/// Linear in the 0..360 longitude, in latitude and in time, so bilinear and
+/// linear-in-time interpolation reproduce it exactly anywhere in the grid.
+double analytic(double lon_deg, double lat_deg, double hours)
+{
+    const double lon360 = lon_deg < 0.0 ? lon_deg + 360.0 : lon_deg;
+    return 0.5 + 0.01 * (lon360 - 170.0) + 0.02 * (lat_deg - 35.0) + 0.1 * hours;
+}
+
+std::string inputErrorOf(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST(SyntheticForecast, NetcdfAcross180InZeroTo360Longitudes)
+{
+    const std::string dir = passage::test::scratchDirectory("netcdf_across_180");
+    const std::string path = dir + "/current.nc";
+    // Cell centres 170E .. 190E (= 170W) every 5°, 50N .. 35N; steps 0, 3, 6 h.
+    const SyntheticGrid grid{170.0, 5.0, 5, 50.0, -5.0, 4};
+    const std::vector<double> hours = {0.0, 3.0, 6.0};
+    writeNetcdf(path, grid, hours, "2026-06-01T00:00:00",
+                {"uo", "eastward_sea_water_velocity", "m s-1",
+                 [&](double lon, double lat, int step) { return analytic(lon, lat, hours[step]); }});
+
+    const ForecastFile file = ForecastFile::open(path);
+    const GriddedField u = file.read(*file.find("uo"), GriddedField::Kind::Scalar);
+    ASSERT_EQ(u.validTimes().size(), 3u);
+    EXPECT_EQ(u.validTimes()[0], kEpoch2026);
+    EXPECT_EQ(u.validTimes()[2], kEpoch2026 + 6 * 3600);
+    const double t = kEpoch2026 + 1.5 * 3600; // half-way between the first two steps
+    EXPECT_NEAR(u.valueAt({45.0, 179.9}, t), analytic(179.9, 45.0, 1.5), kTol);
+    EXPECT_NEAR(u.valueAt({45.0, -179.9}, t), analytic(-179.9, 45.0, 1.5), kTol);
+    EXPECT_NEAR(u.valueAt({41.3, 183.7}, t), analytic(-176.3, 41.3, 1.5), kTol);
+    EXPECT_NEAR(u.valueAt({37.2, -171.0}, kEpoch2026 + 4.5 * 3600), analytic(-171.0, 37.2, 4.5), kTol);
+    // At the steps themselves.
+    EXPECT_NEAR(u.valueAt({40.0, 180.0}, static_cast<double>(kEpoch2026 + 3 * 3600)), analytic(180.0, 40.0, 3.0), kTol);
+
+    const GeoExtent e = u.extent();
+    EXPECT_NEAR(e.west_deg, 167.5, 1e-9);
+    EXPECT_NEAR(e.east_deg, 192.5, 1e-9);
+    EXPECT_NEAR(e.south_deg, 32.5, 1e-9);
+    EXPECT_NEAR(e.north_deg, 52.5, 1e-9);
+    EXPECT_TRUE(u.covers({45.0, -170.0}));
+    EXPECT_FALSE(u.covers({45.0, 160.0}));
+    EXPECT_FALSE(u.covers({55.0, 180.0}));
+    EXPECT_TRUE(std::isnan(u.valueAt({45.0, 160.0}, t)));
+    EXPECT_TRUE(std::isnan(u.valueAt({45.0, 180.0}, static_cast<double>(kEpoch2026 + 7 * 3600))));
+}
+
+TEST(SyntheticForecast, NetcdfScaleOffsetAndFillValue)
+{
+    const std::string dir = passage::test::scratchDirectory("netcdf_packed");
+    const std::string path = dir + "/waves.nc";
+    const SyntheticGrid grid{-10.0, 1.0, 4, 50.0, -1.0, 3};
+    // Int16 packed with scale 0.01, offset 1: Hs = 1 + 0.01 * k exactly; one
+    // cell (column 1, row 1) is the _FillValue.
+    writeNetcdf(path, grid, {0.0}, "2026-06-01T00:00:00",
+                {"VHM0", "sea_surface_wave_significant_height", "m",
+                 [&](double lon, double lat, int) {
+                     if (lon == -9.0 && lat == 49.0)
+                         return std::numeric_limits<double>::quiet_NaN();
+                     return 1.0 + 0.01 * ((lon + 10.0) * 10.0 + (50.0 - lat));
+                 },
+                 0.01, 1.0});
+    const ForecastFile file = ForecastFile::open(path);
+    const GriddedField hs = file.read(*file.find("VHM0"), GriddedField::Kind::Scalar);
+    EXPECT_NEAR(hs.valueAt({50.0, -10.0}, 0.0), 1.00, kTol);
+    EXPECT_NEAR(hs.valueAt({48.0, -7.0}, 0.0), 1.32, kTol);
+    EXPECT_NEAR(hs.valueAt({50.0, -8.0}, 0.0), 1.20, kTol);
+    EXPECT_TRUE(std::isnan(hs.valueAt({49.0, -9.0}, 0.0)));
+    // Near the missing cell: the present corners carry 3/4 of the weight
+    // at the mid-point of the four cells around it → their weighted mean.
+    // Corners (-10,50)=1.00, (-9,50)=1.10, (-10,49)=1.01; weights 1/4 each.
+    EXPECT_NEAR(hs.valueAt({49.5, -9.5}, 0.0), (1.00 + 1.10 + 1.01) / 3.0, kTol);
+    // Closer to the missing cell than to the others: missing.
+    EXPECT_TRUE(std::isnan(hs.valueAt({49.2, -9.2}, 0.0)));
+    // One step: holds at all times.
+    EXPECT_NEAR(hs.valueAt({48.0, -7.0}, 1e9), 1.32, kTol);
+}
+
+TEST(SyntheticForecast, Grib2WindWrittenByGdal)
+{
+    const std::string dir = passage::test::scratchDirectory("grib2_wind");
+    const std::string path = dir + "/wind.grib2";
+    // Global 10° grid in 0..350 longitudes. Step +6 h: a 10 m/s westerly
+    // (u = 10, v = 0); step +12 h: a 20 m/s northerly (u = 0, v = -20).
+    const SyntheticGrid grid{0.0, 10.0, 36, 90.0, -10.0, 19};
+    const std::vector<GribField> fields = {
+        {2, 2, 6, 103, 10}, {2, 3, 6, 103, 10}, {2, 2, 12, 103, 10}, {2, 3, 12, 103, 10}};
+    writeGrib2(path, grid, 0, "2026-06-01T00:00:00Z", fields, [](double, double, int band) {
+        const double values[4] = {10.0, 0.0, 0.0, -20.0};
+        return values[band];
+    });
+
+    GriddedEnvironmentOptions o;
+    o.files = {path};
+    o.departureTime_utc = kEpoch2026 + 6 * 3600;
+    const GriddedEnvironment env(o);
+    EXPECT_TRUE(env.timeDependent());
+    const auto sources = env.sources();
+    ASSERT_EQ(sources.size(), 1u);
+    EXPECT_EQ(sources[0].referenceTime, "2026-06-01T00:00:00Z");
+    EXPECT_EQ(sources[0].firstValidTime, "2026-06-01T06:00:00Z");
+    EXPECT_EQ(sources[0].lastValidTime, "2026-06-01T12:00:00Z");
+
+    // At departure: from the west, 270°, 10 m/s → band 5 (8.0..10.8).
+    for (const LatLon p : {LatLon{40.0, -150.0}, LatLon{0.0, 355.0}, LatLon{-30.0, 179.9}, LatLon{10.0, -179.9}}) {
+        const Conditions c = env.at(p, 0.0);
+        EXPECT_NEAR(c.weatherFrom_deg, 270.0, 1e-9);
+        EXPECT_EQ(c.beaufort, 5.0);
+    }
+    EXPECT_NEAR(env.beaufortAt({40.0, -150.0}, 0.0).continuous, std::pow(10.0 / 0.836, 2.0 / 3.0), 1e-9);
+    // Six hours later: from the north, 20 m/s → band 8 (17.2..20.8).
+    const Conditions later = env.at({40.0, -150.0}, 6 * 3600.0);
+    EXPECT_NEAR(later.weatherFrom_deg, 0.0, 1e-9);
+    EXPECT_EQ(later.beaufort, 8.0);
+    // Half-way: u = 5, v = -10 → from atan2(-5, 10) = 333.435°, 11.18 m/s → band 6.
+    const Conditions mid = env.at({40.0, -150.0}, 3 * 3600.0);
+    EXPECT_NEAR(mid.weatherFrom_deg, 360.0 + std::atan2(-5.0, 10.0) * 180.0 / 3.14159265358979323846, 1e-6);
+    EXPECT_EQ(mid.beaufort, 6.0);
+
+    // The voyage asks for more than the file holds.
+    const std::string message = inputErrorOf([&] { env.requireCoverage({{35.0, 140.0}, {37.7, -122.7}}, 0.0, 86400.0); });
+    EXPECT_NE(message.find("valid times 2026-06-01T06:00:00Z .. 2026-06-01T12:00:00Z"), std::string::npos) << message;
+    EXPECT_NE(message.find("needs 2026-06-01T06:00:00Z .. 2026-06-02T06:00:00Z"), std::string::npos) << message;
+    EXPECT_NO_THROW(env.requireCoverage({{35.0, 140.0}, {37.7, -122.7}}, 0.0, 6 * 3600.0));
+}
+
+TEST(SyntheticForecast, Grib2Across180ReadAt179_9EastAndWest)
+{
+    const std::string dir = passage::test::scratchDirectory("grib2_across_180");
+    const std::string path = dir + "/current.grib2";
+    // GRIB2 ocean currents (discipline 10, category 1: UOGRD 2, VOGRD 3) on
+    // 170E..190E: GRIB stores 0..360, GDAL keeps the origin at 167.5.
+    const SyntheticGrid grid{170.0, 5.0, 5, 50.0, -5.0, 4};
+    writeGrib2(path, grid, 10, "2026-06-01T00:00:00Z", {{1, 2, 0, 1, 0}, {1, 3, 0, 1, 0}},
+               [](double lon, double lat, int band) { return band == 0 ? analytic(lon, lat, 0.0) : -0.25; });
+    GriddedEnvironmentOptions o;
+    o.files = {path};
+    const GriddedEnvironment env(o);
+    ASSERT_NE(env.field(ForecastRole::CurrentU), nullptr);
+    EXPECT_NEAR(env.at({45.0, 179.9}, 0.0).currentEast_mps, analytic(179.9, 45.0, 0.0), kTol);
+    EXPECT_NEAR(env.at({45.0, -179.9}, 0.0).currentEast_mps, analytic(-179.9, 45.0, 0.0), kTol);
+    EXPECT_NEAR(env.at({45.0, -179.9}, 0.0).currentNorth_mps, -0.25, kTol);
+    // No wind or waves in the file: calm, and the notes say so.
+    EXPECT_EQ(env.at({45.0, 179.9}, 0.0).beaufort, 0.0);
+    EXPECT_EQ(env.beaufortSource(), BeaufortSource::None);
+
+    // Coverage: a corridor from 175E to 175W is inside; one reaching 160E is not.
+    EXPECT_TRUE(env.covers({40.0, -172.0}));
+    EXPECT_NO_THROW(env.requireCoverage({{40.0, 175.0}, {42.0, 180.0}, {44.0, -175.0}}, 0.0, 1e6));
+    const std::string message = inputErrorOf([&] { env.requireCoverage({{40.0, 160.0}, {44.0, -175.0}}, 0.0, 0.0); });
+    EXPECT_NE(message.find("holds lon 167.50..192.50, lat 32.50..52.50"), std::string::npos) << message;
+    EXPECT_NE(message.find("needs lon 160.00..185.00"), std::string::npos) << message;
+    EXPECT_NE(message.find("40.00N 160.00E"), std::string::npos) << message;
+}
+
+TEST(SyntheticForecast, FromJsonWithExplicitVariableNames)
+{
+    const std::string dir = passage::test::scratchDirectory("json_names");
+    const SyntheticGrid grid{-20.0, 2.0, 11, 60.0, -2.0, 11};
+    // A wind file whose variables have names and no standard names that
+    // nothing recognises.
+    writeNetcdf(dir + "/wind_u.nc", grid, {0.0, 24.0}, "2026-06-01T00:00:00",
+                {"myu", "", "m/s", [](double, double, int step) { return step == 0 ? -8.0 : -12.0; }});
+    writeNetcdf(dir + "/wind_v.nc", grid, {0.0, 24.0}, "2026-06-01T00:00:00",
+                {"myv", "", "m/s", [](double, double, int) { return 0.0; }});
+
+    const nlohmann::json unnamed = {{"source", "files"}, {"files", {"wind_u.nc", "wind_v.nc"}}};
+    const std::string message = inputErrorOf([&] {
+        GriddedEnvironment env(GriddedEnvironmentOptions::fromJson(unnamed, dir, "2026-06-01T00:00:00Z"));
+    });
+    EXPECT_NE(message.find("wind_u.nc: no wind, wave or current variable recognised"), std::string::npos) << message;
+    EXPECT_NE(message.find("myu"), std::string::npos) << message;
+
+    const nlohmann::json named = {{"source", "files"},
+                                  {"files", {"wind_u.nc", "wind_v.nc"}},
+                                  {"variables", {{"wind_u", "myu"}, {"wind_v", "myv"}}},
+                                  {"bn_from", "wind"},
+                                  {"beaufort_scale", "continuous"}};
+    const GriddedEnvironment env(GriddedEnvironmentOptions::fromJson(named, dir, "2026-06-01T12:00:00Z"));
+    EXPECT_EQ(env.departureTime_utc(), kEpoch2026 + 12 * 3600);
+    // Twelve hours after the first step: u = -10, an easterly.
+    const Conditions c = env.at({50.0, -10.0}, 0.0);
+    EXPECT_NEAR(c.weatherFrom_deg, 90.0, 1e-9);
+    EXPECT_NEAR(c.beaufort, std::pow(10.0 / 0.836, 2.0 / 3.0), 1e-6);
+    EXPECT_EQ(env.sources().size(), 2u);
+
+    const nlohmann::json badKey = {{"files", {"wind_u.nc"}}, {"variables", {{"wind_speed", "x"}}}};
+    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(badKey, dir); }).find("environment.variables.wind_speed"),
+              std::string::npos);
+    const nlohmann::json badBn = {{"files", {"wind_u.nc"}}, {"bn_from", "swell"}};
+    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(badBn, dir); }).find("environment.bn_from"),
+              std::string::npos);
+    const nlohmann::json noFiles = {{"source", "files"}};
+    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(noFiles, dir); }).find("environment.files"),
+              std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(named, dir, "June 1st"); }).find("departure_time"),
+              std::string::npos);
+}
+
+TEST(SyntheticForecast, BnFromWavesWithoutWavesIsCalmAndSaysSo)
+{
+    const std::string dir = passage::test::scratchDirectory("bn_from_waves_missing");
+    const SyntheticGrid grid{0.0, 1.0, 3, 1.0, -1.0, 3};
+    writeNetcdf(dir + "/u.nc", grid, {0.0}, "2026-06-01T00:00:00",
+                {"u10", "", "m s-1", [](double, double, int) { return 5.0; }});
+    writeNetcdf(dir + "/v.nc", grid, {0.0}, "2026-06-01T00:00:00",
+                {"v10", "", "m s-1", [](double, double, int) { return 5.0; }});
+    GriddedEnvironmentOptions o;
+    o.files = {dir + "/u.nc", dir + "/v.nc"};
+    // u10 and v10 in different files: each is recognised; the pair is
+    // completed from the other file.
+    o.variables[ForecastRole::WindU] = "u10";
+    o.bnFrom = BeaufortSource::Waves;
+    const GriddedEnvironment env(o);
+    EXPECT_EQ(env.beaufortSource(), BeaufortSource::None);
+    EXPECT_EQ(env.at({0.0, 1.0}, 0.0).beaufort, 0.0);
+    const auto notes = env.notes();
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(),
+                            [](const std::string& n) { return n.find("bn_from is \"waves\"") != std::string::npos; }));
+}
