@@ -12,3 +12,7 @@ target_compile_definitions(passage_core PRIVATE
   PASSAGE_INSTALL_RESOURCE_DIR="${PASSAGE_INSTALL_DATADIR}"
   PASSAGE_VERSION="${PROJECT_VERSION}")
 set_target_properties(passage_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Route files (core/routefiles): RTZ, GPX and KML are written and read with libxml2.
+find_package(LibXml2 REQUIRED)
+target_link_libraries(passage_core PRIVATE LibXml2::LibXml2)

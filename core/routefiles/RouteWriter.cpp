@@ -1,0 +1,51 @@
+#include "routefiles/RouteWriter.h"
+
+#include "util/AtomicFile.h"
+#include "util/Error.h"
+
+#include <filesystem>
+
+namespace passage::core {
+
+std::string routeToText(const Route& route, RouteFormat format, const std::string& where)
+{
+    validateRoute(route, where);
+    switch (format) {
+    case RouteFormat::Rtz10:
+    case RouteFormat::Rtz11: return rtzText(route, format);
+    case RouteFormat::Gpx: return gpxText(route);
+    case RouteFormat::GeoJson: return geoJsonText(route);
+    case RouteFormat::Kml: return kmlText(route);
+    case RouteFormat::Csv: return csvText(route);
+    }
+    throw InputError(where + ": unknown route format");
+}
+
+void writeRoute(const Route& route, RouteFormat format, const std::string& path)
+{
+    // The text is made before the file is touched: an invalid route leaves
+    // nothing behind, and the atomic write covers failures while writing.
+    const std::string text = routeToText(route, format, "output file '" + path + "'");
+    writeFileAtomically(path, text);
+}
+
+std::vector<std::string> exportResult(const StrategyResult& result, const std::vector<RouteFormat>& formats,
+                                      const std::string& directory, const ExportOptions& options)
+{
+    Route full = routeFromResult(result, result.strategy, options.departureTimeIso);
+    full.ship = options.shipName;
+    full.provenance.insert(full.provenance.end(), options.provenance.begin(), options.provenance.end());
+    const Route bridge = options.reduceForBridge ? reduceWaypoints(full, options.reduction) : full;
+
+    std::vector<std::string> written;
+    for (RouteFormat format : formats) {
+        const bool forBridge = format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11 || format == RouteFormat::Gpx;
+        const std::string path =
+            (std::filesystem::path(directory) / (result.strategy + "." + routeFormatExtension(format))).string();
+        writeRoute(forBridge ? bridge : full, format, path);
+        written.push_back(path);
+    }
+    return written;
+}
+
+} // namespace passage::core

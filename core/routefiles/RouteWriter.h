@@ -1,0 +1,58 @@
+#pragma once
+
+#include "plan/Plan.h"
+#include "routefiles/Route.h"
+#include "routefiles/RouteFormat.h"
+#include "routefiles/WaypointReduction.h"
+
+#include <string>
+#include <vector>
+
+namespace passage::core {
+
+/// The text of `route` in `format`. Longitudes are written in [-180, 180).
+/// Throws InputError naming `where` when the route is not valid
+/// (validateRoute).
+///  - RTZ: routeInfo, waypoints with id/name/position and leg attributes,
+///    one calculated schedule (ETD/ETA when the departure time is known,
+///    speed); rpm, power, fuel and hour ETAs in <extensions> under
+///    kPassageNamespace.
+///  - GPX 1.1: a <rte> of <rtept>s with <time> when known; leg values in
+///    <extensions>.
+///  - GeoJSON (RFC 7946): the track as a LineString, or a MultiLineString
+///    split at the antimeridian, then one Point per waypoint with its values.
+///  - KML 2.2: a LineString placemark and a Point placemark per waypoint with
+///    ExtendedData.
+///  - CSV: one row per waypoint with the leg that follows it; units in the
+///    header names.
+std::string routeToText(const Route& route, RouteFormat format, const std::string& where = "route");
+
+std::string rtzText(const Route& route, RouteFormat rtzVersion);
+std::string gpxText(const Route& route);
+std::string geoJsonText(const Route& route);
+std::string kmlText(const Route& route);
+std::string csvText(const Route& route);
+
+/// Writes `route` to `path` whole or not at all (writeFileAtomically). Throws
+/// InputError naming the path when the route is invalid or the file cannot be
+/// written; no file is left behind then.
+void writeRoute(const Route& route, RouteFormat format, const std::string& path);
+
+struct ExportOptions {
+    std::string departureTimeIso;   ///< ISO 8601 UTC, empty = ETAs in hours only
+    std::string shipName;
+    /// RTZ and GPX go to a bridge: merge legs (see reduceWaypoints). GeoJSON,
+    /// KML and CSV keep every leg of the plan for analysis.
+    bool reduceForBridge = true;
+    ReductionSettings reduction;
+    std::vector<std::pair<std::string, std::string>> provenance;
+};
+
+/// Writes DIR/<strategy>.<ext> for each format (RTZ 1.0 and 1.1 both use
+/// .rtz, so give only one of them) and returns the paths written, in the
+/// order of `formats`. The route is named after the strategy, as RTZ checkers
+/// expect the route name to match the file name.
+std::vector<std::string> exportResult(const StrategyResult& result, const std::vector<RouteFormat>& formats,
+                                      const std::string& directory, const ExportOptions& options = {});
+
+} // namespace passage::core

@@ -1,0 +1,174 @@
+#include "routefiles/IsoTime.h"
+#include "routefiles/NumberText.h"
+#include "routefiles/PassageNamespace.h"
+#include "routefiles/RouteWriter.h"
+#include "routefiles/XmlWriter.h"
+
+#include <algorithm>
+
+namespace passage::core {
+namespace {
+
+constexpr const char* kRtz10Namespace = "http://www.cirm.org/RTZ/1/0";
+constexpr const char* kRtz11Namespace = "http://www.cirm.org/RTZ/1/1";
+
+std::string passageName(const char* local)
+{
+    return std::string(kPassagePrefix) + ":" + local;
+}
+
+/// RTZ 1.0's <extensions> takes any element directly; 1.1 wants each inside
+/// an <extension manufacturer= name=> wrapper, whose content is lax.
+template <typename Body>
+void writeExtension(XmlWriter& w, bool rtz10, const char* name, Body&& body)
+{
+    w.startElement("extensions");
+    if (!rtz10) {
+        w.startElement("extension");
+        w.attribute("manufacturer", "passage");
+        w.attribute("name", name);
+        w.attribute("version", "1");
+    }
+    body();
+    if (!rtz10)
+        w.endElement();
+    w.endElement();
+}
+
+void optionalAttribute(XmlWriter& w, const char* name, const std::optional<double>& value)
+{
+    if (value)
+        w.attribute(name, *value);
+}
+
+bool hasLegValues(const RouteWaypoint& wp)
+{
+    return wp.rpm || wp.stw_kn || wp.speed_kn || wp.power_kw || wp.fuel_t;
+}
+
+void writeRouteInfo(XmlWriter& w, const Route& route, bool rtz10)
+{
+    w.startElement("routeInfo");
+    w.attribute("routeName", route.name.empty() ? std::string("passage route") : route.name);
+    w.attribute("routeAuthor", "passage");
+    w.attribute("routeStatus", "Planned by passage; check against charts before use");
+    if (!route.ship.empty())
+        w.attribute("vesselName", route.ship);
+    if (!route.strategy.empty())
+        w.attribute("optimizationMethod", route.strategy);
+    writeExtension(w, rtz10, "plan", [&] {
+        w.startElement(passageName("plan"));
+        if (!route.strategy.empty())
+            w.attribute("strategy", route.strategy);
+        if (!route.ship.empty())
+            w.attribute("ship", route.ship);
+        if (!route.departureTimeIso.empty())
+            w.attribute("departureTime", route.departureTimeIso);
+        for (const auto& [key, value] : route.provenance) {
+            w.startElement(passageName("provenance"));
+            w.attribute("key", key);
+            w.attribute("value", value);
+            w.endElement();
+        }
+        w.endElement();
+    });
+    w.endElement();
+}
+
+void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10)
+{
+    const auto& wps = route.waypoints;
+    w.startElement("waypoints");
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+        w.startElement("waypoint");
+        w.attribute("id", std::to_string(i));
+        if (!wps[i].name.empty())
+            w.attribute("name", wps[i].name);
+        w.startElement("position");
+        w.attribute("lat", formatNumber(wps[i].position.lat_deg));
+        w.attribute("lon", longitudeText(wps[i].position.lon_deg));
+        w.endElement();
+        // RTZ puts a leg's attributes on the waypoint that ends it; the first
+        // waypoint has none.
+        const RouteWaypoint* legStart = i > 0 ? &wps[i - 1] : nullptr;
+        if (legStart) {
+            w.startElement("leg");
+            w.attribute("geometryType",
+                        legStart->geometryToNext == LegGeometry::Orthodrome ? "Orthodrome" : "Loxodrome");
+            if (legStart->speedMin_kn)
+                w.attribute("speedMin", std::max(0.0, *legStart->speedMin_kn));
+            if (legStart->speedMax_kn)
+                w.attribute("speedMax", std::max(0.0, *legStart->speedMax_kn));
+            w.endElement();
+        }
+        if (wps[i].eta_h || (legStart && hasLegValues(*legStart))) {
+            writeExtension(w, rtz10, "waypoint", [&] {
+            if (wps[i].eta_h) {
+                w.startElement(passageName("waypoint"));
+                w.attribute("eta_h", *wps[i].eta_h);
+                w.endElement();
+            }
+            if (legStart && hasLegValues(*legStart)) {
+                // The leg ending here, as RTZ's own <leg>.
+                w.startElement(passageName("leg"));
+                optionalAttribute(w, "rpm", legStart->rpm);
+                optionalAttribute(w, "stw_kn", legStart->stw_kn);
+                optionalAttribute(w, "sog_kn", legStart->speed_kn);
+                optionalAttribute(w, "power_kw", legStart->power_kw);
+                optionalAttribute(w, "fuel_t", legStart->fuel_t);
+                w.endElement();
+            }
+            });
+        }
+        w.endElement();
+    }
+    w.endElement();
+}
+
+void writeSchedule(XmlWriter& w, const Route& route, bool rtz10)
+{
+    const auto& wps = route.waypoints;
+    bool any = false;
+    for (std::size_t i = 0; i < wps.size(); ++i)
+        any = any || absoluteEta(route, i) || wps[i].speed_kn;
+    if (!any)
+        return;
+    w.startElement("schedules");
+    w.startElement("schedule");
+    w.attribute("id", "1");
+    w.attribute("name", route.strategy.empty() ? std::string("passage") : "passage " + route.strategy);
+    w.startElement("calculated");
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+        // RTZ 1.0's schema spells the element "sheduleElement"; 1.1 fixed it.
+        w.startElement(rtz10 ? "sheduleElement" : "scheduleElement");
+        w.attribute("waypointId", std::to_string(i));
+        const std::optional<std::string> when = absoluteEta(route, i);
+        if (when)
+            w.attribute(i == 0 ? "etd" : "eta", *when);
+        if (i > 0 && wps[i - 1].speed_kn)
+            w.attribute("speed", std::max(0.0, *wps[i - 1].speed_kn));
+        w.endElement();
+    }
+    w.endElement();
+    w.endElement();
+    w.endElement();
+}
+
+} // namespace
+
+std::string rtzText(const Route& route, RouteFormat rtzVersion)
+{
+    const bool rtz10 = rtzVersion == RouteFormat::Rtz10;
+    XmlWriter w;
+    w.startElement("route");
+    w.attribute("xmlns", rtz10 ? kRtz10Namespace : kRtz11Namespace);
+    w.attribute(std::string("xmlns:") + kPassagePrefix, kPassageNamespace);
+    w.attribute("version", rtz10 ? "1.0" : "1.1");
+    writeRouteInfo(w, route, rtz10);
+    writeWaypoints(w, route, rtz10);
+    writeSchedule(w, route, rtz10);
+    w.endElement();
+    return w.finish();
+}
+
+} // namespace passage::core

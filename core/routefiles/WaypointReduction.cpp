@@ -1,0 +1,154 @@
+#include "routefiles/WaypointReduction.h"
+
+#include "geo/Geodesy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace passage::core {
+namespace {
+
+double courseDifference_deg(double a_deg, double b_deg)
+{
+    return std::abs(longitudeDifference(a_deg, b_deg));
+}
+
+bool rpmAgrees(const RouteWaypoint& first, const RouteWaypoint& other, double tolerance)
+{
+    if (first.rpm.has_value() != other.rpm.has_value())
+        return false;
+    return !first.rpm || std::abs(*first.rpm - *other.rpm) <= tolerance;
+}
+
+class RunChecker {
+public:
+    RunChecker(const Route& route, const ReductionSettings& settings)
+        : wps_(route.waypoints), settings_(settings), cumulative_m_(wps_.size(), 0.0)
+    {
+        for (std::size_t i = 1; i < wps_.size(); ++i)
+            cumulative_m_[i] = cumulative_m_[i - 1] + geodesicInverse(wps_[i - 1].position, wps_[i].position).distance_m;
+    }
+
+    /// Whether the legs from waypoint `start` to waypoint `end` can be one leg.
+    bool mergeable(std::size_t start, std::size_t end) const
+    {
+        const LatLon& a = wps_[start].position;
+        const LatLon& b = wps_[end].position;
+        const GeodesicInverse whole = geodesicInverse(a, b);
+        if (settings_.maxLegLength_nm > 0.0 && whole.distance_m > settings_.maxLegLength_nm * kMetresPerNauticalMile)
+            return false;
+        const double along_m = cumulative_m_[end] - cumulative_m_[start];
+        if (along_m <= 0.0)
+            return true;
+        for (std::size_t k = start; k < end; ++k) {
+            if (!rpmAgrees(wps_[start], wps_[k], settings_.rpmTolerance))
+                return false;
+            const double fraction = (cumulative_m_[k] - cumulative_m_[start]) / along_m;
+            const LatLon onLine = k == start ? a : geodesicInterpolate(a, b, fraction);
+            if (k != start
+                && geodesicInverse(onLine, wps_[k].position).distance_m
+                       > settings_.maxDeviation_nm * kMetresPerNauticalMile)
+                return false;
+            const double legCourse_deg = geodesicInverse(wps_[k].position, wps_[k + 1].position).initialBearing_deg;
+            const double lineCourse_deg = geodesicInverse(onLine, b).initialBearing_deg;
+            if (courseDifference_deg(legCourse_deg, lineCourse_deg) > settings_.courseTolerance_deg)
+                return false;
+        }
+        return true;
+    }
+
+private:
+    const std::vector<RouteWaypoint>& wps_;
+    const ReductionSettings& settings_;
+    std::vector<double> cumulative_m_;
+};
+
+std::optional<double> durationOfLeg_h(const std::vector<RouteWaypoint>& wps, std::size_t k)
+{
+    if (!wps[k].eta_h || !wps[k + 1].eta_h)
+        return std::nullopt;
+    return *wps[k + 1].eta_h - *wps[k].eta_h;
+}
+
+/// The waypoint `start` carrying the values of the merged legs start..end-1.
+RouteWaypoint mergedLeg(const std::vector<RouteWaypoint>& wps, std::size_t start, std::size_t end)
+{
+    RouteWaypoint merged = wps[start];
+    if (end == start + 1)
+        return merged;
+
+    bool allDurations = true;
+    double total_h = 0.0;
+    for (std::size_t k = start; k < end; ++k) {
+        const std::optional<double> d = durationOfLeg_h(wps, k);
+        allDurations = allDurations && d.has_value();
+        total_h += d.value_or(0.0);
+    }
+    // Means are weighted by time when every leg's duration is known (what
+    // the engine delivers over the leg), else plain means.
+    auto mean = [&](std::optional<double> RouteWaypoint::*field) -> std::optional<double> {
+        double sum = 0.0, weight = 0.0;
+        for (std::size_t k = start; k < end; ++k) {
+            if (!(wps[k].*field))
+                return std::nullopt;
+            const double w = allDurations && total_h > 0.0 ? *durationOfLeg_h(wps, k) : 1.0;
+            sum += *(wps[k].*field) * w;
+            weight += w;
+        }
+        return weight > 0.0 ? std::optional<double>(sum / weight) : std::nullopt;
+    };
+    merged.rpm = mean(&RouteWaypoint::rpm);
+    merged.stw_kn = mean(&RouteWaypoint::stw_kn);
+    merged.power_kw = mean(&RouteWaypoint::power_kw);
+
+    std::optional<double> fuel_t = 0.0;
+    std::optional<double> lowest_kn, highest_kn;
+    for (std::size_t k = start; k < end; ++k) {
+        fuel_t = fuel_t && wps[k].fuel_t ? std::optional<double>(*fuel_t + *wps[k].fuel_t) : std::nullopt;
+        const std::optional<double> lo = wps[k].speedMin_kn ? wps[k].speedMin_kn : wps[k].speed_kn;
+        const std::optional<double> hi = wps[k].speedMax_kn ? wps[k].speedMax_kn : wps[k].speed_kn;
+        if (lo)
+            lowest_kn = std::min(lowest_kn.value_or(*lo), *lo);
+        if (hi)
+            highest_kn = std::max(highest_kn.value_or(*hi), *hi);
+    }
+    merged.fuel_t = fuel_t;
+    merged.speedMin_kn = lowest_kn;
+    merged.speedMax_kn = highest_kn;
+
+    const double distance_nm = geodesicInverse(wps[start].position, wps[end].position).distance_m / kMetresPerNauticalMile;
+    if (allDurations && total_h > 0.0)
+        merged.speed_kn = distance_nm / total_h;
+    else
+        merged.speed_kn = mean(&RouteWaypoint::speed_kn);
+    merged.geometryToNext = LegGeometry::Orthodrome;
+    return merged;
+}
+
+} // namespace
+
+Route reduceWaypoints(const Route& route, const ReductionSettings& settings)
+{
+    Route reduced = route;
+    reduced.waypoints.clear();
+    const std::vector<RouteWaypoint>& wps = route.waypoints;
+    if (wps.size() <= 2) {
+        reduced.waypoints = wps;
+        return reduced;
+    }
+    const RunChecker checker(route, settings);
+    std::size_t start = 0;
+    while (start + 1 < wps.size()) {
+        std::size_t end = start + 1;
+        while (end + 1 < wps.size() && checker.mergeable(start, end + 1))
+            ++end;
+        reduced.waypoints.push_back(mergedLeg(wps, start, end));
+        start = end;
+    }
+    reduced.waypoints.push_back(wps.back());
+    reduced.provenance.emplace_back("waypointReduction", std::to_string(wps.size()) + " -> "
+                                                              + std::to_string(reduced.waypoints.size()) + " waypoints");
+    return reduced;
+}
+
+} // namespace passage::core
