@@ -17,7 +17,10 @@ std::optional<double> passageValue(const XmlDocument& doc, const xmlNode* ext, c
 
 RouteWaypoint readPoint(const XmlDocument& doc, const xmlNode* pt, std::size_t index)
 {
-    const std::string what = "<" + localName(pt) + "> " + std::to_string(index);
+    // Built step by step: GCC 12 warns falsely (-Wrestrict) on "<" + std::string.
+    std::string what = "<";
+    what += localName(pt);
+    what += "> " + std::to_string(index);
     const std::optional<double> lat = doc.number(pt, "lat", what);
     const std::optional<double> lon = doc.number(pt, "lon", what);
     if (!lat || !lon)

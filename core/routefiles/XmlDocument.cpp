@@ -1,5 +1,6 @@
 #include "routefiles/XmlDocument.h"
 
+#include "routefiles/LibXmlInit.h"
 #include "routefiles/NumberText.h"
 #include "util/Error.h"
 
@@ -58,6 +59,7 @@ void collect(const xmlNode* node, const char* ns, const char* name, std::vector<
 
 XmlDocument::XmlDocument(const std::string& text, const std::string& where) : where_(where)
 {
+    ensureLibXmlInitialised();
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt)
         throw InputError(where + ": cannot create an XML parser");

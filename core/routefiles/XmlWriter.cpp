@@ -1,5 +1,6 @@
 #include "routefiles/XmlWriter.h"
 
+#include "routefiles/LibXmlInit.h"
 #include "routefiles/NumberText.h"
 
 #include <libxml/xmlwriter.h>
@@ -18,6 +19,7 @@ const xmlChar* xml(const std::string& s)
 
 XmlWriter::XmlWriter()
 {
+    ensureLibXmlInitialised();
     buffer_ = xmlBufferCreate();
     if (!buffer_)
         throw std::runtime_error("XML writer: cannot allocate a buffer");
