@@ -3,7 +3,7 @@ file(GLOB_RECURSE PASSAGE_CORE_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
 add_library(passage_core STATIC ${PASSAGE_CORE_SOURCES})
 add_library(passage::core ALIAS passage_core)
-target_include_directories(passage_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(passage_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(passage_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE GDAL::GDAL PROJ::proj Threads::Threads)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "geo/LatLon.h"
+
 #include <array>
 #include <string>
 #include <vector>

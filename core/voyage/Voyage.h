@@ -73,7 +73,18 @@ struct Voyage {
     PowerModel powerModel = PowerModel::Propeller;
     SearchKind search = SearchKind::AStar;
     double sfoc_g_per_kWh = 170.0;
+    /// The search stops once its answer is proven within this fraction
+    /// (percent) of the optimum over the discretisation; 0 = exact.
+    double optimalityGap_pct = 0.0;
+    /// fixed-speed where no rpm in range holds the speed: true sails that
+    /// leg at the rpm limit (the speed the engine can give), false makes
+    /// the leg unusable at that speed.
+    bool fixedSpeedClampAtRpmLimit = true;
     std::string departureTime;         ///< ISO 8601 UTC, empty = not given
+    /// Land: "none", "default" (Natural Earth 1:50m shipped in resources/),
+    /// or the path of a GDAL vector file.
+    std::string land = "default";
+    double landSafetyDistance_nm = 0.0;
 };
 
 /// All strategy names, in the order results are reported.

@@ -1,0 +1,138 @@
+#include "plan/PlanJson.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace passage::core {
+namespace {
+
+nlohmann::json numberOrNull(double v)
+{
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::string cell(double v, int decimals, int width)
+{
+    char buf[64];
+    if (!std::isfinite(v))
+        std::snprintf(buf, sizeof buf, "%*s", width, "-");
+    else
+        std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
+    return buf;
+}
+
+} // namespace
+
+nlohmann::json resultToJson(const StrategyResult& r)
+{
+    nlohmann::json j;
+    j["strategy"] = r.strategy;
+    j["feasible"] = r.feasible;
+    if (!r.feasible)
+        j["reason"] = r.infeasibleReason;
+    j["fuel_t"] = numberOrNull(r.fuel_t);
+    j["co2_t"] = numberOrNull(r.co2_t);
+    j["eta_h"] = numberOrNull(r.eta_h);
+    j["distance_nm"] = numberOrNull(r.distance_nm);
+    j["relative_fuel_pct"] = numberOrNull(r.relativeFuel_pct);
+    if (r.strategy.find("speed") != std::string::npos)
+        j["speed_kn"] = numberOrNull(r.speed_kn);
+    if (r.strategy.find("fixed-rpm") != std::string::npos)
+        j["rpm"] = numberOrNull(r.rpm);
+    j["lower_bound_fuel_t"] = numberOrNull(r.lowerBoundFuel_t);
+    j["gap_pct"] = numberOrNull(r.gap_pct);
+    j["expanded_nodes"] = r.expandedNodes;
+    j["solve_ms"] = r.solve_ms;
+    j["notes"] = r.notes;
+    nlohmann::json legs = nlohmann::json::array();
+    for (const Leg& l : r.legs) {
+        legs.push_back({{"from", {{"lat", l.from.lat_deg}, {"lon", l.from.lon_deg}}},
+                        {"to", {{"lat", l.to.lat_deg}, {"lon", l.to.lon_deg}}},
+                        {"start_h", l.start_h},
+                        {"duration_h", l.duration_h},
+                        {"distance_nm", l.distance_nm},
+                        {"course_deg", l.course_deg},
+                        {"rpm", l.rpm},
+                        {"stw_kn", l.stw_kn},
+                        {"sog_kn", l.sog_kn},
+                        {"power_kw", l.power_kw},
+                        {"fuel_t", l.fuel_t},
+                        {"bn", l.beaufort},
+                        {"weather_angle_deg", l.weatherAngle_deg},
+                        {"current_mps", l.current_mps},
+                        {"outside_method_range", l.outsideMethodRange}});
+    }
+    j["legs"] = legs;
+    return j;
+}
+
+nlohmann::json planToJson(const Plan& plan)
+{
+    nlohmann::json j;
+    j["voyage"] = voyageToJson(plan.voyage);
+    nlohmann::json sources = nlohmann::json::array();
+    for (const auto& s : plan.sources)
+        sources.push_back({{"path", s.path},
+                           {"sha256", s.sha256},
+                           {"variables", s.variables},
+                           {"reference_time", s.referenceTime},
+                           {"first_valid_time", s.firstValidTime},
+                           {"last_valid_time", s.lastValidTime}});
+    j["environment"] = {{"description", plan.environmentDescription}, {"sources", sources}};
+    j["notes"] = plan.notes;
+    j["results"] = nlohmann::json::array();
+    for (const auto& r : plan.results)
+        j["results"].push_back(resultToJson(r));
+    return j;
+}
+
+std::string planTable(const Plan& plan)
+{
+    std::ostringstream s;
+    s << "passage: " << plan.voyage.departure.name << " -> " << plan.voyage.arrival.name << ", time limit "
+      << plan.voyage.timeLimit_h << " h" << (plan.voyage.preset.empty() ? "" : ", preset " + plan.voyage.preset) << "\n";
+    s << "sea: " << plan.environmentDescription << "\n\n";
+    char header[256];
+    std::snprintf(header, sizeof header, "%-26s %10s %10s %8s %9s %9s %8s %10s %11s %7s %9s\n", "strategy", "fuel t",
+                  "CO2 t", "ETA h", "rel fuel", "speed kn", "rpm", "dist nm", "bound t", "gap %", "expanded");
+    s << header;
+    for (const auto& r : plan.results) {
+        if (!r.feasible) {
+            s << r.strategy << std::string(r.strategy.size() < 26 ? 27 - r.strategy.size() : 1, ' ')
+              << "infeasible: " << r.infeasibleReason << "\n";
+            continue;
+        }
+        char line[320];
+        std::snprintf(line, sizeof line, "%-26s %10s %10s %8s %8s%% %9s %8s %10s %11s %7s %9lld\n", r.strategy.c_str(),
+                      cell(r.fuel_t, 1, 10).c_str(), cell(r.co2_t, 1, 10).c_str(), cell(r.eta_h, 1, 8).c_str(),
+                      cell(r.relativeFuel_pct, 2, 8).c_str(), cell(r.speed_kn, 1, 9).c_str(), cell(r.rpm, 1, 8).c_str(),
+                      cell(r.distance_nm, 0, 10).c_str(), cell(r.lowerBoundFuel_t, 1, 11).c_str(),
+                      cell(r.gap_pct, 3, 7).c_str(), r.expandedNodes);
+        s << line;
+    }
+    for (const auto& n : plan.notes)
+        s << "note: " << n << "\n";
+    for (const auto& r : plan.results)
+        for (const auto& n : r.notes)
+            s << "note (" << r.strategy << "): " << n << "\n";
+    return s.str();
+}
+
+std::string legsCsv(const StrategyResult& r)
+{
+    std::ostringstream s;
+    s.precision(10);
+    s << "leg,from_lat_deg,from_lon_deg,to_lat_deg,to_lon_deg,start_h,duration_h,distance_nm,course_deg,rpm,stw_kn,"
+         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps\n";
+    int i = 0;
+    for (const Leg& l : r.legs) {
+        s << ++i << ',' << l.from.lat_deg << ',' << l.from.lon_deg << ',' << l.to.lat_deg << ',' << l.to.lon_deg << ','
+          << l.start_h << ',' << l.duration_h << ',' << l.distance_nm << ',' << l.course_deg << ',' << l.rpm << ','
+          << l.stw_kn << ',' << l.sog_kn << ',' << l.power_kw << ',' << l.fuel_t << ',' << l.beaufort << ','
+          << l.weatherAngle_deg << ',' << l.current_mps << '\n';
+    }
+    return s.str();
+}
+
+} // namespace passage::core

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "plan/Planner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace passage::core {
+
+/// The plan as the CLI's JSON document: {"voyage", "environment",
+/// "results": [...]} with units in the key names.
+nlohmann::json planToJson(const Plan& plan);
+nlohmann::json resultToJson(const StrategyResult& result);
+
+/// The paper-like comparison table (Table 5) as fixed-width text.
+std::string planTable(const Plan& plan);
+
+/// The per-leg table of one result as CSV (units in the header).
+std::string legsCsv(const StrategyResult& result);
+
+} // namespace passage::core

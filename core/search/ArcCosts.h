@@ -1,0 +1,63 @@
+#pragma once
+
+#include "search/RouteGraph.h"
+
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace passage::core {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// The weights of a RouteGraph for one strategy: every edge has `options()`
+/// ways to be sailed (rpm levels, or one fixed speed), each with a time and
+/// a fuel. Topology stays in RouteGraph; weather changes only these.
+///
+/// With a static sea the table is the exact cost. With a sea that changes in
+/// time, evaluate() computes the cost at the departure time and the table
+/// holds optimistic values (the least time and the least fuel over the
+/// sampled times) for bounds and heuristics.
+class ArcCosts {
+public:
+    using Evaluator = std::function<LegOutcome(const LegGeometry&, int option, double departure_s)>;
+
+    /// `boundTimes_s`: the departure times sampled for the optimistic table
+    /// when `timeDependent`; ignored otherwise. Evaluation is spread over
+    /// `threads` threads.
+    ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
+             const std::vector<double>& boundTimes_s = {}, int threads = 1);
+
+    int options() const { return options_; }
+    bool timeDependent() const { return timeDependent_; }
+    /// Table values; kInfinity when the option cannot sail the edge.
+    double tableTime_s(int edge, int option) const { return time_[slot(edge, option)]; }
+    double tableFuel_kg(int edge, int option) const { return fuel_[slot(edge, option)]; }
+    /// The table rows of an edge (options() values each), for tight loops.
+    const double* timeRow(int edge) const { return time_.data() + slot(edge, 0); }
+    const double* fuelRow(int edge) const { return fuel_.data() + slot(edge, 0); }
+    /// The cost departing at `departure_s`; false when infeasible.
+    bool evaluate(int edge, int option, double departure_s, double& time_s, double& fuel_kg) const;
+    /// Full details (for the result's legs).
+    LegOutcome outcome(int edge, int option, double departure_s) const;
+
+    const RouteGraph& graph() const { return *graph_; }
+
+private:
+    size_t slot(int edge, int option) const { return static_cast<size_t>(edge) * static_cast<size_t>(options_) + static_cast<size_t>(option); }
+
+    const RouteGraph* graph_;
+    int options_;
+    Evaluator evaluator_;
+    bool timeDependent_;
+    std::vector<double> time_;
+    std::vector<double> fuel_;
+};
+
+/// A path through the graph: the edges taken and the option of each.
+struct PathStep {
+    int edge = 0;
+    int option = 0;
+};
+
+} // namespace passage::core

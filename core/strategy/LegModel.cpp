@@ -1,0 +1,217 @@
+#include "strategy/LegModel.h"
+
+#include "geo/Geodesy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace passage::core {
+
+LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPerLeg)
+{
+    LegGeometry g;
+    g.from = from;
+    g.to = to;
+    const GeodesicInverse inv = geodesicInverse(from, to);
+    g.distance_m = inv.distance_m;
+    g.course_deg = inv.initialBearing_deg;
+    const int n = std::max(1, samplesPerLeg);
+    g.samples.reserve(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        LegSample s;
+        s.midpoint = geodesicInterpolate(from, to, (i + 0.5) / n);
+        s.distance_m = g.distance_m / n;
+        s.course_deg = geodesicInverse(s.midpoint, to).initialBearing_deg;
+        g.samples.push_back(s);
+    }
+    return g;
+}
+
+LegModel::LegModel(const Voyage& v, EnvironmentPtr environment)
+    : ship_(v.ship),
+      loss_{v.speedLoss.cformK, v.speedLoss.clipGain},
+      environment_(std::move(environment)),
+      direction_(v.speedLoss.weatherDirection),
+      currentModel_(v.currentModel),
+      powerModel_(v.powerModel),
+      sfoc_g_per_kWh_(v.sfoc_g_per_kWh),
+      rpsMin_(v.rpm.min / 60.0),
+      rpsMax_(v.rpm.max / 60.0),
+      clampAtRpmLimit_(v.fixedSpeedClampAtRpmLimit)
+{
+}
+
+double LegModel::weatherAngle(double course_deg, const Conditions& c) const
+{
+    switch (direction_) {
+    case WeatherDirection::Head: return 0.0;
+    case WeatherDirection::Bow: return 45.0;
+    case WeatherDirection::Beam: return 90.0;
+    case WeatherDirection::Quarter: return 135.0;
+    case WeatherDirection::Following: return 180.0;
+    case WeatherDirection::Data: break;
+    }
+    if (std::isnan(c.weatherFrom_deg))
+        return 0.0; // no direction in the data: assume the worst, a head sea
+    const double d = std::fabs(longitudeDifference(course_deg, c.weatherFrom_deg));
+    return d; // 0 when the weather comes from ahead
+}
+
+double LegModel::speedMadeGood(double stw, double along, double across) const
+{
+    if (!(stw > 0.0))
+        return kNaN;
+    double sog = kNaN;
+    if (currentModel_ == CurrentModel::Exact) {
+        if (std::fabs(across) >= stw)
+            return kNaN;
+        sog = std::sqrt(stw * stw - across * across) + along;
+    } else {
+        // Paper eq. 17-18 in a frame with the track along x: the heading is
+        // corrected by the linearised crab angle, and the speed change is
+        // the length of the resulting velocity minus the speed through water.
+        const double theta = -across / stw;
+        const double vx = stw * std::cos(theta) + along;
+        const double vy = stw * std::sin(theta) + across;
+        sog = std::hypot(vx, vy);
+    }
+    return sog > 0.0 ? sog : kNaN;
+}
+
+LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, double rps) const
+{
+    Piece p;
+    const double calm = ship_.calmSpeed_mps(rps);
+    if (!(calm > 0.0) || std::isnan(c.beaufort))
+        return p;
+    p.bn = c.beaufort;
+    p.angle_deg = weatherAngle(s.course_deg, c);
+    const double pct = loss_.lossPercent(ship_, calm, c.beaufort, p.angle_deg);
+    p.stw_mps = calm * (1.0 - pct / 100.0);
+    const double course = s.course_deg * kDegToRad;
+    const double ce = std::isnan(c.currentEast_mps) ? 0.0 : c.currentEast_mps;
+    const double cn = std::isnan(c.currentNorth_mps) ? 0.0 : c.currentNorth_mps;
+    p.currentAlong_mps = ce * std::sin(course) + cn * std::cos(course);
+    const double across = ce * std::cos(course) - cn * std::sin(course);
+    p.current_mps = std::hypot(ce, cn);
+    p.sog_mps = speedMadeGood(p.stw_mps, p.currentAlong_mps, across);
+    if (std::isnan(p.sog_mps))
+        return p;
+    p.power_W = ship_.propellerPower_W(rps, p.stw_mps);
+    p.feasible = p.power_W > 0.0;
+    return p;
+}
+
+double LegModel::fuelForEnergy_kg(double energy_J) const
+{
+    return energy_J / 3.6e6 * sfoc_g_per_kWh_ / 1000.0;
+}
+
+LegOutcome LegModel::atRps(const LegGeometry& leg, double rps, double departure_s) const
+{
+    LegOutcome out;
+    double t = departure_s;
+    double rpsTime = 0.0, stwDistance = 0.0, angleTime = 0.0;
+    for (const LegSample& s : leg.samples) {
+        const Conditions c = environment_->at(s.midpoint, t);
+        const Piece p = pieceAtRps(s, c, rps);
+        if (!p.feasible)
+            return LegOutcome{};
+        const double dt = s.distance_m / p.sog_mps;
+        out.energy_J += p.power_W * dt;
+        rpsTime += rps * dt;
+        stwDistance += p.stw_mps * dt;
+        angleTime += p.angle_deg * dt;
+        out.beaufort = std::max(out.beaufort, p.bn);
+        out.current_mps = std::max(out.current_mps, p.current_mps);
+        out.currentAlong_mps += p.currentAlong_mps * dt;
+        t += dt;
+    }
+    out.time_s = t - departure_s;
+    out.fuel_kg = fuelForEnergy_kg(out.energy_J);
+    out.rps = rpsTime / out.time_s;
+    out.speedThroughWater_mps = stwDistance / out.time_s;
+    out.speedOverGround_mps = leg.distance_m / out.time_s;
+    out.weatherAngle_deg = angleTime / out.time_s;
+    out.currentAlong_mps /= out.time_s;
+    out.feasible = true;
+    return out;
+}
+
+LegOutcome LegModel::atSpeedOverGround(const LegGeometry& leg, double target_mps, double departure_s) const
+{
+    LegOutcome out;
+    double t = departure_s;
+    double rpsTime = 0.0, stwDistance = 0.0, angleTime = 0.0;
+    for (const LegSample& s : leg.samples) {
+        const Conditions c = environment_->at(s.midpoint, t);
+        // Speed over ground rises with rpm (calm speed rises, Kwon's loss
+        // falls with Froude number), so the rpm that holds the target is
+        // bracketed by the limits and found by the Illinois method.
+        auto residual = [&](double n, Piece& p) {
+            p = pieceAtRps(s, c, n);
+            return p.feasible ? p.sog_mps - target_mps : -target_mps;
+        };
+        Piece plo, phi, pm;
+        double lo = rpsMin_, hi = rpsMax_;
+        double flo = residual(lo, plo), fhi = residual(hi, phi);
+        double n = lo;
+        if (fhi < 0.0 || flo > 0.0 || !phi.feasible) {
+            // Needs more than the top rpm, or less than the least.
+            if (!clampAtRpmLimit_)
+                return LegOutcome{};
+            n = fhi < 0.0 || !phi.feasible ? hi : lo;
+            pm = n == hi ? phi : plo;
+            if (!pm.feasible)
+                return LegOutcome{};
+        } else if (flo == 0.0 && plo.feasible) {
+            pm = plo;
+        } else {
+            int side = 0;
+            for (int it = 0; it < 60; ++it) {
+                n = (lo * fhi - hi * flo) / (fhi - flo);
+                const double fm = residual(n, pm);
+                if (std::fabs(fm) < 1e-9 || hi - lo < 1e-12)
+                    break;
+                if (fm > 0.0) {
+                    hi = n;
+                    fhi = fm;
+                    if (side == 1)
+                        flo *= 0.5;
+                    side = 1;
+                } else {
+                    lo = n;
+                    flo = fm;
+                    if (side == -1)
+                        fhi *= 0.5;
+                    side = -1;
+                }
+            }
+            if (!pm.feasible)
+                return LegOutcome{};
+        }
+        const double dt = s.distance_m / (std::fabs(pm.sog_mps - target_mps) < 1e-6 ? target_mps : pm.sog_mps);
+        const double power = powerModel_ == PowerModel::Paper ? ship_.paperPower_W(ship_.calmSpeed_mps(n)) : pm.power_W;
+        if (!(power > 0.0))
+            return LegOutcome{};
+        out.energy_J += power * dt;
+        rpsTime += n * dt;
+        stwDistance += pm.stw_mps * dt;
+        angleTime += pm.angle_deg * dt;
+        out.beaufort = std::max(out.beaufort, pm.bn);
+        out.current_mps = std::max(out.current_mps, pm.current_mps);
+        out.currentAlong_mps += pm.currentAlong_mps * dt;
+        t += dt;
+    }
+    out.time_s = t - departure_s;
+    out.fuel_kg = fuelForEnergy_kg(out.energy_J);
+    out.rps = rpsTime / out.time_s;
+    out.speedThroughWater_mps = stwDistance / out.time_s;
+    out.speedOverGround_mps = leg.distance_m / out.time_s;
+    out.weatherAngle_deg = angleTime / out.time_s;
+    out.currentAlong_mps /= out.time_s;
+    out.feasible = true;
+    return out;
+}
+
+} // namespace passage::core

@@ -1,0 +1,102 @@
+#pragma once
+
+#include "environment/Environment.h"
+#include "ship/ShipModel.h"
+#include "ship/SpeedLoss.h"
+#include "voyage/Voyage.h"
+
+#include <vector>
+
+namespace passage::core {
+
+/// One piece of a leg where the sea is sampled (model.md §6:
+/// `samples_per_leg` pieces of equal length, each at its midpoint).
+struct LegSample {
+    LatLon midpoint;
+    double distance_m = 0.0;
+    double course_deg = 0.0;   ///< track direction at the midpoint, true
+};
+
+/// The geometry of a leg between two grid nodes.
+struct LegGeometry {
+    LatLon from;
+    LatLon to;
+    double distance_m = 0.0;
+    double course_deg = 0.0;   ///< initial true course
+    std::vector<LegSample> samples;
+};
+
+LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPerLeg);
+
+/// What a leg costs when sailed one way, with the details a user sees.
+struct LegOutcome {
+    bool feasible = false;
+    double time_s = 0.0;
+    double fuel_kg = 0.0;
+    double energy_J = 0.0;
+    double rps = 0.0;               ///< time-weighted mean over the samples
+    double speedThroughWater_mps = 0.0;
+    double speedOverGround_mps = 0.0; ///< distance / time
+    double beaufort = 0.0;          ///< the highest met on the leg
+    double weatherAngle_deg = 0.0;
+    double current_mps = 0.0;
+    double currentAlong_mps = 0.0;
+};
+
+/// The physics of sailing a leg: speed loss (Kwon), current, propeller
+/// power and fuel, per model.md §2-4. Immutable; thread-safe.
+class LegModel {
+public:
+    LegModel(const Voyage& voyage, EnvironmentPtr environment);
+
+    /// Sail the leg at a fixed propeller speed (fixed-rpm and variable-rpm).
+    LegOutcome atRps(const LegGeometry& leg, double rps, double departure_s) const;
+    /// Hold a speed over ground (fixed-speed): each piece's rpm is the one
+    /// that makes good `speedOverGround_mps` after weather and current.
+    /// Where that rpm is outside the limits, the piece is sailed at the
+    /// limit (voyage setting fixed_speed_at_rpm_limit = "clamp") or the leg
+    /// is infeasible ("infeasible").
+    LegOutcome atSpeedOverGround(const LegGeometry& leg, double speedOverGround_mps, double departure_s) const;
+
+    /// Speed made good along the track for a speed through water and a
+    /// current split into along/across-track parts (model.md §4). NaN when
+    /// the ship cannot hold the track or makes no headway.
+    double speedMadeGood(double speedThroughWater_mps, double currentAlong_mps, double currentAcross_mps) const;
+
+    /// The angle between heading and weather for a track course and the
+    /// conditions met (0 head … 180 following).
+    double weatherAngle(double course_deg, const Conditions& c) const;
+
+    const ShipModel& ship() const { return ship_; }
+    const SpeedLossModel& speedLoss() const { return loss_; }
+    const EnvironmentPtr& environment() const { return environment_; }
+    double rpsMin() const { return rpsMin_; }
+    double rpsMax() const { return rpsMax_; }
+
+private:
+    struct Piece {
+        bool feasible = false;
+        double sog_mps = 0.0;
+        double stw_mps = 0.0;
+        double power_W = 0.0;
+        double bn = 0.0;
+        double angle_deg = 0.0;
+        double current_mps = 0.0;
+        double currentAlong_mps = 0.0;
+    };
+    Piece pieceAtRps(const LegSample& s, const Conditions& c, double rps) const;
+    double fuelForEnergy_kg(double energy_J) const;
+
+    ShipModel ship_;
+    SpeedLossModel loss_;
+    EnvironmentPtr environment_;
+    WeatherDirection direction_;
+    CurrentModel currentModel_;
+    PowerModel powerModel_;
+    double sfoc_g_per_kWh_;
+    double rpsMin_;
+    double rpsMax_;
+    bool clampAtRpmLimit_;
+};
+
+} // namespace passage::core

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "plan/Plan.h"
+#include "search/RouteGraph.h"
+#include "strategy/LegModel.h"
+#include "voyage/Voyage.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace passage::core {
+
+/// Thrown inside a solve when the progress callback asks to stop.
+struct SolveCancelled {};
+
+/// What every strategy solve needs. The graphs and the leg model are built
+/// once per voyage and shared.
+struct StrategyContext {
+    const Voyage* voyage = nullptr;
+    const LegModel* legs = nullptr;
+    const RouteGraph* routeGraph = nullptr;        ///< the full grid
+    const RouteGraph* greatCircleGraph = nullptr;  ///< lateral 0 only
+    int threads = 1;
+    /// fraction in [0,1] of this strategy; return false to cancel.
+    std::function<bool(double fraction)> progress;
+};
+
+/// A solved path with the level it was sailed at, kept so that a later
+/// strategy can start from it (variable-rpm starts from fixed-rpm).
+struct SolvedPath {
+    std::vector<int> edges;
+    std::vector<double> rpm;   ///< per edge
+    double fuel_kg = 0.0;
+};
+
+/// Solves one of allStrategyNames() exactly over its discretisation.
+/// `seed`, when given, is a feasible variable-rpm path (the fixed-rpm
+/// answer), so variable-rpm can never come out worse than fixed-rpm.
+StrategyResult solveStrategy(const std::string& strategy, const StrategyContext& context,
+                             const SolvedPath* seed = nullptr, SolvedPath* solved = nullptr);
+
+} // namespace passage::core
