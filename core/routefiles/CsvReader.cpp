@@ -107,17 +107,16 @@ Route csvRouteFromText(const std::string& text, const std::string& where)
     struct NumberColumn {
         std::optional<std::size_t> index;
         std::optional<double> RouteWaypoint::*field;
-        const char* name;
     };
     const NumberColumn numbers[] = {
-        {find({"speed_min_kn"}), &RouteWaypoint::speedMin_kn, "speed_min_kn"},
-        {find({"speed_max_kn"}), &RouteWaypoint::speedMax_kn, "speed_max_kn"},
-        {find({"rpm"}), &RouteWaypoint::rpm, "rpm"},
-        {find({"stw_kn"}), &RouteWaypoint::stw_kn, "stw_kn"},
-        {find({"sog_kn", "speed_kn"}), &RouteWaypoint::speed_kn, "sog_kn"},
-        {find({"power_kw"}), &RouteWaypoint::power_kw, "power_kw"},
-        {find({"fuel_t"}), &RouteWaypoint::fuel_t, "fuel_t"},
-        {etaCol, &RouteWaypoint::eta_h, "eta_h"},
+        {find({"speed_min_kn"}), &RouteWaypoint::speedMin_kn},
+        {find({"speed_max_kn"}), &RouteWaypoint::speedMax_kn},
+        {find({"rpm"}), &RouteWaypoint::rpm},
+        {find({"stw_kn"}), &RouteWaypoint::stw_kn},
+        {find({"sog_kn", "speed_kn"}), &RouteWaypoint::speed_kn},
+        {find({"power_kw"}), &RouteWaypoint::power_kw},
+        {find({"fuel_t"}), &RouteWaypoint::fuel_t},
+        {etaCol, &RouteWaypoint::eta_h},
     };
 
     Route route;
@@ -128,8 +127,9 @@ Route csvRouteFromText(const std::string& text, const std::string& where)
         if (rec.fields.size() != width)
             throw InputError(place + std::to_string(rec.fields.size()) + " fields, expected " + std::to_string(width)
                              + " as in the header");
-        auto number = [&](std::size_t c, const char* name, bool required) -> std::optional<double> {
+        auto number = [&](std::size_t c, bool required) -> std::optional<double> {
             const std::string& cellText = rec.fields[c];
+            const std::string& name = records.front().fields[c];
             if (cellText.find_first_not_of(" \t") == std::string::npos) {
                 if (required)
                     throw InputError(place + "column '" + name + "' is empty, expected a number");
@@ -141,14 +141,14 @@ Route csvRouteFromText(const std::string& text, const std::string& where)
             return v;
         };
         RouteWaypoint wp;
-        const double lat = *number(*latCol, "lat_deg", true);
-        const double lon = *number(*lonCol, "lon_deg", true);
+        const double lat = *number(*latCol, true);
+        const double lon = *number(*lonCol, true);
         wp.position = checkedPosition(lat, lon, place + "waypoint " + std::to_string(r - 1) + ": ");
         if (nameCol)
             wp.name = rec.fields[*nameCol];
         for (const NumberColumn& col : numbers)
             if (col.index)
-                wp.*(col.field) = number(*col.index, col.name, false);
+                wp.*(col.field) = number(*col.index, false);
         if (utcCol && !rec.fields[*utcCol].empty())
             wp.etaUtc = rec.fields[*utcCol];
         if (geomCol && rec.fields[*geomCol] == "Loxodrome")

@@ -37,12 +37,22 @@ std::vector<std::string> exportResult(const StrategyResult& result, const std::v
     full.provenance.insert(full.provenance.end(), options.provenance.begin(), options.provenance.end());
     const Route bridge = options.reduceForBridge ? reduceWaypoints(full, options.reduction) : full;
 
-    std::vector<std::string> written;
+    for (std::size_t i = 0; i < formats.size(); ++i)
+        for (std::size_t j = i + 1; j < formats.size(); ++j)
+            if (routeFormatExtension(formats[i]) == routeFormatExtension(formats[j]))
+                throw InputError("export formats: " + routeFormatName(formats[i]) + " and " + routeFormatName(formats[j])
+                                 + " both write ." + routeFormatExtension(formats[i])
+                                 + ", expected at most one format per file extension");
+    std::vector<std::pair<std::string, std::string>> files;
     for (RouteFormat format : formats) {
         const bool forBridge = format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11 || format == RouteFormat::Gpx;
         const std::string path =
             (std::filesystem::path(directory) / (result.strategy + "." + routeFormatExtension(format))).string();
-        writeRoute(forBridge ? bridge : full, format, path);
+        files.emplace_back(path, routeToText(forBridge ? bridge : full, format, "output file '" + path + "'"));
+    }
+    std::vector<std::string> written;
+    for (const auto& [path, text] : files) {
+        writeFileAtomically(path, text);
         written.push_back(path);
     }
     return written;

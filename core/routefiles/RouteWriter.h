@@ -48,10 +48,13 @@ struct ExportOptions {
     std::vector<std::pair<std::string, std::string>> provenance;
 };
 
-/// Writes DIR/<strategy>.<ext> for each format (RTZ 1.0 and 1.1 both use
-/// .rtz, so give only one of them) and returns the paths written, in the
-/// order of `formats`. The route is named after the strategy, as RTZ checkers
-/// expect the route name to match the file name.
+/// Writes DIR/<strategy>.<ext> for each format and returns the paths
+/// written, in the order of `formats`. RTZ 1.0 and 1.1 both use .rtz: two
+/// formats with one extension are an InputError. All texts are made before
+/// the first file is written, so a route that cannot be written in one format
+/// writes none. The route is named after the strategy, as RTZ checkers expect
+/// the route name to match the file name. Throws InputError for a result
+/// without legs (an infeasible one).
 std::vector<std::string> exportResult(const StrategyResult& result, const std::vector<RouteFormat>& formats,
                                       const std::string& directory, const ExportOptions& options = {});
 

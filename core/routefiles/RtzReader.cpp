@@ -54,8 +54,9 @@ void readRouteInfo(const XmlDocument& doc, const xmlNode* info, Route& route)
     for (const xmlNode* plan : descendantsInNamespace(info, kPassageNamespace, "plan")) {
         route.strategy = attributeText(plan, "strategy").value_or(route.strategy);
         route.ship = attributeText(plan, "ship").value_or(route.ship);
-        if (const auto t = timeAttribute(doc, plan, "departureTime", "passage plan extension"))
-            route.departureTimeIso = attributeText(plan, "departureTime").value_or("");
+        // Kept as written (it may carry a zone offset); checked to be a time.
+        if (timeAttribute(doc, plan, "departureTime", "passage plan extension"))
+            route.departureTimeIso = *attributeText(plan, "departureTime");
         for (const xmlNode* p : childElements(plan, "provenance"))
             route.provenance.emplace_back(attributeText(p, "key").value_or(""), attributeText(p, "value").value_or(""));
     }

@@ -75,6 +75,32 @@ void writeRouteInfo(XmlWriter& w, const Route& route, bool rtz10)
     w.endElement();
 }
 
+/// What RTZ has no attribute for: the waypoint's ETA in hours after
+/// departure (exact, where RTZ times are whole seconds) and the engine values
+/// of the leg ending at the waypoint, beside RTZ's own <leg>.
+void writePassageExtension(XmlWriter& w, bool rtz10, const RouteWaypoint& wp, const RouteWaypoint* legStart)
+{
+    const bool withLeg = legStart && hasLegValues(*legStart);
+    if (!wp.eta_h && !withLeg)
+        return;
+    writeExtension(w, rtz10, "waypoint", [&] {
+        if (wp.eta_h) {
+            w.startElement(passageName("waypoint"));
+            w.attribute("eta_h", *wp.eta_h);
+            w.endElement();
+        }
+        if (withLeg) {
+            w.startElement(passageName("leg"));
+            optionalAttribute(w, "rpm", legStart->rpm);
+            optionalAttribute(w, "stw_kn", legStart->stw_kn);
+            optionalAttribute(w, "sog_kn", legStart->speed_kn);
+            optionalAttribute(w, "power_kw", legStart->power_kw);
+            optionalAttribute(w, "fuel_t", legStart->fuel_t);
+            w.endElement();
+        }
+    });
+}
+
 void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10)
 {
     const auto& wps = route.waypoints;
@@ -101,25 +127,7 @@ void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10)
                 w.attribute("speedMax", std::max(0.0, *legStart->speedMax_kn));
             w.endElement();
         }
-        if (wps[i].eta_h || (legStart && hasLegValues(*legStart))) {
-            writeExtension(w, rtz10, "waypoint", [&] {
-            if (wps[i].eta_h) {
-                w.startElement(passageName("waypoint"));
-                w.attribute("eta_h", *wps[i].eta_h);
-                w.endElement();
-            }
-            if (legStart && hasLegValues(*legStart)) {
-                // The leg ending here, as RTZ's own <leg>.
-                w.startElement(passageName("leg"));
-                optionalAttribute(w, "rpm", legStart->rpm);
-                optionalAttribute(w, "stw_kn", legStart->stw_kn);
-                optionalAttribute(w, "sog_kn", legStart->speed_kn);
-                optionalAttribute(w, "power_kw", legStart->power_kw);
-                optionalAttribute(w, "fuel_t", legStart->fuel_t);
-                w.endElement();
-            }
-            });
-        }
+        writePassageExtension(w, rtz10, wps[i], legStart);
         w.endElement();
     }
     w.endElement();

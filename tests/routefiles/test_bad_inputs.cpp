@@ -218,3 +218,24 @@ TEST(AtomicWrites, AFailedWriteKeepsTheOldFile)
     EXPECT_EQ(readText(file), before);
     EXPECT_EQ(dir.entryCount(), 1u);
 }
+
+TEST(AtomicWrites, ExportResultWritesNothingWhenItCannotWriteEverything)
+{
+    ScratchDir dir;
+    const StrategyResult plan = tokyoToSanFrancisco();
+    EXPECT_THROW(exportResult(plan, {RouteFormat::Gpx, RouteFormat::Rtz10, RouteFormat::Rtz11}, dir.path()), InputError);
+    StrategyResult infeasible;
+    infeasible.strategy = "fixed-speed";
+    infeasible.infeasibleReason = "time limit";
+    EXPECT_THROW(exportResult(infeasible, {RouteFormat::Gpx}, dir.path()), InputError);
+    ExportOptions badTime;
+    badTime.departureTimeIso = "next Tuesday";
+    EXPECT_THROW(exportResult(plan, {RouteFormat::Csv}, dir.path(), badTime), InputError);
+    EXPECT_EQ(dir.entryCount(), 0u);
+    try {
+        exportResult(plan, {RouteFormat::Kml}, dir.file("missing"));
+        ADD_FAILURE() << "exported into a missing directory";
+    } catch (const InputError& e) {
+        expectMentions(e.what(), {dir.file("missing/fixed-rpm.kml")});
+    }
+}
