@@ -390,8 +390,13 @@ std::string ForecastFile::variableList() const
             list += ", ";
         list += v.name;
         std::string detail = !v.standardName.empty() ? v.standardName : v.description;
-        if (!v.units.empty())
-            detail += (detail.empty() ? "" : " ") + std::string("[") + v.units + "]";
+        // GRIB comments already end in "[unit]"; GRIB_UNIT repeats it in brackets.
+        const std::string bracketed = !v.units.empty() && v.units.front() == '[' ? v.units : "[" + v.units + "]";
+        if (!v.units.empty() && detail.find(bracketed) == std::string::npos) {
+            if (!detail.empty())
+                detail += " ";
+            detail += bracketed;
+        }
         const std::size_t steps = std::max<std::size_t>(1, v.validTimes.size());
         list += " (" + detail + (detail.empty() ? "" : ", ") + std::to_string(steps) + (steps == 1 ? " step)" : " steps)");
     }

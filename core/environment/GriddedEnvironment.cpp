@@ -258,7 +258,12 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
         for (const auto& l : loaded_) {
             if (l->file != file.path())
                 continue;
-            source.variables += (source.variables.empty() ? "" : ", ") + l->variable.name;
+            if (!source.variables.empty())
+                source.variables += ", ";
+            source.variables += l->variable.name;
+            // NetCDF names do not carry the level picked from an extra dimension.
+            if (!l->variable.fromGrib && !l->variable.level.empty())
+                source.variables += " (" + l->variable.level + ")";
             if (l->variable.referenceTime && (!reference || *l->variable.referenceTime < *reference))
                 reference = l->variable.referenceTime;
             if (!l->variable.validTimes.empty()) {

@@ -243,6 +243,10 @@ TEST(RealForecast, BalticNetcdfCurrentsWavesWind)
     EXPECT_EQ(sources[0].sha256, "7306eb3c52d63d1ed1f8ae5d749ea25edcd9a5be44c61c833061778ccc4a762c");
     EXPECT_EQ(sources[0].firstValidTime, "2023-07-20T10:00:00Z");
     EXPECT_EQ(sources[0].lastValidTime, "2023-07-21T13:00:00Z");
+    // The 10 m level picked from the height dimension is part of the record.
+    EXPECT_NE(sources[0].variables.find("u-component_of_wind_height_above_ground (height_above_ground=10)"),
+              std::string::npos)
+        << sources[0].variables;
 }
 
 TEST(RealForecast, GfsWaveGrib2MaskedLandIsMissing)
