@@ -458,8 +458,10 @@ GriddedEnvironmentOptions GriddedEnvironmentOptions::fromJson(const nlohmann::js
             options.bnFrom = BeaufortSource::Wind;
         else if (text == "waves")
             options.bnFrom = BeaufortSource::Waves;
+        else if (text == "auto")
+            options.bnFrom = BeaufortSource::Auto;
         else
-            throw InputError("environment.bn_from: '" + text + "'; expected \"wind\" or \"waves\"");
+            throw InputError("environment.bn_from: '" + text + "'; expected \"wind\", \"waves\" or \"auto\"");
     }
     if (const auto scale = environment.find("beaufort_scale"); scale != environment.end()) {
         const std::string text = scale->is_string() ? scale->get<std::string>() : scale->dump();

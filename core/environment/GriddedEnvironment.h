@@ -40,9 +40,13 @@ enum class BeaufortScale {
 ///         "beaufort_scale": "band"
 ///     }
 ///
-/// Only "files" is required. "variables" maps a role (wind_u, wind_v,
+/// Only "files" is required. "bn_from" is "wind", "waves" or "auto" (the
+/// default: wind when present, else waves). "variables" maps a role (wind_u, wind_v,
 /// wave_height, wave_direction, current_u, current_v) to a variable name
-/// where the automatic recognition (ForecastRole.h) does not find it.
+/// where the automatic recognition (ForecastRole.h) does not find it; a name
+/// is looked up in the files in their order and the first file holding it
+/// provides it. A name may be a GRIB element ("UGRD"), element@level
+/// ("UGRD@10-HTGL") or a NetCDF variable name ("uo").
 struct GriddedEnvironmentOptions {
     std::vector<std::string> files;
     std::map<ForecastRole, std::string> variables;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fstream>
 
@@ -33,17 +34,21 @@ TEST(LandMask, DefaultPathIsTheShippedFile)
 
 TEST(LandMask, LoadsFastEnough)
 {
+    // Wall time suffers when the machine is shared; CPU time shows the cost
+    // of the load itself. Both are printed so the figure can be quoted.
+    const std::clock_t cpuStart = std::clock();
     const auto start = std::chrono::steady_clock::now();
     const LandMask mask = LandMask::load(defaultLandPath());
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu_s = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     RecordProperty("load_time_s", std::to_string(elapsed_s));
-    std::printf("land-50m load: %.3f s, %zu polygons, %zu edges\n", elapsed_s, mask.polygons().size(),
-                mask.vertexCount());
-    // The file holds 1420 polygons (shared/data SOURCE.md); 1421 rings in all.
+    std::printf("land-50m load: %.3f s wall, %.3f s CPU, %zu polygons, %zu edges\n", elapsed_s, cpu_s,
+                mask.polygons().size(), mask.vertexCount());
+    // The file holds 1420 polygons (shared/data SOURCE.md).
     EXPECT_EQ(mask.polygons().size(), 1420u);
-    // Generous bound so a loaded shared machine does not fail it; the budget
-    // is 0.3 s and the measured figure is printed above.
-    EXPECT_LT(elapsed_s, 1.0);
+    // The budget is 0.3 s; this bound only catches gross regressions without
+    // failing on a loaded machine.
+    EXPECT_LT(cpu_s, 1.0);
 }
 
 TEST(LandMask, KnownLandPoints)
@@ -141,6 +146,11 @@ TEST(LandMask, NearCoastDistanceIsPlausible)
     const double d = land.distanceToLand_nm({37.75, -122.70});
     EXPECT_GT(d, 1.0);
     EXPECT_LT(d, 15.0);
+    // The Tokyo departure lies off the Boso peninsula, about 15 nm from it
+    // (the nearest coast, Boso's south-east shore, is 0.2° north).
+    const double tokyo = land.distanceToLand_nm({34.80, 140.20});
+    EXPECT_GT(tokyo, 10.0);
+    EXPECT_LT(tokyo, 20.0);
 }
 
 TEST(LandMask, RawAntimeridianRingsAreRefused)
