@@ -12,6 +12,13 @@ namespace {
 
 constexpr const char* kKmlNamespace = "http://www.opengis.net/kml/2.2";
 
+/// OGC KML 2.2, or Google's earlier namespaces that Google Earth still writes
+/// in old files.
+bool isKmlNamespace(const std::string& ns)
+{
+    return ns == kKmlNamespace || ns.rfind("http://earth.google.com/kml/2.", 0) == 0;
+}
+
 std::vector<LatLon> readCoordinates(const XmlDocument& doc, const xmlNode* node, const std::string& what)
 {
     std::vector<LatLon> points;
@@ -71,7 +78,7 @@ Route kmlRouteFromText(const std::string& text, const std::string& where)
 {
     const XmlDocument doc(text, where);
     const xmlNode* root = doc.root();
-    if (localName(root) != "kml" || namespaceOf(root) != kKmlNamespace)
+    if (localName(root) != "kml" || !isKmlNamespace(namespaceOf(root)))
         throw InputError(doc.place(root) + "root element <" + localName(root) + "> in namespace '" + namespaceOf(root)
                          + "', expected <kml> in " + kKmlNamespace);
     Route route;

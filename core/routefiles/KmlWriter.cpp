@@ -26,7 +26,9 @@ std::string coordinates(const std::vector<LatLon>& points)
     for (const LatLon& p : points) {
         if (!text.empty())
             text += ' ';
-        text += formatNumber(p.lon_deg) + "," + formatNumber(p.lat_deg);
+        text += formatNumber(p.lon_deg);
+        text += ',';
+        text += formatNumber(p.lat_deg);
     }
     return text;
 }

@@ -13,8 +13,11 @@ namespace passage::core {
 /// 9 decimals keep positions to 1e-9 degree (0.1 mm) and times to 4 ms.
 inline std::string formatNumber(double value, int decimals = 9)
 {
-    char buf[64];
+    // Fixed notation of the largest double needs 309 digits before the point.
+    char buf[512];
     const auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
+    if (res.ec != std::errc())
+        return std::to_string(value);
     std::string text(buf, res.ptr);
     if (text.find('.') != std::string::npos) {
         while (text.back() == '0')

@@ -1,6 +1,7 @@
 #include "routefiles/Route.h"
 
 #include "geo/Geodesy.h"
+#include "plan/Plan.h"
 #include "routefiles/IsoTime.h"
 #include "util/Error.h"
 

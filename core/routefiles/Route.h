@@ -1,7 +1,6 @@
 #pragma once
 
 #include "geo/LatLon.h"
-#include "plan/Plan.h"
 
 #include <optional>
 #include <string>
@@ -9,6 +8,8 @@
 #include <vector>
 
 namespace passage::core {
+
+struct StrategyResult;
 
 /// How a leg is to be steered. Passage plans sail geodesics; a leg whose
 /// course barely changes along the geodesic is written as a rhumb line, the

@@ -1,5 +1,6 @@
 #include "routefiles/RouteWriter.h"
 
+#include "plan/Plan.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 

@@ -1,6 +1,5 @@
 #pragma once
 
-#include "plan/Plan.h"
 #include "routefiles/Route.h"
 #include "routefiles/RouteFormat.h"
 #include "routefiles/WaypointReduction.h"
@@ -9,6 +8,8 @@
 #include <vector>
 
 namespace passage::core {
+
+struct StrategyResult;
 
 /// The text of `route` in `format`. Longitudes are written in [-180, 180).
 /// Throws InputError naming `where` when the route is not valid

@@ -197,3 +197,14 @@ TEST(RoundTrip, ForeignCsvAndLineOnlyGeoJsonAreRead)
     EXPECT_DOUBLE_EQ(fromLine.waypoints[1].position.lat_deg, 45.0);
     EXPECT_DOUBLE_EQ(fromLine.waypoints[3].position.lon_deg, -160.0);
 }
+
+TEST(RoundTrip, OldGoogleKmlNamespaceIsRead)
+{
+    const Route route = routeFromText(R"(<kml xmlns="http://earth.google.com/kml/2.1"><Document><name>old</name>
+      <Placemark><LineString><coordinates>139.8,35.4,0 140.2,34.8,0 150,40</coordinates></LineString></Placemark>
+      </Document></kml>)", RouteFormat::Kml, "old.kml");
+    EXPECT_EQ(route.name, "old");
+    ASSERT_EQ(route.waypoints.size(), 3u);
+    EXPECT_DOUBLE_EQ(route.waypoints[1].position.lat_deg, 34.8);
+    EXPECT_DOUBLE_EQ(route.waypoints[2].position.lon_deg, 150.0);
+}

@@ -2,6 +2,7 @@
 
 #include "routefiles/AntimeridianSplit.h"
 #include "routefiles/IsoTime.h"
+#include "routefiles/NumberText.h"
 #include "routefiles/RouteFormat.h"
 #include "util/Error.h"
 
@@ -140,4 +141,23 @@ TEST(AntimeridianSplit, WestboundAndOnTheMeridianAndNoCrossing)
     EXPECT_DOUBLE_EQ(on[0].back().lat_deg, 1.0);
 
     EXPECT_EQ(splitAtAntimeridian({{0.0, 10.0}, {1.0, 20.0}, {2.0, 30.0}}).size(), 1u);
+}
+
+TEST(NumberText, LocaleFreeFixedTextAndStrictParsing)
+{
+    EXPECT_EQ(formatNumber(140.2), "140.2");
+    EXPECT_EQ(formatNumber(-1e-10), "0");
+    EXPECT_EQ(formatNumber(12.0), "12");
+    EXPECT_EQ(formatNumber(1e300).size(), 301u);
+    EXPECT_EQ(longitudeText(179.9999999999), "-180");
+    EXPECT_EQ(longitudeText(180.0), "-180");
+    EXPECT_EQ(longitudeText(-122.7), "-122.7");
+    EXPECT_EQ(longitudeText(237.3), "-122.7");
+    EXPECT_DOUBLE_EQ(*parseNumber(" +12.5 "), 12.5);
+    EXPECT_DOUBLE_EQ(*parseNumber("-4e2"), -400.0);
+    EXPECT_FALSE(parseNumber("12.5x"));
+    EXPECT_FALSE(parseNumber("nan"));
+    EXPECT_FALSE(parseNumber("inf"));
+    EXPECT_FALSE(parseNumber(""));
+    EXPECT_FALSE(parseNumber("1,5"));
 }
