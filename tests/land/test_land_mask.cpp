@@ -87,7 +87,9 @@ TEST(LandMask, KnownSeaPoints)
 TEST(LandMask, SegmentsAcrossHonshuAndOpenSea)
 {
     const LandMask& land = naturalEarth50m();
-    // Sea of Japan to the Pacific straight over Honshu.
+    // Sea of Japan to the Pacific straight over Honshu; both ends at sea.
+    ASSERT_FALSE(land.isLand({37.5, 136.0}));
+    ASSERT_FALSE(land.isLand({35.5, 141.5}));
     EXPECT_TRUE(land.segmentCrossesLand({37.5, 136.0}, {35.5, 141.5}));
     // Open Pacific, a long geodesic far from any coast.
     EXPECT_FALSE(land.segmentCrossesLand({30.0, 150.0}, {35.0, -150.0}));
@@ -102,9 +104,15 @@ TEST(LandMask, SegmentsAcrossTheAntimeridian)
     const LandMask& land = naturalEarth50m();
     // Bering Sea south of Chukotka, crossing 180° in open water.
     EXPECT_FALSE(land.segmentCrossesLand({58.0, 178.0}, {58.0, -178.0}));
-    // Through Chukotka across 180° (65.5 N 177 E → 65.5 N 177 W at sea? no: both ends inland).
-    EXPECT_TRUE(land.segmentCrossesLand({64.5, 176.0}, {65.8, -176.0}));
-    // Across Vanua Levu (Fiji) from the north to the south, over 180°.
+    // Bering Sea (62N 179W) to the sea north of Chukotka (70N 179.5E): both
+    // ends at sea, the geodesic crosses Chukotka and the 180° meridian.
+    ASSERT_FALSE(land.isLand({62.0, -179.0}));
+    ASSERT_FALSE(land.isLand({70.0, 179.5}));
+    EXPECT_TRUE(land.segmentCrossesLand({62.0, -179.0}, {70.0, 179.5}));
+    EXPECT_TRUE(land.segmentCrossesLand({70.0, 179.5}, {62.0, -179.0}));
+    // Across Vanua Levu (Fiji) from the north to the south, over 180°; both ends at sea.
+    ASSERT_FALSE(land.isLand({-15.5, 179.5}));
+    ASSERT_FALSE(land.isLand({-17.5, -179.5}));
     EXPECT_TRUE(land.segmentCrossesLand({-15.5, 179.5}, {-17.5, -179.5}));
     // South of Fiji, open water over 180°.
     EXPECT_FALSE(land.segmentCrossesLand({-25.0, 178.0}, {-25.0, -178.0}));
