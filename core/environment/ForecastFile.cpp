@@ -14,6 +14,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <string_view>
 
 namespace passage::core {
 
@@ -135,43 +136,58 @@ std::string gribPackingProblem(const std::string& path)
 {
     // What GDAL 3.6's degrib decodes (g2clib templates 5.x).
     static const std::set<unsigned> decodable = {0, 1, 2, 3, 4, 40, 41, 50, 51, 61, 200, 40000, 40010};
+    // Walk the messages by their section lengths, reading headers only, so
+    // that a large file costs a few reads per message.
     std::ifstream in(path, std::ios::binary);
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::size_t pos = 0;
+    auto readAt = [&](std::uint64_t offset, unsigned char* buffer, std::size_t size) {
+        in.clear();
+        in.seekg(static_cast<std::streamoff>(offset));
+        in.read(reinterpret_cast<char*>(buffer), static_cast<std::streamsize>(size));
+        return static_cast<std::size_t>(in.gcount()) == size;
+    };
+    constexpr std::uint64_t kMaxGapBetweenMessages = 1 << 20;
+    std::uint64_t pos = 0;
     int message = 0;
-    while (pos + 16 <= bytes.size()) {
-        if (!(bytes[pos] == 'G' && bytes[pos + 1] == 'R' && bytes[pos + 2] == 'I' && bytes[pos + 3] == 'B')) {
-            ++pos;
-            continue;
+    unsigned char indicator[16];
+    while (readAt(pos, indicator, sizeof indicator)) {
+        if (std::string_view(reinterpret_cast<const char*>(indicator), 4) != "GRIB") {
+            // Some files pad or prefix messages; look a little further.
+            std::uint64_t next = pos + 1;
+            unsigned char byte[4];
+            while (next < pos + kMaxGapBetweenMessages && readAt(next, byte, 4) &&
+                   std::string_view(reinterpret_cast<const char*>(byte), 4) != "GRIB")
+                ++next;
+            if (next >= pos + kMaxGapBetweenMessages || !readAt(next, indicator, sizeof indicator))
+                break;
+            pos = next;
         }
         ++message;
-        const unsigned edition = bytes[pos + 7];
-        if (edition != 2) {
-            pos += 8;
-            continue;
-        }
-        const std::uint64_t length = bigEndian(&bytes[pos + 8], 8);
-        std::size_t section = pos + 16;
-        const std::size_t end = std::min<std::size_t>(bytes.size(), pos + static_cast<std::size_t>(length));
-        while (section + 5 <= end) {
-            const std::uint64_t sectionLength = bigEndian(&bytes[section], 4);
-            const unsigned number = bytes[section + 4];
-            if (number == 5 && section + 11 <= end) {
-                const auto templateNumber = static_cast<unsigned>(bigEndian(&bytes[section + 9], 2));
-                if (!decodable.count(templateNumber)) {
-                    std::string name = templateNumber == 42 ? " (CCSDS/AEC compression)" : "";
-                    return "GRIB2 message " + std::to_string(message) + " uses data representation template 5." +
-                           std::to_string(templateNumber) + name + ", which GDAL " +
-                           GDALVersionInfo("RELEASE_NAME") +
-                           " cannot decode; convert the file first, e.g. with ecCodes: grib_set -r -s "
-                           "packingType=grid_simple IN.grib2 OUT.grib2";
+        const unsigned edition = indicator[7];
+        const std::uint64_t length = edition == 2 ? bigEndian(&indicator[8], 8) : bigEndian(&indicator[4], 3);
+        if (edition == 2) {
+            std::uint64_t section = pos + 16;
+            unsigned char header[11];
+            while (section + 5 <= pos + length && readAt(section, header, 5)) {
+                const std::uint64_t sectionLength = bigEndian(header, 4);
+                if (header[0] == '7' && header[1] == '7' && header[2] == '7' && header[3] == '7')
+                    break;
+                if (header[4] == 5 && readAt(section, header, 11)) {
+                    const auto templateNumber = static_cast<unsigned>(bigEndian(&header[9], 2));
+                    if (!decodable.count(templateNumber)) {
+                        const std::string name = templateNumber == 42 ? " (CCSDS/AEC compression)" : "";
+                        return "GRIB2 message " + std::to_string(message) +
+                               " uses data representation template 5." + std::to_string(templateNumber) + name +
+                               ", which GDAL " + GDALVersionInfo("RELEASE_NAME") +
+                               " cannot decode; convert the file first, e.g. with ecCodes: grib_set -r -s "
+                               "packingType=grid_simple IN.grib2 OUT.grib2";
+                    }
                 }
+                if (sectionLength < 5)
+                    break;
+                section += sectionLength;
             }
-            if (sectionLength < 5)
-                break;
-            section += static_cast<std::size_t>(sectionLength);
         }
-        pos += std::max<std::uint64_t>(16, length);
+        pos += std::max<std::uint64_t>(length, 8);
     }
     return "";
 }
@@ -186,6 +202,16 @@ ForecastFile ForecastFile::open(const std::string& path)
     file.path_ = path;
     file.datasets_ = std::make_unique<Datasets>();
 
+    // GDAL's GRIB reader prints its complaint about unknown packings straight
+    // to stderr and then only says it found no raster; find the reason first.
+    if (std::ifstream probe(path, std::ios::binary); probe) {
+        char magic[4] = {};
+        if (probe.read(magic, 4) && std::string_view(magic, 4) == "GRIB") {
+            if (const std::string reason = gribPackingProblem(path); !reason.empty())
+                throw InputError(path + ": GDAL cannot read this file: " + reason +
+                                 "; expected a GRIB1, GRIB2 or NetCDF forecast on a regular lat/lon grid");
+        }
+    }
     GdalErrorCapture errors;
     GDALDatasetUniquePtr main(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
     if (!main) {

@@ -308,6 +308,11 @@ TEST(RealForecast, CcsdsGrib2IsRefusedWithTheReason)
     EXPECT_NE(message.find("meteofrance.mfwam.arome-SWELL.grib2"), std::string::npos) << message;
     EXPECT_NE(message.find("template 5.42"), std::string::npos) << message;
     EXPECT_NE(message.find("CCSDS"), std::string::npos) << message;
+    // The packing scan finds nothing wrong in files GDAL decodes (GRIB2
+    // complex packing 5.3, JPEG2000 5.40; GRIB1 is not scanned).
+    EXPECT_EQ(gribPackingProblem(kGfs), "");
+    EXPECT_EQ(gribPackingProblem(kGfsWave), "");
+    EXPECT_EQ(gribPackingProblem(kMetNo), "");
 }
 
 TEST(RealForecast, MissingNamedVariableListsWhatTheFileHolds)
