@@ -1,0 +1,19 @@
+# GUI tests: run with QT_QPA_PLATFORM=offscreen (passage_add_test GUI), the
+# bundled font, and a main() that creates the QApplication.
+passage_add_test(NAME test_ui_projection
+  SOURCES ProjectionTest.cpp QtTestMain.cpp
+  LIBS passage_ui Qt6::Test GUI)
+passage_add_test(NAME test_ui_map_render
+  SOURCES MapRenderTest.cpp RenderChecker.cpp QtTestMain.cpp
+  LIBS passage_ui Qt6::Test GUI)
+passage_add_test(NAME test_ui_window
+  SOURCES MainWindowTest.cpp QtTestMain.cpp
+  LIBS passage_ui Qt6::Test GUI)
+
+# The headless front door end to end: exits 0 and writes a PNG.
+add_test(NAME test_ui_headless_screenshot
+  COMMAND passage --screenshot "${CMAKE_CURRENT_BINARY_DIR}/headless_map.png" --map-only --size 400x260)
+set_tests_properties(test_ui_headless_screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+add_test(NAME test_ui_headless_bad_size
+  COMMAND passage --screenshot "${CMAKE_CURRENT_BINARY_DIR}/never.png" --size 12xfoo)
+set_tests_properties(test_ui_headless_bad_size PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" WILL_FAIL TRUE)

@@ -1,0 +1,238 @@
+// Drives the real window off screen: set a voyage, press Optimise, wait for
+// the worker, compare the tables with core's own results; Cancel a slow run;
+// invalid input; stale results; picking on the map; files.
+
+#include "ui/MainWindow.h"
+#include "ui/MapStyle.h"
+#include "plan/Planner.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest/QTest>
+#include <gtest/gtest.h>
+
+using namespace passage;
+using namespace passage::ui;
+
+namespace {
+
+MainWindowOptions testOptions()
+{
+    MainWindowOptions o;
+    o.rememberLayout = false;
+    o.messageBoxes = false;
+    return o;
+}
+
+void typeInto(QLineEdit* field, const QString& text)
+{
+    ASSERT_NE(field, nullptr);
+    field->selectAll();
+    QTest::keyClick(field, Qt::Key_Backspace);
+    QTest::keyClicks(field, text);
+}
+
+bool optimiseAndWait(MainWindow& w, int timeout_ms = 30000)
+{
+    QSignalSpy done(&w, &MainWindow::optimisationFinished);
+    QTest::mouseClick(w.voyagePanel()->optimiseButton(), Qt::LeftButton);
+    if (!w.optimiseJob()->isRunning() && done.isEmpty())
+        return false;
+    if (done.isEmpty() && !done.wait(timeout_ms))
+        return false;
+    return done.first().first().toBool();
+}
+
+} // namespace
+
+TEST(MainWindow, OpensOnThePaperCaseReadyToRun)
+{
+    MainWindow w(testOptions());
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    EXPECT_EQ(w.voyagePanel()->departureEditor()->port()->name, "Tokyo");
+    EXPECT_EQ(w.voyagePanel()->arrivalEditor()->port()->name, "San Francisco");
+    EXPECT_TRUE(w.voyagePanel()->optimiseButton()->isEnabled());
+    EXPECT_FALSE(w.voyagePanel()->cancelButton()->isEnabled());
+    EXPECT_FALSE(w.map()->layers().gridNodes) << "grid nodes are off by default";
+    EXPECT_DOUBLE_EQ(w.map()->scene().viewport.centralMeridian_deg(), -170.0);
+    EXPECT_EQ(w.resultsPanel()->comparisonTable()->rowCount(), 0);
+}
+
+TEST(MainWindow, OptimiseFillsTablesWithTheCoresResults)
+{
+    MainWindow w(testOptions());
+    w.show();
+    // Set the voyage through the panel: a 250 h limit instead of 240 h.
+    typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("250"));
+    const auto voyage = w.voyagePanel()->voyage();
+    ASSERT_TRUE(voyage.has_value());
+    EXPECT_DOUBLE_EQ(voyage->timeLimit_h, 250.0);
+
+    QElapsedTimer t;
+    t.start();
+    ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
+    std::printf("window optimisation of the paper case: %.2f s\n", t.nsecsElapsed() / 1e9);
+
+    const core::Plan expected = core::Planner(*voyage).run();
+    QTableWidget* table = w.resultsPanel()->comparisonTable();
+    ASSERT_EQ(table->rowCount(), int(expected.results.size()));
+    for (int row = 0; row < table->rowCount(); ++row) {
+        const core::StrategyResult& r = expected.results[std::size_t(row)];
+        for (int c = 0; c < ResultsPanel::ColumnCount; ++c)
+            EXPECT_EQ(table->item(row, c)->text(), ResultsPanel::cellText(r, ResultsPanel::Column(c)))
+                << r.strategy << " column " << c;
+        if (r.feasible) {
+            EXPECT_NEAR(table->item(row, ResultsPanel::Fuel)->text().toDouble(), r.fuel_t, 0.05 + 1e-9);
+            EXPECT_NEAR(table->item(row, ResultsPanel::Eta)->text().toDouble(), r.eta_h, 0.05 + 1e-9);
+            EXPECT_LE(r.eta_h, 250.0 + 1e-6);
+        }
+    }
+    // The selected route's legs and chart.
+    const std::string selected = w.resultsPanel()->selectedStrategy();
+    const core::StrategyResult* sel = expected.find(selected);
+    ASSERT_NE(sel, nullptr);
+    EXPECT_EQ(w.resultsPanel()->legTable()->rowCount(), int(sel->legs.size()));
+    EXPECT_EQ(w.resultsPanel()->chart()->rpmPointCount(), int(2 * sel->legs.size()));
+    EXPECT_EQ(w.map()->scene().selectedStrategy, selected);
+    EXPECT_FALSE(w.resultsStale());
+
+    // Choosing another row selects that route on the map.
+    table->selectRow(1);
+    EXPECT_EQ(w.map()->scene().selectedStrategy, expected.results[1].strategy);
+
+    // Changing the voyage afterwards marks the results stale.
+    typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("260"));
+    EXPECT_TRUE(w.resultsStale());
+    EXPECT_TRUE(w.resultsPanel()->staleBanner()->isVisibleTo(w.resultsPanel()));
+    EXPECT_TRUE(w.map()->scene().stale);
+}
+
+TEST(MainWindow, CancelStopsASlowRunWithin200ms)
+{
+    MainWindow w(testOptions());
+    w.show();
+    typeInto(w.voyagePanel()->field(QStringLiteral("Stages")), QStringLiteral("160"));
+    typeInto(w.voyagePanel()->field(QStringLiteral("Lateral nodes")), QStringLiteral("30"));
+    QSignalSpy done(&w, &MainWindow::optimisationFinished);
+    QSignalSpy progress(w.optimiseJob(), &OptimiseJob::progress);
+    QTest::mouseClick(w.voyagePanel()->optimiseButton(), Qt::LeftButton);
+    ASSERT_TRUE(w.optimiseJob()->isRunning()) << w.lastError().toStdString();
+    EXPECT_FALSE(w.voyagePanel()->optimiseButton()->isEnabled());
+    EXPECT_TRUE(w.voyagePanel()->cancelButton()->isEnabled());
+    // Let the solve get going; the GUI keeps answering meanwhile.
+    QTest::qWait(600);
+    ASSERT_TRUE(w.optimiseJob()->isRunning()) << "the slow case finished before Cancel";
+    w.map()->zoomBy(1.25);
+    QElapsedTimer t;
+    t.start();
+    QTest::mouseClick(w.voyagePanel()->cancelButton(), Qt::LeftButton);
+    ASSERT_TRUE(done.wait(2000));
+    const double stopped_ms = t.nsecsElapsed() / 1e6;
+    std::printf("cancel to finished signal: %.1f ms (worker: %.1f ms)\n", stopped_ms,
+                w.optimiseJob()->lastOutcome().cancelLatency_s * 1000.0);
+    EXPECT_FALSE(done.first().first().toBool());
+    EXPECT_TRUE(w.optimiseJob()->lastOutcome().cancelled);
+    EXPECT_LT(stopped_ms, 200.0);
+    EXPECT_TRUE(w.voyagePanel()->optimiseButton()->isEnabled());
+    EXPECT_EQ(w.plan(), nullptr);
+}
+
+TEST(MainWindow, InvalidValueIsMarkedAndBlocksTheRun)
+{
+    MainWindow w(testOptions());
+    w.show();
+    NumberField* lat = w.voyagePanel()->departureEditor()->latitudeField();
+    typeInto(lat, QStringLiteral("95"));
+    EXPECT_TRUE(lat->hasError());
+    EXPECT_NE(lat->styleSheet(), QString());
+    EXPECT_FALSE(w.startOptimisation());
+    EXPECT_FALSE(w.optimiseJob()->isRunning());
+    EXPECT_TRUE(w.lastError().contains(QStringLiteral("Departure latitude"))) << w.lastError().toStdString();
+    EXPECT_TRUE(w.voyagePanel()->messageLabel()->text().contains(QStringLiteral("outside")));
+
+    typeInto(lat, QStringLiteral("34.8"));
+    EXPECT_FALSE(lat->hasError());
+    NumberField* lo = w.voyagePanel()->field(QStringLiteral("rpm min"));
+    typeInto(lo, QStringLiteral("95"));
+    EXPECT_FALSE(w.voyagePanel()->voyage().has_value());
+    EXPECT_TRUE(lo->hasError()) << "rpm min above rpm max is marked";
+}
+
+TEST(MainWindow, HoverShowsPositionBeaufortAndCurrent)
+{
+    MainWindow w(testOptions());
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    MapWidget* map = w.map();
+    const QPointF s = map->scene().viewport.toScreen({35.0, -160.0});
+    QTest::mouseMove(map, s.toPoint());
+    const QLabel* label = w.statusBar()->findChild<QLabel*>(QStringLiteral("cursorLabel"));
+    ASSERT_NE(label, nullptr);
+    EXPECT_TRUE(label->text().contains(QStringLiteral("BN"))) << label->text().toStdString();
+    EXPECT_TRUE(label->text().contains(QStringLiteral("m/s"))) << label->text().toStdString();
+    EXPECT_TRUE(label->text().contains(QStringLiteral("° W"))) << label->text().toStdString();
+}
+
+TEST(MainWindow, PickDepartureOnTheMap)
+{
+    MainWindow w(testOptions());
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    PositionEditor* dep = w.voyagePanel()->departureEditor();
+    dep->findChild<QToolButton*>()->click();
+    const QPointF s = w.map()->scene().viewport.toScreen({30.0, 150.0});
+    QTest::mouseClick(w.map(), Qt::LeftButton, {}, s.toPoint());
+    const auto port = dep->port();
+    ASSERT_TRUE(port.has_value());
+    EXPECT_NEAR(port->position.lat_deg, 30.0, 0.3);
+    EXPECT_NEAR(port->position.lon_deg, 150.0, 0.3);
+    EXPECT_FALSE(dep->pickArmed());
+}
+
+TEST(MainWindow, SaveOpenAndExportFiles)
+{
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    MainWindow w(testOptions());
+    w.show();
+    typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("245"));
+    const QString voyagePath = dir.filePath(QStringLiteral("v.json"));
+    ASSERT_TRUE(w.saveVoyageFile(voyagePath)) << w.lastError().toStdString();
+
+    MainWindow other(testOptions());
+    ASSERT_TRUE(other.openVoyageFile(voyagePath)) << other.lastError().toStdString();
+    EXPECT_DOUBLE_EQ(other.voyagePanel()->voyage()->timeLimit_h, 245.0);
+
+    const QString broken = dir.filePath(QStringLiteral("broken.json"));
+    QFile f(broken);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("{ \"time_limit_h\": ");
+    f.close();
+    EXPECT_FALSE(other.openVoyageFile(broken));
+    EXPECT_TRUE(other.lastError().contains(broken)) << other.lastError().toStdString();
+    EXPECT_FALSE(other.saveVoyageFile(QStringLiteral("/nonexistent-dir/v.json")));
+    EXPECT_TRUE(other.lastError().contains(QStringLiteral("/nonexistent-dir/v.json")));
+
+    EXPECT_FALSE(w.exportRoute(dir.filePath(QStringLiteral("r.geojson")))) << "nothing to export before a run";
+    ASSERT_TRUE(optimiseAndWait(w));
+    EXPECT_FALSE(w.exportRoute(dir.filePath(QStringLiteral("r.docx"))));
+    EXPECT_TRUE(w.lastError().contains(QStringLiteral("r.docx")));
+    for (const char* name : {"r.rtz", "r.gpx", "r.geojson", "r.kml", "r.csv"}) {
+        const QString path = dir.filePath(QString::fromLatin1(name));
+        EXPECT_TRUE(w.exportRoute(path)) << w.lastError().toStdString();
+        EXPECT_GT(QFileInfo(path).size(), 200);
+    }
+    const QString png = dir.filePath(QStringLiteral("map.png"));
+    const QString svg = dir.filePath(QStringLiteral("map.svg"));
+    ASSERT_TRUE(w.exportMapPng(png));
+    ASSERT_TRUE(w.exportMapSvg(svg));
+    EXPECT_EQ(QImage(png).size(), w.map()->size());
+    QFile s(svg);
+    ASSERT_TRUE(s.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(s.readAll().contains("<svg"));
+}

@@ -1,0 +1,21 @@
+# passage_ui: map projections, layer painting into a QImage (usable from
+# tests without a window), the widgets, and the optimisation job.
+file(GLOB PASSAGE_UI_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+qt_add_library(passage_ui STATIC ${PASSAGE_UI_SOURCES})
+add_library(passage::ui ALIAS passage_ui)
+target_include_directories(passage_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(passage_ui
+  PUBLIC passage_core Qt6::Widgets Qt6::Charts Qt6::Concurrent Qt6::Svg)
+target_compile_definitions(passage_ui PRIVATE PASSAGE_VERSION="${PROJECT_VERSION}")
+
+# Bundled into the binary so the window and the screenshot tests look the
+# same on every machine: the font, the port list, the icon.
+qt_add_resources(passage_ui "passage_ui_resources"
+  PREFIX "/passage"
+  BASE "${PASSAGE_RESOURCE_DIR}"
+  FILES
+    "${PASSAGE_RESOURCE_DIR}/fonts/DejaVuSans.ttf"
+    "${PASSAGE_RESOURCE_DIR}/fonts/DejaVuSans-Bold.ttf"
+    "${PASSAGE_RESOURCE_DIR}/ports/ports.json"
+    "${PASSAGE_RESOURCE_DIR}/icons/passage.svg")

@@ -1,0 +1,359 @@
+#include "MainWindow.h"
+
+#include "MapStyle.h"
+#include "PositionEditor.h"
+#include "util/Error.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <cmath>
+
+namespace passage::ui {
+
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent)
+    , options_(options)
+{
+    setWindowTitle(QStringLiteral("Passage — weather routing planner"));
+    setWindowIcon(QIcon(QStringLiteral(":/passage/icons/passage.svg")));
+    setObjectName(QStringLiteral("passageMainWindow"));
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks);
+    QString portError;
+    ports_ = PortList::loadBundled(&portError);
+
+    map_ = new MapWidget(this);
+    map_->setObjectName(QStringLiteral("map"));
+    setCentralWidget(map_);
+    job_ = new OptimiseJob(this);
+
+    voyagePanel_ = new VoyagePanel(ports_);
+    auto* voyageDock = new QDockWidget(QStringLiteral("Voyage"), this);
+    voyageDock->setObjectName(QStringLiteral("voyageDock"));
+    voyageDock->setWidget(voyagePanel_);
+    voyageDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::LeftDockWidgetArea, voyageDock);
+
+    layers_ = new LayerPanel;
+    auto* layerDock = new QDockWidget(QStringLiteral("Layers"), this);
+    layerDock->setObjectName(QStringLiteral("layerDock"));
+    layerDock->setWidget(layers_);
+    layerDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::RightDockWidgetArea, layerDock);
+
+    results_ = new ResultsPanel;
+    auto* resultsDock = new QDockWidget(QStringLiteral("Results"), this);
+    resultsDock->setObjectName(QStringLiteral("resultsDock"));
+    resultsDock->setWidget(results_);
+    resultsDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::BottomDockWidgetArea, resultsDock);
+    // The bottom dock spans under the map only, so the voyage panel keeps its height.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    resizeDocks({voyageDock, layerDock}, {330, 190}, Qt::Horizontal);
+    resizeDocks({resultsDock}, {330}, Qt::Vertical);
+
+    cursorLabel_ = new QLabel(QStringLiteral("Move the pointer over the map"));
+    cursorLabel_->setObjectName(QStringLiteral("cursorLabel"));
+    statusBar()->addWidget(cursorLabel_, 1);
+
+    buildMenus();
+    QMenu* docks = menuBar()->addMenu(QStringLiteral("&Panels"));
+    docks->addAction(voyageDock->toggleViewAction());
+    docks->addAction(layerDock->toggleViewAction());
+    docks->addAction(resultsDock->toggleViewAction());
+
+    connect(voyagePanel_, &VoyagePanel::edited, this, &MainWindow::onVoyageEdited);
+    connect(voyagePanel_, &VoyagePanel::presetRequested, this, [this](const QString& name) {
+        loadPreset(name);
+        setStale(plan_ != nullptr);
+    });
+    connect(voyagePanel_, &VoyagePanel::optimiseRequested, this, &MainWindow::startOptimisation);
+    connect(voyagePanel_, &VoyagePanel::cancelRequested, this, &MainWindow::cancelOptimisation);
+    connect(voyagePanel_, &VoyagePanel::pickRequested, this, [this](bool departure) {
+        pickTarget_ = departure ? 1 : 2;
+        map_->setCursor(Qt::CrossCursor);
+        statusBar()->showMessage(
+            QStringLiteral("Click on the map to set the %1").arg(departure ? QStringLiteral("departure") : QStringLiteral("arrival")));
+    });
+    connect(layers_, &LayerPanel::layersChanged, map_, &MapWidget::setLayers);
+    connect(layers_, &LayerPanel::projectionChanged, map_, &MapWidget::setProjection);
+    connect(layers_, &LayerPanel::resetViewRequested, map_, &MapWidget::resetView);
+    connect(map_, &MapWidget::cursorMoved, this, &MainWindow::onCursor);
+    connect(map_, &MapWidget::cursorLeft, this, [this] { cursorLabel_->setText(QString()); });
+    connect(map_, &MapWidget::clicked, this, &MainWindow::onMapClicked);
+    connect(results_, &ResultsPanel::strategySelected, this,
+            [this](const std::string& s) { map_->setSelectedStrategy(s); });
+    connect(job_, &OptimiseJob::progress, voyagePanel_, &VoyagePanel::setProgress);
+    connect(job_, &OptimiseJob::finished, this, &MainWindow::onOptimised);
+
+    QString landError;
+    map_->setLand(LandGeometry::loadDefault(&landError));
+    if (!landError.isEmpty())
+        statusBar()->showMessage(QStringLiteral("No land drawn: %1").arg(landError), 10000);
+    if (!portError.isEmpty())
+        statusBar()->showMessage(portError, 10000);
+
+    loadPreset(QStringLiteral("paper"));
+    resize(1600, 1000);
+    if (options_.rememberLayout)
+        restoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus()
+{
+    buildFileMenu(menuBar()->addMenu(QStringLiteral("&File")));
+
+    QMenu* voyage = menuBar()->addMenu(QStringLiteral("&Voyage"));
+    QAction* run = voyage->addAction(QStringLiteral("&Optimise"), this, &MainWindow::startOptimisation);
+    run->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    QAction* stop = voyage->addAction(QStringLiteral("&Cancel optimisation"), this, &MainWindow::cancelOptimisation);
+    stop->setShortcut(QKeySequence(Qt::Key_Escape));
+    voyage->addSeparator();
+    for (const std::string& name : core::voyagePresetNames()) {
+        const QString preset = QString::fromStdString(name);
+        voyage->addAction(QStringLiteral("Load preset “%1”").arg(preset), this, [this, preset] {
+            loadPreset(preset);
+            setStale(plan_ != nullptr);
+        });
+    }
+
+    QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
+    auto* projections = new QActionGroup(this);
+    for (ProjectionKind kind : {ProjectionKind::Mercator, ProjectionKind::Equirectangular}) {
+        QAction* a = view->addAction(projectionName(kind));
+        a->setCheckable(true);
+        a->setChecked(kind == ProjectionKind::Mercator);
+        a->setShortcut(kind == ProjectionKind::Mercator ? QKeySequence(Qt::CTRL | Qt::Key_M)
+                                                        : QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+        projections->addAction(a);
+        connect(a, &QAction::triggered, this, [this, kind] {
+            layers_->setProjection(kind);
+            map_->setProjection(kind);
+        });
+    }
+    view->addSeparator();
+    view->addAction(QStringLiteral("&Whole voyage"), QKeySequence(Qt::CTRL | Qt::Key_0), map_, &MapWidget::resetView);
+    view->addAction(QStringLiteral("Zoom &in"), QKeySequence::ZoomIn, this, [this] { map_->zoomBy(1.25); });
+    view->addAction(QStringLiteral("Zoom &out"), QKeySequence::ZoomOut, this, [this] { map_->zoomBy(0.8); });
+    QAction* grid = view->addAction(QStringLiteral("&Grid nodes"));
+    grid->setCheckable(true);
+    grid->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+    connect(grid, &QAction::toggled, this, [this](bool on) {
+        MapLayers l = layers_->layers();
+        l.gridNodes = on;
+        layers_->setLayers(l);
+        map_->setLayers(l);
+    });
+
+    QMenu* help = menuBar()->addMenu(QStringLiteral("&Help"));
+    help->addAction(QStringLiteral("&About Passage"), this, [this] {
+        QMessageBox::about(this, QStringLiteral("About Passage"),
+                           QStringLiteral("<b>Passage</b> %1<br>Weather routing for ships after Park &amp; Kim: "
+                                          "fixed speed, fixed rpm and variable rpm over a grid around the great "
+                                          "circle.<br>Land: Natural Earth (public domain). Font: DejaVu Sans.")
+                               .arg(QStringLiteral(PASSAGE_VERSION)));
+    });
+}
+
+bool MainWindow::loadPreset(const QString& name)
+{
+    try {
+        const core::Voyage v = core::voyageFromJson(core::voyagePresetJson(name.toStdString()), name.toStdString());
+        voyagePanel_->setVoyage(v);
+        voyagePath_.clear();
+        updatePreview(v);
+        map_->resetView();
+        return true;
+    } catch (const std::exception& e) {
+        showError(QStringLiteral("Preset"), QStringLiteral("Preset “%1”: %2").arg(name, QString::fromStdString(e.what())));
+        return false;
+    }
+}
+
+void MainWindow::updatePreview(const core::Voyage& v)
+{
+    map_->setEndpoints(v.departure, v.arrival);
+    try {
+        previewEnvironment_ = core::makeEnvironment(v);
+        map_->setEnvironment(previewEnvironment_);
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(QStringLiteral("Environment: %1").arg(QString::fromStdString(e.what())), 8000);
+    }
+    try {
+        auto grid = std::make_shared<const core::RouteGrid>(v.departure.position, v.arrival.position, v.grid);
+        map_->setGreatCircle(grid->greatCircle());
+        map_->setGrid(std::move(grid));
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
+    }
+}
+
+void MainWindow::onVoyageEdited()
+{
+    if (plan_)
+        setStale(true);
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        voyagePanel_->showMessage(problems.join(QLatin1Char('\n')), true);
+        return;
+    }
+    voyagePanel_->showMessage(QString(), false);
+    updatePreview(*v);
+}
+
+void MainWindow::setStale(bool stale)
+{
+    stale_ = stale && plan_;
+    map_->setStale(stale_);
+    results_->setStale(stale_);
+}
+
+bool MainWindow::startOptimisation()
+{
+    if (job_->isRunning()) {
+        statusBar()->showMessage(QStringLiteral("An optimisation is already running"), 4000);
+        return false;
+    }
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        voyagePanel_->showMessage(problems.join(QLatin1Char('\n')), true);
+        showError(QStringLiteral("Cannot optimise"),
+                  QStringLiteral("The voyage is not valid:\n• %1").arg(problems.join(QStringLiteral("\n• "))));
+        return false;
+    }
+    voyagePanel_->showMessage(QString(), false);
+    voyagePanel_->setRunning(true);
+    statusBar()->showMessage(QStringLiteral("Optimising %1 → %2…")
+                                 .arg(QString::fromStdString(v->departure.name), QString::fromStdString(v->arrival.name)));
+    job_->start(*v);
+    emit optimisationStarted();
+    return true;
+}
+
+void MainWindow::cancelOptimisation()
+{
+    if (job_->isRunning()) {
+        job_->cancel();
+        statusBar()->showMessage(QStringLiteral("Cancelling…"));
+    }
+}
+
+void MainWindow::onOptimised(const OptimiseOutcome& out)
+{
+    voyagePanel_->setRunning(false);
+    if (out.cancelled) {
+        voyagePanel_->setProgress(0.0, QStringLiteral("cancelled"));
+        statusBar()->showMessage(QStringLiteral("Cancelled: the solver stopped %1 ms after Cancel")
+                                     .arg(out.cancelLatency_s * 1000.0, 0, 'f', 0),
+                                 10000);
+        emit optimisationFinished(false);
+        return;
+    }
+    if (!out.ok()) {
+        voyagePanel_->setProgress(0.0, QStringLiteral("failed"));
+        showError(QStringLiteral("Optimisation failed"), out.error);
+        emit optimisationFinished(false);
+        return;
+    }
+    plan_ = out.plan;
+    planner_ = out.planner;
+    // The map shows what the run used: its environment and its grid (with
+    // nodes on land marked), through an aliasing pointer that keeps the
+    // planner alive.
+    map_->setEnvironment(planner_->environment());
+    map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
+    map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
+    map_->setPlan(plan_);
+    results_->setPlan(plan_);
+    map_->setSelectedStrategy(results_->selectedStrategy());
+    setStale(false);
+    voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
+    statusBar()->showMessage(QStringLiteral("Optimised %1 strategies in %2 s")
+                                 .arg(plan_->results.size())
+                                 .arg(out.elapsed_s, 0, 'f', 2),
+                             10000);
+    emit optimisationFinished(true);
+}
+
+void MainWindow::onCursor(const core::LatLon& p)
+{
+    QString text = formatPosition(p, 2);
+    const core::EnvironmentPtr& env = map_->scene().environment;
+    if (env) {
+        const core::Conditions c = env->at(p, map_->scene().environmentTime_s);
+        if (std::isfinite(c.beaufort))
+            text += QStringLiteral("    BN %1").arg(c.beaufort, 0, 'f', std::floor(c.beaufort) == c.beaufort ? 0 : 1);
+        const double speed = std::hypot(c.currentEast_mps, c.currentNorth_mps);
+        if (std::isfinite(speed)) {
+            const double towards = core::normaliseBearing(std::atan2(c.currentEast_mps, c.currentNorth_mps) * core::kRadToDeg);
+            text += speed < 1e-3 ? QStringLiteral("    current 0.00 m/s")
+                                 : QStringLiteral("    current %1 m/s (%2 kn) towards %3°")
+                                       .arg(speed, 0, 'f', 2)
+                                       .arg(speed / core::kMpsPerKnot, 0, 'f', 2)
+                                       .arg(towards, 3, 'f', 0, QLatin1Char('0'));
+        }
+    }
+    cursorLabel_->setText(text);
+}
+
+void MainWindow::onMapClicked(const core::LatLon& p)
+{
+    if (pickTarget_ == 0)
+        return;
+    PositionEditor* editor = pickTarget_ == 1 ? voyagePanel_->departureEditor() : voyagePanel_->arrivalEditor();
+    pickTarget_ = 0;
+    map_->setCursor(Qt::OpenHandCursor);
+    editor->setPicked(p);
+    statusBar()->showMessage(QStringLiteral("Set to %1").arg(formatPosition(p)), 4000);
+}
+
+void MainWindow::showError(const QString& title, const QString& message)
+{
+    lastError_ = message;
+    statusBar()->showMessage(message.section(QLatin1Char('\n'), 0, 0), 10000);
+    if (!options_.messageBoxes)
+        return;
+    // Window-modal and non-blocking, so a running job and the tests go on.
+    auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setObjectName(QStringLiteral("errorBox"));
+    box->open();
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+void MainWindow::saveLayout()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (job_->isRunning()) {
+        job_->cancel();
+        job_->waitForFinished();
+    }
+    if (options_.rememberLayout)
+        saveLayout();
+    event->accept();
+}
+
+} // namespace passage::ui

@@ -1,0 +1,102 @@
+#pragma once
+
+#include "LayerPanel.h"
+#include "MapWidget.h"
+#include "OptimiseJob.h"
+#include "PortList.h"
+#include "ResultsPanel.h"
+#include "VoyagePanel.h"
+
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+
+#include <memory>
+
+namespace passage::ui {
+
+struct MainWindowOptions {
+    /// Restore and save window geometry and dock layout with QSettings;
+    /// off for screenshots and tests so they do not depend on the user's.
+    bool rememberLayout = true;
+    /// Show errors in message boxes; off for the headless screenshot, which
+    /// reports them on stderr instead.
+    bool messageBoxes = true;
+};
+
+/// The planner's window: the map in the middle, the voyage panel on the
+/// left, layers on the right, results below. It composes the panels and
+/// moves data between them and the optimisation job; the file menu lives in
+/// MainWindowFiles.cpp.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const MainWindowOptions& options = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    MapWidget* map() const { return map_; }
+    VoyagePanel* voyagePanel() const { return voyagePanel_; }
+    ResultsPanel* resultsPanel() const { return results_; }
+    LayerPanel* layerPanel() const { return layers_; }
+    OptimiseJob* optimiseJob() const { return job_; }
+    const std::shared_ptr<const core::Plan>& plan() const { return plan_; }
+    bool resultsStale() const { return stale_; }
+    /// The last error shown (message box or status), for tests and the CLI.
+    const QString& lastError() const { return lastError_; }
+
+    /// Shows a built-in voyage ("paper", "paper-smooth").
+    bool loadPreset(const QString& name);
+    /// Shows a voyage read from a file; false and an error naming the file.
+    bool openVoyageFile(const QString& path);
+    bool saveVoyageFile(const QString& path);
+    bool exportMapPng(const QString& path);
+    bool exportMapSvg(const QString& path);
+    /// Writes the selected route through core's route files; the format
+    /// follows the extension (.rtz, .gpx, .geojson, .kml, .csv).
+    bool exportRoute(const QString& path);
+
+    /// Validates the panel and starts the worker; false (with a message) when
+    /// the voyage is invalid or a run is going.
+    bool startOptimisation();
+    void cancelOptimisation();
+
+signals:
+    void optimisationStarted();
+    /// After every run: ok, cancelled or failed (see optimiseJob()->lastOutcome()).
+    void optimisationFinished(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildMenus();
+    void buildFileMenu(QMenu* menu);
+    void onVoyageEdited();
+    void updatePreview(const core::Voyage& voyage);
+    void onOptimised(const OptimiseOutcome& outcome);
+    void onCursor(const core::LatLon& position);
+    void onMapClicked(const core::LatLon& position);
+    void setStale(bool stale);
+    void showError(const QString& title, const QString& message);
+    void restoreLayout();
+    void saveLayout();
+    QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
+
+    MainWindowOptions options_;
+    PortList ports_;
+    MapWidget* map_;
+    VoyagePanel* voyagePanel_;
+    ResultsPanel* results_;
+    LayerPanel* layers_;
+    OptimiseJob* job_;
+    QLabel* cursorLabel_;
+    QString voyagePath_;
+    std::shared_ptr<const core::Plan> plan_;
+    std::shared_ptr<const core::Planner> planner_;
+    core::EnvironmentPtr previewEnvironment_;
+    bool stale_ = false;
+    int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
+    QString lastError_;
+};
+
+} // namespace passage::ui

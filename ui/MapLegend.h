@@ -1,0 +1,35 @@
+#pragma once
+
+#include "MapScene.h"
+
+#include <QPainter>
+#include <QString>
+
+namespace passage::ui {
+
+/// The map's annotations: graticule labels and the legend box (Beaufort
+/// scale, current arrow, great circle, one entry per route). They are part
+/// of the picture so exported maps and screenshots explain themselves.
+class MapLegend {
+public:
+    static void paint(QPainter& p, const MapScene& scene);
+    static void paintGraticuleLabels(QPainter& p, const MapScene& scene);
+
+    /// Text with a white halo, readable over any colour.
+    static void paintHaloText(QPainter& p, const QPointF& baseline, const QString& text, const QColor& colour,
+                              int pixelSize, bool bold = false);
+
+    static double textWidth(const QString& text, int pixelSize, bool bold = false);
+
+    /// Graticule spacing that keeps lines roughly 60–150 px apart.
+    static double graticuleStep_deg(const MapViewport& viewport);
+    /// "40°N", "170°W", "180°".
+    static QString latitudeLabel(double lat_deg);
+    static QString longitudeLabel(double lon_deg);
+
+    static constexpr double kCurrentArrowSpacing_px = 48.0;
+    /// Arrow length for a current speed: 0.2 m/s (the paper's gyre) is 22 px.
+    static double currentArrowLength_px(double speed_mps) { return 110.0 * speed_mps; }
+};
+
+} // namespace passage::ui

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "LandGeometry.h"
+#include "MapViewport.h"
+#include "environment/Environment.h"
+#include "geo/LatLon.h"
+#include "grid/RouteGrid.h"
+#include "plan/Planner.h"
+#include "voyage/Voyage.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace passage::ui {
+
+/// Which layers are drawn. Grid nodes are off by default: 800 dots hide
+/// the weather under them.
+struct MapLayers {
+    bool beaufort = true;
+    bool currents = true;
+    bool land = true;
+    bool graticule = true;
+    bool gridNodes = false;
+    bool greatCircle = true;
+    bool routes = true;
+    bool markers = true;
+    bool legend = true;
+};
+
+/// Everything one picture of the map needs, copied out of the window (as
+/// QgsMapSettings is): plain values and shared pointers to immutable data,
+/// so a worker can draw it while the GUI keeps changing its own state.
+struct MapScene {
+    MapViewport viewport;
+    MapLayers layers;
+    std::shared_ptr<const LandGeometry> land;
+    core::EnvironmentPtr environment;
+    std::shared_ptr<const core::RouteGrid> grid;
+    std::shared_ptr<const core::Plan> plan;
+    /// Great circle to draw (the plan's, or the grid's before a run).
+    std::vector<core::LatLon> greatCircle;
+    std::string selectedStrategy;
+    core::Port departure;
+    core::Port arrival;
+    /// The voyage changed after the plan was made: routes are drawn faded.
+    bool stale = false;
+    /// Time of the weather shown, seconds after departure.
+    double environmentTime_s = 0.0;
+};
+
+} // namespace passage::ui

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <QColor>
+#include <QString>
+
+#include <string>
+
+namespace passage::ui {
+
+/// The colours and names the map, legend and tables share, in one place so
+/// tests can ask what a pixel should be.
+namespace MapStyle {
+
+/// Beaufort colour scale, BN 0…12: pale blue calm through green and yellow
+/// to red and purple storm, as weather charts do. Fractional BN is rounded.
+QColor beaufortColour(double beaufort);
+/// Opacity of the Beaufort raster over the sea, so routes stay readable.
+constexpr int kBeaufortAlpha = 150;
+/// What a sea pixel under the raster looks like (sea blended with BN colour).
+QColor seaUnderBeaufort(double beaufort);
+
+QColor sea();
+QColor land();
+QColor coast();
+QColor graticule();
+QColor greatCircle();
+QColor currentArrow();
+QColor gridNode();
+QColor selectedRoute();
+QColor departure();
+QColor arrival();
+
+/// One colour per strategy (the selected route is drawn in selectedRoute()).
+QColor strategyColour(const std::string& strategy);
+/// Human name, e.g. "Variable rpm", "Great circle, fixed rpm".
+QString strategyLabel(const std::string& strategy);
+bool isGreatCircleStrategy(const std::string& strategy);
+
+/// Bundled font family for deterministic pictures ("DejaVu Sans").
+QString fontFamily();
+
+} // namespace MapStyle
+
+} // namespace passage::ui

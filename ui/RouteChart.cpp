@@ -1,0 +1,98 @@
+#include "RouteChart.h"
+
+#include "MapStyle.h"
+
+#include <QtCharts/QChart>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace passage::ui {
+
+RouteChart::RouteChart(QWidget* parent)
+    : QChartView(parent)
+{
+    auto* chart = new QChart;
+    // No animation: screenshots must show the final picture at once.
+    chart->setAnimationOptions(QChart::NoAnimation);
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    chart->legend()->setAlignment(Qt::AlignTop);
+    rpm_ = new QLineSeries(chart);
+    rpm_->setName(QStringLiteral("Engine speed (rpm)"));
+    rpm_->setPen(QPen(MapStyle::selectedRoute(), 2.0));
+    speed_ = new QLineSeries(chart);
+    speed_->setName(QStringLiteral("Speed over ground (kn)"));
+    speed_->setPen(QPen(QColor(0xd0, 0x60, 0x00), 2.0));
+    chart->addSeries(rpm_);
+    chart->addSeries(speed_);
+    time_ = new QValueAxis(chart);
+    time_->setTitleText(QStringLiteral("Time since departure (h)"));
+    time_->setLabelFormat(QStringLiteral("%.0f"));
+    rpmAxis_ = new QValueAxis(chart);
+    rpmAxis_->setTitleText(QStringLiteral("rpm"));
+    rpmAxis_->setLabelFormat(QStringLiteral("%.0f"));
+    rpmAxis_->setLinePenColor(MapStyle::selectedRoute());
+    speedAxis_ = new QValueAxis(chart);
+    speedAxis_->setTitleText(QStringLiteral("kn"));
+    speedAxis_->setLabelFormat(QStringLiteral("%.1f"));
+    speedAxis_->setLinePenColor(QColor(0xd0, 0x60, 0x00));
+    chart->addAxis(time_, Qt::AlignBottom);
+    chart->addAxis(rpmAxis_, Qt::AlignLeft);
+    chart->addAxis(speedAxis_, Qt::AlignRight);
+    rpm_->attachAxis(time_);
+    rpm_->attachAxis(rpmAxis_);
+    speed_->attachAxis(time_);
+    speed_->attachAxis(speedAxis_);
+    setChart(chart);
+    setRenderHint(QPainter::Antialiasing, true);
+    setMinimumSize(260, 160);
+    setResult(nullptr);
+}
+
+void RouteChart::setResult(const core::StrategyResult* result)
+{
+    QList<QPointF> rpm, speed;
+    double tMax = 1.0, rMin = 1e9, rMax = -1e9, sMin = 1e9, sMax = -1e9;
+    if (result) {
+        for (const core::Leg& leg : result->legs) {
+            const double t0 = leg.start_h, t1 = leg.start_h + leg.duration_h;
+            rpm << QPointF(t0, leg.rpm) << QPointF(t1, leg.rpm);
+            speed << QPointF(t0, leg.sog_kn) << QPointF(t1, leg.sog_kn);
+            tMax = std::max(tMax, t1);
+            rMin = std::min(rMin, leg.rpm);
+            rMax = std::max(rMax, leg.rpm);
+            sMin = std::min(sMin, leg.sog_kn);
+            sMax = std::max(sMax, leg.sog_kn);
+        }
+        chart()->setTitle(QStringLiteral("%1: rpm and speed along the voyage").arg(MapStyle::strategyLabel(result->strategy)));
+    } else {
+        chart()->setTitle(QStringLiteral("rpm and speed along the voyage (optimise first)"));
+    }
+    rpm_->replace(rpm);
+    speed_->replace(speed);
+    if (rpm.isEmpty()) {
+        rMin = 60, rMax = 90, sMin = 15, sMax = 25;
+    }
+    // Pad flat lines (fixed rpm) so they do not sit on the frame.
+    auto pad = [](double& lo, double& hi, double minSpan) {
+        const double span = std::max(hi - lo, minSpan);
+        const double mid = (hi + lo) / 2.0;
+        lo = std::floor(mid - span * 0.6);
+        hi = std::ceil(mid + span * 0.6);
+    };
+    pad(rMin, rMax, 4.0);
+    pad(sMin, sMax, 2.0);
+    time_->setRange(0.0, std::ceil(tMax / 24.0) * 24.0);
+    time_->setTickCount(int(std::ceil(tMax / 24.0)) + 1 <= 12 ? int(std::ceil(tMax / 24.0)) + 1 : 6);
+    rpmAxis_->setRange(rMin, rMax);
+    speedAxis_->setRange(sMin, sMax);
+}
+
+int RouteChart::rpmPointCount() const
+{
+    return int(rpm_->count());
+}
+
+} // namespace passage::ui

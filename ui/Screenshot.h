@@ -1,0 +1,26 @@
+#pragma once
+
+#include <QSize>
+#include <QString>
+
+namespace passage::ui {
+
+struct ScreenshotOptions {
+    QString output;              ///< PNG to write
+    QString voyagePath;          ///< empty: the built-in paper case
+    QSize size{1600, 1000};
+    bool optimise = false;
+    bool mapOnly = false;
+};
+
+/// `passage --screenshot`: builds the real window (or only its map) off
+/// screen, optimises when asked, and writes a PNG, through the same code as
+/// the window. Returns the exit status: 0 written, 2 bad input (voyage,
+/// size), 3 optimisation failed, 1 the file could not be written; `message`
+/// says what happened.
+int takeScreenshot(const ScreenshotOptions& options, QString* message);
+
+/// "1600x1000" → size; an invalid size when malformed or out of 200…8000.
+QSize parseSize(const QString& text);
+
+} // namespace passage::ui
