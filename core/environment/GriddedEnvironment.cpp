@@ -143,13 +143,25 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
     for (auto [u, v] : {std::pair{ForecastRole::WindU, ForecastRole::WindV},
                         std::pair{ForecastRole::CurrentU, ForecastRole::CurrentV}}) {
         if (!isNamed(u) && !isNamed(v)) {
+            // Both components from one file when any file has both; else
+            // each from wherever it is (e.g. u10.nc and v10.nc).
             auto [cu, cv] = bestPair(files, u, v);
+            if (!cu.variable) {
+                cu = bestAnywhere(files, u);
+                cv = bestAnywhere(files, v);
+                if (cu.variable && cv.variable) {
+                    notes_.push_back(roleGroup(u) + ": " + cu.variable->name + " from " +
+                                     fileName(files[static_cast<std::size_t>(cu.file)].path()) + " and " +
+                                     cv.variable->name + " from " +
+                                     fileName(files[static_cast<std::size_t>(cv.file)].path()));
+                } else if (cu.variable || cv.variable) {
+                    notes_.push_back(roleGroup(u) + ": " + (cu.variable ? cu.variable->name : cv.variable->name) +
+                                     " found without its other component; not used");
+                    cu = cv = Choice{};
+                }
+            }
             chosen[roleIndex(u)] = cu;
             chosen[roleIndex(v)] = cv;
-            const Choice loneU = bestAnywhere(files, u), loneV = bestAnywhere(files, v);
-            if (!cu.variable && (loneU.variable || loneV.variable))
-                notes_.push_back(roleGroup(u) + ": " + (loneU.variable ? loneU.variable->name : loneV.variable->name) +
-                                 " found without its other component in the same file; not used");
         } else if (!isNamed(u)) {
             chosen[roleIndex(u)] = bestAnywhere(files, u, chosen[roleIndex(v)].file);
         } else if (!isNamed(v)) {
@@ -182,7 +194,8 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
             throw InputError(file.path() + ": no wind, wave or current variable recognised (holds " +
                              file.variableList() + "); name the ones to use under environment.variables (" +
                              allRoleKeys() + ")");
-        notes_.push_back(file.path() + ": not used; the variables it holds come from other files that match better");
+        notes_.push_back(file.path() + ": not used; what it holds is taken from other files that match better, "
+                                       "or lacks its other component");
     }
 
     for (ForecastRole role : kAllForecastRoles) {
@@ -335,9 +348,15 @@ std::string GriddedEnvironment::describe() const
         const Loaded* lb = byRole_[roleIndex(b)];
         if (!la && !lb)
             return std::string(what) + " none";
+        if (la && lb && la->file != lb->file)
+            return std::string(what) + " " + la->variable.name + " from " + fileName(la->file) + " and " +
+                   lb->variable.name + " from " + fileName(lb->file);
         std::string names = la ? la->variable.name : "";
-        if (lb && lb != la)
-            names += (names.empty() ? "" : "/") + lb->variable.name;
+        if (lb && lb != la) {
+            if (!names.empty())
+                names += "/";
+            names += lb->variable.name;
+        }
         return std::string(what) + " " + names + " from " + fileName((la ? la : lb)->file);
     };
     const char* bn = bnSource_ == BeaufortSource::Wind    ? "wind"

@@ -241,9 +241,14 @@ TEST(SyntheticForecast, BnFromWavesWithoutWavesIsCalmAndSaysSo)
                 {"v10", "", "m s-1", [](double, double, int) { return 5.0; }});
     GriddedEnvironmentOptions o;
     o.files = {dir + "/u.nc", dir + "/v.nc"};
-    // u10 and v10 in different files: each is recognised; the pair is
-    // completed from the other file.
-    o.variables[ForecastRole::WindU] = "u10";
+    // u10 and v10 in different files: each is recognised, and the pair is
+    // made across the files.
+    const GriddedEnvironment byWind(o);
+    EXPECT_EQ(byWind.beaufortSource(), BeaufortSource::Wind);
+    EXPECT_NEAR(byWind.at({0.0, 1.0}, 0.0).weatherFrom_deg, 225.0, 1e-9); // u = v = +5: from the south-west
+    EXPECT_EQ(byWind.at({0.0, 1.0}, 0.0).beaufort, 4.0);                  // 7.07 m/s: 5.5..8.0
+    EXPECT_EQ(byWind.sources().size(), 2u);
+
     o.bnFrom = BeaufortSource::Waves;
     const GriddedEnvironment env(o);
     EXPECT_EQ(env.beaufortSource(), BeaufortSource::None);
