@@ -72,6 +72,8 @@ RouteWaypoint waypointFromPoint(const Json& feature, const LatLon& position, con
     return wp;
 }
 
+Route routeFromGeoJson(const Json& doc, const std::string& where);
+
 } // namespace
 
 Route geoJsonRouteFromText(const std::string& text, const std::string& where)
@@ -83,6 +85,18 @@ Route geoJsonRouteFromText(const std::string& text, const std::string& where)
         throw InputError(where + ": line " + std::to_string(lineOfByte(text, e.byte)) + ": malformed JSON: " + e.what()
                          + " (expected GeoJSON)");
     }
+    try {
+        return routeFromGeoJson(doc, where);
+    } catch (const Json::exception& e) {
+        // A member of the wrong JSON type where the checks above did not look.
+        throw InputError(where + ": not GeoJSON as expected: " + e.what());
+    }
+}
+
+namespace {
+
+Route routeFromGeoJson(const Json& doc, const std::string& where)
+{
     std::vector<Json> features;
     const std::string type = doc.is_object() && doc.contains("type") && doc["type"].is_string() ? doc["type"].get<std::string>() : "";
     if (type == "FeatureCollection" && doc.contains("features") && doc["features"].is_array())
@@ -148,4 +162,5 @@ Route geoJsonRouteFromText(const std::string& text, const std::string& where)
     return route;
 }
 
+} // namespace
 } // namespace passage::core

@@ -160,7 +160,8 @@ void readSchedule(const XmlDocument& doc, const xmlNode* schedules, const std::m
     }
     for (const xmlNode* e : elements) {
         const std::optional<double> id = doc.number(e, "waypointId", "schedule element");
-        const auto found = id ? indexOfId.find(static_cast<long long>(*id)) : indexOfId.end();
+        const bool integral = id && *id >= 0 && *id == static_cast<double>(static_cast<long long>(*id));
+        const auto found = integral ? indexOfId.find(static_cast<long long>(*id)) : indexOfId.end();
         if (found == indexOfId.end())
             throw InputError(doc.place(e) + "schedule element: waypointId '"
                              + attributeText(e, "waypointId").value_or("") + "', expected the id of a waypoint");

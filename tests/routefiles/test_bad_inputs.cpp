@@ -169,6 +169,13 @@ TEST(BadInputs, BadValuesSayWhatWasExpected)
     writeText(csvHeader, "x,y\n1,2\n3,4\n");
     expectMentions(readError(csvHeader), {csvHeader, "line 1", "latitude"});
 
+    const std::string jsonType = dir.file("type.geojson");
+    writeText(jsonType, R"({"type":"Feature","properties":{},"geometry":{"type":5,"coordinates":[]}})");
+    expectMentions(readError(jsonType), {jsonType});
+    const std::string jsonCoord = dir.file("coord.geojson");
+    writeText(jsonCoord, R"({"type":"LineString","coordinates":[[2,1],["east",1]]})");
+    expectMentions(readError(jsonCoord), {jsonCoord, "position 1", "expected a position [lon, lat]"});
+
     const std::string gpxTime = dir.file("time.gpx");
     writeText(gpxTime, std::string(kGpxHead) + "    <rtept lat=\"1\" lon=\"2\"><time>noon</time></rtept>\n"
                        "    <rtept lat=\"1\" lon=\"3\"/>\n  </rte>\n</gpx>\n");
