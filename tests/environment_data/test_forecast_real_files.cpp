@@ -335,3 +335,32 @@ TEST(RealForecast, NamedVariablesOverrideRecognition)
     const GriddedEnvironment env(o);
     EXPECT_EQ(env.field(ForecastRole::WaveDirection)->name(), kGfsWave + ":WVDIR@1-SFC");
 }
+
+TEST(RealForecast, CoverageOfATransPacificCorridor)
+{
+    // Tokyo → San Francisco over the 180° meridian: the global GFS grid
+    // covers it, the Baltic file does not, and the error says what each holds.
+    const std::vector<LatLon> corridor = {{34.80, 140.20}, {45.0, 180.0}, {37.75, -122.70}};
+    GriddedEnvironmentOptions gfs = optionsFor({kGfs});
+    gfs.departureTime_utc = 1295092800;
+    EXPECT_NO_THROW(GriddedEnvironment(gfs).requireCoverage(corridor, 0.0, 10 * 86400.0));
+
+    const GriddedEnvironment baltic(optionsFor({kBaltic}));
+    const std::string message = inputErrorOf([&] { baltic.requireCoverage(corridor, 0.0, 3600.0); });
+    EXPECT_NE(message.find(kBaltic), std::string::npos) << message;
+    EXPECT_NE(message.find("holds lon 13.04..14.03, lat 54.04..55.03"), std::string::npos) << message;
+    EXPECT_NE(message.find("needs lon 140.20..237.30, lat 34.80..45.00"), std::string::npos) << message;
+    EXPECT_NE(message.find("34.80N 140.20E"), std::string::npos) << message;
+
+    // Inside the Baltic grid, the 27 h of data bound the voyage's time.
+    const std::vector<LatLon> local = {{54.3, 13.2}, {54.9, 13.9}};
+    EXPECT_NO_THROW(baltic.requireCoverage(local, 0.0, 27 * 3600.0));
+    const std::string late = inputErrorOf([&] { baltic.requireCoverage(local, 0.0, 30 * 3600.0); });
+    EXPECT_NE(late.find("holds valid times 2023-07-20T10:00:00Z .. 2023-07-21T13:00:00Z"), std::string::npos) << late;
+    EXPECT_NE(late.find("(departure + 0.0 h .. + 30.0 h)"), std::string::npos) << late;
+    for (const auto& field : baltic.fields()) {
+        ASSERT_TRUE(field.firstValid_utc.has_value());
+        EXPECT_EQ(*field.firstValid_utc, 1689847200);
+        EXPECT_EQ(*field.lastValid_utc, 1689847200 + 27 * 3600);
+    }
+}
