@@ -46,8 +46,9 @@ public:
     /// True when the geodesic from a to b touches land or passes closer than
     /// safetyDistance_nm to it (either end on land counts). The geodesic is
     /// followed in pieces of at most 10 km, each checked exactly against the
-    /// polygon edges near it; the straight lon/lat piece differs from the
-    /// geodesic by well under a metre at that length.
+    /// polygon edges near it; the straight lon/lat piece strays from the
+    /// geodesic by about L²/8R·tan(lat), a few metres at 10 km below 70°,
+    /// far less than the 1:50m coastline's own accuracy.
     bool segmentCrossesLand(const LatLon& a, const LatLon& b, double safetyDistance_nm = 0.0) const;
 
     /// Distance to the nearest coast, nautical miles; 0 on land and
