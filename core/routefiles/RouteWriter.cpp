@@ -36,7 +36,9 @@ std::vector<std::string> exportResult(const StrategyResult& result, const std::v
     Route full = routeFromResult(result, result.strategy, options.departureTimeIso);
     full.ship = options.shipName;
     full.provenance.insert(full.provenance.end(), options.provenance.begin(), options.provenance.end());
-    const Route bridge = options.reduceForBridge ? reduceWaypoints(full, options.reduction) : full;
+    ReductionSettings reduction = options.reduction;
+    reduction.held = heldQuantityOf(result.strategy);
+    const Route bridge = options.reduceForBridge ? reduceWaypoints(full, reduction) : full;
 
     for (std::size_t i = 0; i < formats.size(); ++i)
         for (std::size_t j = i + 1; j < formats.size(); ++j)

@@ -45,6 +45,7 @@ struct ExportOptions {
     /// RTZ and GPX go to a bridge: merge legs (see reduceWaypoints). GeoJSON,
     /// KML and CSV keep every leg of the plan for analysis.
     bool reduceForBridge = true;
+    /// Its `held` is replaced by heldQuantityOf(result.strategy).
     ReductionSettings reduction;
     std::vector<std::pair<std::string, std::string>> provenance;
 };

@@ -13,11 +13,18 @@ double courseDifference_deg(double a_deg, double b_deg)
     return std::abs(longitudeDifference(a_deg, b_deg));
 }
 
-bool rpmAgrees(const RouteWaypoint& first, const RouteWaypoint& other, double tolerance)
+bool agrees(const std::optional<double>& first, const std::optional<double>& other, double tolerance)
 {
-    if (first.rpm.has_value() != other.rpm.has_value())
+    if (first.has_value() != other.has_value())
         return false;
-    return !first.rpm || std::abs(*first.rpm - *other.rpm) <= tolerance;
+    return !first || std::abs(*first - *other) <= tolerance;
+}
+
+bool engineOrderAgrees(const RouteWaypoint& first, const RouteWaypoint& other, const ReductionSettings& settings)
+{
+    if (settings.held == HeldQuantity::Speed)
+        return agrees(first.speed_kn, other.speed_kn, settings.speedTolerance_kn);
+    return agrees(first.rpm, other.rpm, settings.rpmTolerance);
 }
 
 class RunChecker {
@@ -41,7 +48,7 @@ public:
         if (along_m <= 0.0)
             return true;
         for (std::size_t k = start; k < end; ++k) {
-            if (!rpmAgrees(wps_[start], wps_[k], settings_.rpmTolerance))
+            if (!engineOrderAgrees(wps_[start], wps_[k], settings_))
                 return false;
             const double fraction = (cumulative_m_[k] - cumulative_m_[start]) / along_m;
             const LatLon onLine = k == start ? a : geodesicInterpolate(a, b, fraction);
@@ -126,6 +133,12 @@ RouteWaypoint mergedLeg(const std::vector<RouteWaypoint>& wps, std::size_t start
 }
 
 } // namespace
+
+HeldQuantity heldQuantityOf(const std::string& strategy)
+{
+    return strategy == "fixed-speed" || strategy == "great-circle-fixed-speed" ? HeldQuantity::Speed
+                                                                               : HeldQuantity::Rpm;
+}
 
 Route reduceWaypoints(const Route& route, const ReductionSettings& settings)
 {

@@ -2,16 +2,27 @@
 
 #include "routefiles/Route.h"
 
+#include <string>
+
 namespace passage::core {
+
+/// The engine order a strategy holds along a leg, which a merged leg must
+/// keep: rpm for fixed-rpm and variable-rpm plans; speed for fixed-speed
+/// plans, whose rpm moves with the weather to hold the speed.
+enum class HeldQuantity { Rpm, Speed };
 
 /// When consecutive legs may be merged into one for the bridge.
 struct ReductionSettings {
+    HeldQuantity held = HeldQuantity::Rpm;
     /// Each merged leg's initial course must agree with the course of the
     /// merged geodesic at that point within this.
     double courseTolerance_deg = 2.0;
     /// Each merged leg's rpm must agree with the first merged leg's rpm within
     /// this (legs without rpm merge only with legs without rpm).
     double rpmTolerance = 0.5;
+    /// With HeldQuantity::Speed: each merged leg's speed over ground must
+    /// agree with the first merged leg's within this.
+    double speedTolerance_kn = 0.2;
     /// A dropped waypoint must lie within this of the point at the same
     /// along-track fraction of the merged geodesic (bounds cross-track and
     /// along-track error together, so ETAs at dropped points stay close).
@@ -21,8 +32,12 @@ struct ReductionSettings {
     double maxLegLength_nm = 0.0;
 };
 
+/// The held quantity of a strategy by its name: Speed for "fixed-speed" and
+/// "great-circle-fixed-speed", Rpm otherwise.
+HeldQuantity heldQuantityOf(const std::string& strategy);
+
 /// A route with the same first and last waypoints and fewer in between:
-/// runs of legs that keep course and rpm within the tolerances become one
+/// runs of legs that keep course and rpm (or speed) within the tolerances become one
 /// geodesic leg. A merged leg carries the sum of its legs' fuel, their
 /// duration-weighted mean rpm, speed through water and power, the speed over
 /// ground that covers its geodesic length in their summed time (so an ECDIS

@@ -1,5 +1,7 @@
 #include "RouteTestSupport.h"
 
+#include "routefiles/RouteReader.h"
+#include "routefiles/RouteWriter.h"
 #include "routefiles/WaypointReduction.h"
 
 using namespace passage::core;
@@ -138,4 +140,38 @@ TEST(WaypointReduction, GreatCircleWithOneRpmIsOneLeg)
     EXPECT_EQ(reduced.waypoints[0].geometryToNext, LegGeometry::Orthodrome);
     EXPECT_NEAR(*reduced.waypoints[0].fuel_t, plan.fuel_t, 1e-9 * plan.fuel_t);
     EXPECT_NEAR(*reduced.waypoints[0].speed_kn * plan.eta_h, plan.distance_nm, 1e-6 * plan.distance_nm);
+}
+
+TEST(WaypointReduction, FixedSpeedPlansHoldSpeedNotRpm)
+{
+    // Constant 18 kn over ground on the great circle, rpm moving ±3 with the
+    // weather to hold it: a fixed-speed plan.
+    StrategyResult plan = resultAlong(geodesicLine(kTokyo, kSanFrancisco, 40),
+                                      [](std::size_t i) { return 75.0 + 3.0 * std::sin(static_cast<double>(i)); },
+                                      "fixed-speed");
+    double t_h = 0.0;
+    for (Leg& leg : plan.legs) {
+        leg.sog_kn = 18.0;
+        leg.start_h = t_h;
+        leg.duration_h = leg.distance_nm / leg.sog_kn;
+        t_h += leg.duration_h;
+    }
+    plan.eta_h = t_h;
+    const Route full = routeFromResult(plan, "fs", "");
+    EXPECT_EQ(heldQuantityOf("fixed-speed"), HeldQuantity::Speed);
+    EXPECT_EQ(heldQuantityOf("great-circle-fixed-speed"), HeldQuantity::Speed);
+    EXPECT_EQ(heldQuantityOf("variable-rpm"), HeldQuantity::Rpm);
+
+    EXPECT_GT(reduceWaypoints(full).waypoints.size(), 30u);  // by rpm, almost nothing merges
+    ReductionSettings bySpeed;
+    bySpeed.held = HeldQuantity::Speed;
+    const Route reduced = reduceWaypoints(full, bySpeed);
+    ASSERT_EQ(reduced.waypoints.size(), 2u);
+    EXPECT_NEAR(*reduced.waypoints[0].speed_kn, 18.0, 1e-6);
+    EXPECT_NEAR(*reduced.waypoints[1].eta_h, t_h, 1e-9);
+
+    // exportResult picks the held quantity from the strategy name.
+    ScratchDir dir;
+    const std::vector<std::string> files = exportResult(plan, {RouteFormat::Rtz11}, dir.path());
+    EXPECT_EQ(readRoute(files.front()).waypoints.size(), 2u);
 }
