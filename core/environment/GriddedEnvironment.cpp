@@ -120,6 +120,18 @@ std::string holdings(const std::vector<ForecastFile>& files)
 } // namespace
 
 GriddedEnvironment::~GriddedEnvironment() = default;
+GriddedEnvironment::GriddedEnvironment(const GriddedEnvironment&) = default;
+
+std::shared_ptr<const GriddedEnvironment> GriddedEnvironment::withDepartureTime(UtcSeconds departure_utc) const
+{
+    std::shared_ptr<GriddedEnvironment> copy(new GriddedEnvironment(*this));
+    copy->departure_utc_ = departure_utc;
+    const std::string defaulted = "no departure time given";
+    copy->notes_.erase(std::remove_if(copy->notes_.begin(), copy->notes_.end(),
+                                      [&](const std::string& n) { return n.rfind(defaulted, 0) == 0; }),
+                       copy->notes_.end());
+    return copy;
+}
 
 GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options) : scale_(options.beaufortScale)
 {
@@ -207,7 +219,7 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
         GriddedField field = file.read(*c.variable, roleFieldKind(role), &unitNote);
         if (!unitNote.empty())
             notes_.push_back(unitNote);
-        loaded_.push_back(std::make_unique<Loaded>(Loaded{role, file.path(), *c.variable, std::move(field)}));
+        loaded_.push_back(std::make_shared<const Loaded>(Loaded{role, file.path(), *c.variable, std::move(field)}));
         byRole_[roleIndex(role)] = loaded_.back().get();
     }
 

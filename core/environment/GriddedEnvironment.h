@@ -103,6 +103,10 @@ public:
     std::vector<DataSource> sources() const override;
     std::vector<std::string> notes() const override { return notes_; }
 
+    /// The same fields seen from another departure time, without reading the
+    /// files again (the fields are shared): for sweeping departure times.
+    std::shared_ptr<const GriddedEnvironment> withDepartureTime(UtcSeconds departure_utc) const;
+
     BeaufortDetail beaufortAt(const LatLon& position, double time_s) const;
     /// What BN actually comes from (never Auto).
     BeaufortSource beaufortSource() const { return bnSource_; }
@@ -132,8 +136,10 @@ public:
     void requireCoverage(const std::vector<LatLon>& corridor, double fromTime_s, double toTime_s) const;
 
 private:
+    GriddedEnvironment(const GriddedEnvironment&);
+
     struct Loaded;
-    std::vector<std::unique_ptr<Loaded>> loaded_;
+    std::vector<std::shared_ptr<const Loaded>> loaded_;
     const Loaded* byRole_[6] = {};
     BeaufortSource bnSource_ = BeaufortSource::None;
     BeaufortScale scale_ = BeaufortScale::Band;

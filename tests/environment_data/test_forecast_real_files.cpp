@@ -181,6 +181,13 @@ TEST(RealForecast, MetNorwayGrib1WavesWithTimeInterpolation)
     EXPECT_NEAR(env.beaufortAt({60.0, 2.0}, 1800.0).continuous, 4.52790483832359, kTol);
     EXPECT_EQ(c.beaufort, 5.0);
     EXPECT_NEAR(c.weatherFrom_deg, (185.043002605438 + 185.37978553772) / 2.0, 1e-3);
+    // A departure three hours later sees, at its own start, what the first
+    // saw three hours in; the fields are shared, not re-read.
+    const auto later = env.withDepartureTime(1573063200 + 3 * 3600);
+    EXPECT_EQ(later->departureTime_utc(), 1573063200 + 3 * 3600);
+    EXPECT_DOUBLE_EQ(later->at({60.0, 2.0}, 0.0).waveHeight_m, env.at({60.0, 2.0}, 3 * 3600.0).waveHeight_m);
+    EXPECT_EQ(later->field(ForecastRole::WaveHeight), env.field(ForecastRole::WaveHeight));
+    EXPECT_FALSE(hasNoteContaining(*later, "no departure time given"));
     const auto sources = env.sources();
     ASSERT_EQ(sources.size(), 1u);
     EXPECT_EQ(sources[0].firstValidTime, "2019-11-06T18:00:00Z");
