@@ -1,12 +1,15 @@
+#include "geo/Geodesy.h"
 #include "land/LandMask.h"
 #include "util/Error.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <fstream>
+#include <random>
 
 using namespace passage::core;
 
@@ -183,4 +186,86 @@ TEST(LandMask, MissingFileNamesIt)
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/coast.shp"), std::string::npos);
     }
+}
+
+namespace {
+
+/// Even-odd ray casting over every ring, no index: the reference answer.
+bool bruteForceIsLand(const LandMask& land, double lat, double lon)
+{
+    bool inside = false;
+    for (const LandPolygon& polygon : land.polygons()) {
+        for (const LandRing& ring : polygon) {
+            for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+                const LatLon& a = ring[i];
+                const LatLon& b = ring[j];
+                if ((a.lat_deg > lat) != (b.lat_deg > lat)) {
+                    const double x = a.lon_deg + (lat - a.lat_deg) * (b.lon_deg - a.lon_deg) / (b.lat_deg - a.lat_deg);
+                    if (x > lon)
+                        inside = !inside;
+                }
+            }
+        }
+    }
+    return inside;
+}
+
+} // namespace
+
+TEST(LandMask, IndexAgreesWithBruteForceOnRandomPoints)
+{
+    const LandMask& land = naturalEarth50m();
+    std::mt19937 random(20260601);
+    std::uniform_real_distribution<double> lat(-80.0, 80.0), lon(-180.0, 180.0), nearMeridian(-2.0, 2.0);
+    int disagreements = 0, landCount = 0;
+    for (int i = 0; i < 3000; ++i) {
+        // One point in three close to the 180° meridian.
+        const double lo = i % 3 == 0 ? normaliseLongitude(180.0 + nearMeridian(random)) : lon(random);
+        const double la = lat(random);
+        const bool expected = bruteForceIsLand(land, la, lo);
+        landCount += expected;
+        if (land.isLand({la, lo}) != expected)
+            ++disagreements;
+    }
+    EXPECT_EQ(disagreements, 0);
+    // About 29 % of the Earth is land, less between 80S and 80N off the meridian.
+    EXPECT_GT(landCount, 300);
+    EXPECT_LT(landCount, 1200);
+}
+
+TEST(LandMask, SegmentIndexAgreesWithBruteForce)
+{
+    // Short legs near coasts (around Japan), checked against every edge.
+    const LandMask& land = naturalEarth50m();
+    auto crosses = [](double ax, double ay, double bx, double by, double cx, double cy, double dx, double dy) {
+        auto orient = [](double px, double py, double qx, double qy, double rx, double ry) {
+            return (qx - px) * (ry - py) - (qy - py) * (rx - px);
+        };
+        const double d1 = orient(cx, cy, dx, dy, ax, ay), d2 = orient(cx, cy, dx, dy, bx, by);
+        const double d3 = orient(ax, ay, bx, by, cx, cy), d4 = orient(ax, ay, bx, by, dx, dy);
+        return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+    };
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> lat(30.0, 42.0), lon(128.0, 146.0), step(-0.6, 0.6);
+    int disagreements = 0, crossing = 0;
+    for (int i = 0; i < 300; ++i) {
+        const LatLon a{lat(random), lon(random)};
+        const LatLon b{a.lat_deg + step(random), a.lon_deg + step(random)};
+        const int pieces = std::max(1, static_cast<int>(std::ceil(geodesicInverse(a, b).distance_m / 10000.0)));
+        const std::vector<LatLon> points = pieces == 1 ? std::vector<LatLon>{a, b} : geodesicLine(a, b, pieces);
+        bool expected = bruteForceIsLand(land, a.lat_deg, a.lon_deg) || bruteForceIsLand(land, b.lat_deg, b.lon_deg);
+        for (std::size_t k = 0; !expected && k + 1 < points.size(); ++k)
+            for (const LandPolygon& polygon : land.polygons())
+                for (const LandRing& ring : polygon)
+                    for (std::size_t e = 0; !expected && e + 1 < ring.size(); ++e)
+                        expected = crosses(points[k].lon_deg, points[k].lat_deg, points[k + 1].lon_deg,
+                                           points[k + 1].lat_deg, ring[e].lon_deg, ring[e].lat_deg,
+                                           ring[e + 1].lon_deg, ring[e + 1].lat_deg);
+        crossing += expected;
+        if (land.segmentCrossesLand(a, b) != expected)
+            ++disagreements;
+    }
+    EXPECT_EQ(disagreements, 0);
+    EXPECT_GT(crossing, 30); // the sample does reach the coasts
+    EXPECT_LT(crossing, 290);
 }
