@@ -34,6 +34,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     job_ = new OptimiseJob(this);
 
     voyagePanel_ = new VoyagePanel(ports_);
+    // Wide enough for a port, its coordinates and the Pick button on one line.
+    voyagePanel_->setMinimumWidth(372);
     auto* voyageDock = new QDockWidget(QStringLiteral("Voyage"), this);
     voyageDock->setObjectName(QStringLiteral("voyageDock"));
     voyageDock->setWidget(voyagePanel_);
@@ -56,7 +58,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     // The bottom dock spans under the map only, so the voyage panel keeps its height.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
-    resizeDocks({voyageDock, layerDock}, {330, 190}, Qt::Horizontal);
+    resizeDocks({voyageDock, layerDock}, {380, 190}, Qt::Horizontal);
     resizeDocks({resultsDock}, {330}, Qt::Vertical);
 
     cursorLabel_ = new QLabel(QStringLiteral("Move the pointer over the map"));
@@ -92,6 +94,12 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
             [this](const std::string& s) { map_->setSelectedStrategy(s); });
     connect(job_, &OptimiseJob::progress, voyagePanel_, &VoyagePanel::setProgress);
     connect(job_, &OptimiseJob::finished, this, &MainWindow::onOptimised);
+    connect(job_, &OptimiseJob::workerStopped, this, [this](double latency_s) {
+        if (!job_->isRunning())
+            statusBar()->showMessage(
+                QStringLiteral("Cancelled; the solver stopped %1 ms after Cancel").arg(latency_s * 1000.0, 0, 'f', 0),
+                10000);
+    });
 
     QString landError;
     map_->setLand(LandGeometry::loadDefault(&landError));
@@ -254,9 +262,7 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     voyagePanel_->setRunning(false);
     if (out.cancelled) {
         voyagePanel_->setProgress(0.0, QStringLiteral("cancelled"));
-        statusBar()->showMessage(QStringLiteral("Cancelled: the solver stopped %1 ms after Cancel")
-                                     .arg(out.cancelLatency_s * 1000.0, 0, 'f', 0),
-                                 10000);
+        statusBar()->showMessage(QStringLiteral("Cancelled"), 10000);
         emit optimisationFinished(false);
         return;
     }

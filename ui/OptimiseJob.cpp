@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QMetaObject>
 #include <QPointer>
+#include <QVariant>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <chrono>
@@ -23,24 +24,37 @@ long long steadyNow_ns()
 OptimiseJob::OptimiseJob(QObject* parent)
     : QObject(parent)
 {
-    connect(&watcher_, &QFutureWatcher<OptimiseOutcome>::finished, this, &OptimiseJob::onDone);
 }
 
 OptimiseJob::~OptimiseJob()
 {
     cancel();
-    watcher_.waitForFinished();
+    // Detached runs still hold the planner; let them return before we go.
+    for (Watcher* w : findChildren<Watcher*>()) {
+        w->disconnect(this);
+        w->waitForFinished();
+    }
+}
+
+bool OptimiseJob::workerBusy() const
+{
+    for (Watcher* w : findChildren<Watcher*>())
+        if (w->isRunning())
+            return true;
+    return false;
 }
 
 bool OptimiseJob::start(const core::Voyage& voyage)
 {
-    if (watcher_.isRunning())
+    if (current_)
         return false;
-    shared_ = std::make_shared<Shared>();
-    delivered_ = false;
-    auto shared = shared_;
+    auto shared = std::make_shared<Shared>();
     QPointer<OptimiseJob> self(this);
-    watcher_.setFuture(QtConcurrent::run([voyage, shared, self]() {
+    auto* watcher = new Watcher(this);
+    connect(watcher, &Watcher::finished, this, [this, watcher, shared] { onRunDone(watcher, shared); });
+    current_ = watcher;
+    currentShared_ = shared;
+    watcher->setFuture(QtConcurrent::run([voyage, shared, self]() {
         OptimiseOutcome out;
         QElapsedTimer timer;
         timer.start();
@@ -50,8 +64,8 @@ bool OptimiseJob::start(const core::Voyage& voyage)
             const QString text = QString::fromStdString(what);
             QMetaObject::invokeMethod(
                 self.data(),
-                [self, fraction, text] {
-                    if (self)
+                [self, shared, fraction, text] {
+                    if (self && !shared->cancel.load())
                         emit self->progress(fraction, text);
                 },
                 Qt::QueuedConnection);
@@ -62,11 +76,8 @@ bool OptimiseJob::start(const core::Voyage& voyage)
             out.planner = planner;
             if (!shared->cancel.load()) {
                 auto plan = std::make_shared<core::Plan>(planner->run(report));
-                out.cancelled = plan->cancelled || shared->cancel.load();
-                if (!out.cancelled)
+                if (!plan->cancelled)
                     out.plan = std::move(plan);
-            } else {
-                out.cancelled = true;
             }
         } catch (const std::exception& e) {
             out.error = QString::fromStdString(e.what());
@@ -76,7 +87,6 @@ bool OptimiseJob::start(const core::Voyage& voyage)
         if (shared->cancel.load()) {
             out.cancelled = true;
             out.plan.reset();
-            out.cancelLatency_s = (steadyNow_ns() - shared->cancelRequested_ns.load()) / 1e9;
         }
         out.elapsed_s = timer.nsecsElapsed() / 1e9;
         return out;
@@ -87,24 +97,45 @@ bool OptimiseJob::start(const core::Voyage& voyage)
 
 void OptimiseJob::cancel()
 {
-    if (!shared_ || !watcher_.isRunning() || shared_->cancel.load())
+    if (!current_)
         return;
-    shared_->cancelRequested_ns.store(steadyNow_ns());
-    shared_->cancel.store(true);
+    currentShared_->cancelRequested_ns.store(steadyNow_ns());
+    currentShared_->cancel.store(true);
+    // Detach: the window is free at once; onRunDone of this watcher will
+    // only report when the worker really stopped.
+    current_ = nullptr;
+    currentShared_.reset();
+    last_ = OptimiseOutcome{};
+    last_.cancelled = true;
+    emit finished(last_);
 }
 
 void OptimiseJob::waitForFinished()
 {
-    watcher_.waitForFinished();
-    onDone();
+    if (!current_)
+        return;
+    Watcher* w = current_;
+    w->waitForFinished();
+    onRunDone(w, currentShared_);
 }
 
-void OptimiseJob::onDone()
+void OptimiseJob::onRunDone(Watcher* watcher, const std::shared_ptr<Shared>& shared)
 {
-    if (delivered_ || !watcher_.isFinished())
+    if (watcher->property("delivered").toBool())
         return;
-    delivered_ = true;
-    last_ = watcher_.future().result();
+    watcher->setProperty("delivered", true);
+    const OptimiseOutcome out = watcher->future().result();
+    watcher->deleteLater();
+    if (shared->cancel.load()) {
+        workerCancelLatency_s_ = (steadyNow_ns() - shared->cancelRequested_ns.load()) / 1e9;
+        emit workerStopped(workerCancelLatency_s_);
+        return;
+    }
+    if (watcher != current_)
+        return;
+    current_ = nullptr;
+    currentShared_.reset();
+    last_ = out;
     emit finished(last_);
 }
 

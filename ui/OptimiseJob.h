@@ -20,8 +20,6 @@ struct OptimiseOutcome {
     QString error;                                 ///< why it failed, empty on success
     bool cancelled = false;
     double elapsed_s = 0.0;
-    /// From Cancel to the worker's return, seconds (0 when not cancelled).
-    double cancelLatency_s = 0.0;
     bool ok() const { return plan && error.isEmpty() && !cancelled; }
 };
 
@@ -29,6 +27,12 @@ struct OptimiseOutcome {
 /// (copied; the worker never sees a widget), gets progress through a
 /// signal, and may cancel: the planner's progress callback then returns
 /// false and the solve stops at its next check.
+///
+/// Cancel is immediate for the window: the run is detached at once (its
+/// result will be discarded) and finished() reports it cancelled, so the
+/// user can change the voyage and start again without waiting for the
+/// solver to reach its next check. workerStopped() tells when the worker
+/// really returned, and how long after Cancel.
 class OptimiseJob : public QObject {
     Q_OBJECT
 public:
@@ -38,27 +42,34 @@ public:
     /// Starts a run; false (and nothing started) when one is running.
     bool start(const core::Voyage& voyage);
     void cancel();
-    bool isRunning() const { return watcher_.isRunning(); }
-    /// Blocks until the running job has finished (for the headless screenshot).
+    /// A run the window is waiting for.
+    bool isRunning() const { return current_ != nullptr; }
+    /// Any worker still busy, including cancelled runs winding down.
+    bool workerBusy() const;
+    /// Blocks until the current run has finished (for the headless screenshot).
     void waitForFinished();
     const OptimiseOutcome& lastOutcome() const { return last_; }
+    /// Cancel → worker returned, for the last cancelled run; seconds.
+    double lastWorkerCancelLatency_s() const { return workerCancelLatency_s_; }
 
 signals:
     void started();
     void progress(double fraction, const QString& what);
     void finished(const passage::ui::OptimiseOutcome& outcome);
+    void workerStopped(double cancelLatency_s);
 
 private:
-    void onDone();
-
     struct Shared {
         std::atomic<bool> cancel{false};
         std::atomic<long long> cancelRequested_ns{0};
     };
-    QFutureWatcher<OptimiseOutcome> watcher_;
-    std::shared_ptr<Shared> shared_;
+    using Watcher = QFutureWatcher<OptimiseOutcome>;
+    void onRunDone(Watcher* watcher, const std::shared_ptr<Shared>& shared);
+
+    Watcher* current_ = nullptr;
+    std::shared_ptr<Shared> currentShared_;
     OptimiseOutcome last_;
-    bool delivered_ = true;
+    double workerCancelLatency_s_ = 0.0;
 };
 
 } // namespace passage::ui

@@ -26,6 +26,8 @@ PositionEditor::PositionEditor(const QString& what, const PortList& ports, QWidg
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
     portBox_ = new QComboBox(this);
+    portBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    portBox_->setMinimumContentsLength(10);
     portBox_->setAccessibleName(what + QStringLiteral(" port"));
     portBox_->addItem(QStringLiteral("Custom position"));
     for (const PortList::Entry& e : ports.entries())

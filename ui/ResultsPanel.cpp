@@ -8,6 +8,7 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace passage::ui {
@@ -123,6 +124,14 @@ QString ResultsPanel::cellText(const core::StrategyResult& r, Column column)
             return QStringLiteral("%1 kn").arg(formatNumber(r.speed_kn, 1));
         if (std::isfinite(r.rpm))
             return QStringLiteral("%1 rpm").arg(formatNumber(r.rpm, 1));
+        if (!r.legs.empty()) {
+            double lo = r.legs.front().rpm, hi = lo;
+            for (const core::Leg& leg : r.legs) {
+                lo = std::min(lo, leg.rpm);
+                hi = std::max(hi, leg.rpm);
+            }
+            return QStringLiteral("%1–%2 rpm").arg(formatNumber(lo, 1), formatNumber(hi, 1));
+        }
         return QStringLiteral("variable");
     case Distance: return r.feasible ? formatNumber(r.distance_nm, 0) : QStringLiteral("—");
     case ColumnCount: break;

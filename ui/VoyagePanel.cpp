@@ -27,6 +27,14 @@ Enum dataOf(const QComboBox* box)
     return Enum(box->currentData().toInt());
 }
 
+/// Combos as wide as the panel allows, not as their longest item, so the
+/// panel fits its dock.
+void narrow(QComboBox* box)
+{
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(10);
+}
+
 void addItems(QComboBox* box, std::initializer_list<std::pair<const char*, int>> items)
 {
     for (const auto& [label, value] : items)
@@ -108,6 +116,7 @@ NumberField* VoyagePanel::addField(QFormLayout* form, const QString& label, cons
 QComboBox* VoyagePanel::addCombo(QFormLayout* form, const QString& label, const QStringList& items)
 {
     auto* box = new QComboBox;
+    narrow(box);
     box->addItems(items);
     box->setAccessibleName(label);
     form->addRow(label, box);
@@ -129,6 +138,7 @@ QWidget* VoyagePanel::buildVoyageBox()
     auto* box = new QGroupBox(QStringLiteral("Voyage"));
     auto* form = new QFormLayout(box);
     preset_ = new QComboBox;
+    narrow(preset_);
     for (const std::string& name : core::voyagePresetNames())
         preset_->addItem(QString::fromStdString(name));
     preset_->setToolTip(QStringLiteral("Start from a built-in voyage (model.md §10)"));
@@ -194,6 +204,7 @@ QWidget* VoyagePanel::buildShipBox()
     auto* box = new QGroupBox(QStringLiteral("Ship"));
     auto* form = new QFormLayout(box);
     shipPreset_ = new QComboBox;
+    narrow(shipPreset_);
     for (const std::string& name : core::shipPresetNames())
         shipPreset_->addItem(QString::fromStdString(name));
     form->addRow(QStringLiteral("Preset"), shipPreset_);

@@ -131,13 +131,24 @@ TEST(MainWindow, CancelStopsASlowRunWithin200ms)
     QElapsedTimer t;
     t.start();
     QTest::mouseClick(w.voyagePanel()->cancelButton(), Qt::LeftButton);
-    ASSERT_TRUE(done.wait(2000));
+    if (done.isEmpty())
+        ASSERT_TRUE(done.wait(2000));
     const double stopped_ms = t.nsecsElapsed() / 1e6;
-    std::printf("cancel to finished signal: %.1f ms (worker: %.1f ms)\n", stopped_ms,
-                w.optimiseJob()->lastOutcome().cancelLatency_s * 1000.0);
+    // The worker itself returns at the solver's next progress check.
+    QSignalSpy workerStopped(w.optimiseJob(), &OptimiseJob::workerStopped);
+    if (w.optimiseJob()->workerBusy())
+        ASSERT_TRUE(workerStopped.wait(5000));
+    std::printf("cancel to finished signal: %.1f ms (worker returned after %.1f ms); last progress before Cancel: %s\n",
+                stopped_ms, w.optimiseJob()->lastWorkerCancelLatency_s() * 1000.0,
+                progress.isEmpty() ? "none"
+                                   : qPrintable(QStringLiteral("%1 %2")
+                                                    .arg(progress.last().at(0).toDouble(), 0, 'f', 3)
+                                                    .arg(progress.last().at(1).toString())));
     EXPECT_FALSE(done.first().first().toBool());
     EXPECT_TRUE(w.optimiseJob()->lastOutcome().cancelled);
     EXPECT_LT(stopped_ms, 200.0);
+    EXPECT_LT(w.optimiseJob()->lastWorkerCancelLatency_s(), 3.0) << "the solver must notice the cancel";
+    EXPECT_FALSE(w.optimiseJob()->workerBusy());
     EXPECT_TRUE(w.voyagePanel()->optimiseButton()->isEnabled());
     EXPECT_EQ(w.plan(), nullptr);
 }
