@@ -2,6 +2,7 @@
 
 #include "geo/LatLon.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>

@@ -22,12 +22,14 @@ struct StrategyResult;
 ///    <extensions>.
 ///  - GeoJSON (RFC 7946): the track as a LineString, or a MultiLineString
 ///    split at the antimeridian, then one Point per waypoint with its values.
-///  - KML 2.2: a LineString placemark and a Point placemark per waypoint with
-///    ExtendedData.
+///  - KML 2.2: a LineString placemark (a MultiGeometry of two split at the
+///    antimeridian) and a Point placemark per waypoint with ExtendedData.
 ///  - CSV: one row per waypoint with the leg that follows it; units in the
 ///    header names.
 std::string routeToText(const Route& route, RouteFormat format, const std::string& where = "route");
 
+/// The per-format writers behind routeToText; they do not validate.
+/// `rtzVersion` is RouteFormat::Rtz10 or RouteFormat::Rtz11.
 std::string rtzText(const Route& route, RouteFormat rtzVersion);
 std::string gpxText(const Route& route);
 std::string geoJsonText(const Route& route);
