@@ -184,8 +184,8 @@ TEST(RtzReader, EverySchemaValidSampleImportsAndRoundTrips)
         }
         ++imported;
     }
-    // 13 of the 23 samples validate; DuplicateWaypointIdError is one of them.
-    EXPECT_EQ(imported, 12);
+    // 15 of the 25 samples validate; DuplicateWaypointIdError is one of them.
+    EXPECT_EQ(imported, 14);
     EXPECT_EQ(invalid, 10);
 }
 
