@@ -103,6 +103,10 @@ LabelSearchResult labelSearch(const ArcCosts& c, const LabelSearchOptions& opt)
             res.cancelled = true;
             return res;
         }
+        if (static_cast<long long>(labels.size()) > opt.maxLabels) {
+            res.exhausted = true;
+            return res;
+        }
         if (cur.fuel_kg >= incumbent * (1.0 - tolerance))
             continue;
         if (cur.node == g.target()) {

@@ -12,6 +12,7 @@ namespace passage::core {
 struct LabelSearchResult {
     bool found = false;          ///< a path better than the incumbent was found
     bool cancelled = false;
+    bool exhausted = false;      ///< stopped at maxLabels without an answer
     double fuel_kg = kInfinity;
     double time_s = kInfinity;
     std::vector<PathStep> path;
@@ -33,6 +34,8 @@ struct LabelSearchOptions {
     /// dropped: the answer is then proven within it of the optimum. 0 asks
     /// for the exact optimum.
     double relativeTolerance = 0.0;
+    /// The search gives up (exhausted) after creating this many labels.
+    long long maxLabels = 3'000'000;
     /// Called every few thousand expansions; return false to cancel.
     std::function<bool()> keepGoing;
 };

@@ -260,6 +260,8 @@ private:
         expanded_ += r.expanded;
         if (r.cancelled)
             throw SolveCancelled{};
+        if (r.exhausted)
+            exhausted_ = true;
         if (v_.search == SearchKind::PaperAStar && r.found && r.fuel_kg >= incumbent)
             r.found = false; // the paper's search only replaces a worse answer
         return r;
@@ -325,6 +327,8 @@ private:
             r.legs.push_back(leg);
         }
         r.feasible = t <= T_s_ * (1.0 + 1e-9);
+        if (exhausted_)
+            r.notes.push_back("the search stopped at its label limit before proving this optimal; the answer is the best found");
         if (!r.feasible)
             r.infeasibleReason = "the best path found takes " + formatNumber(t / 3600.0, 2) + " h";
         r.fuel_t = fuel / 1000.0;
@@ -346,6 +350,7 @@ private:
     bool timeDependent_ = false;
     std::vector<double> boundTimes_;
     long long expanded_ = 0;
+    bool exhausted_ = false;
     double lastFraction_ = 0.0;
     double lastLevel_ = 0.0;
     std::vector<PathStep> lastPath_;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The README's quick start: set up a Debian 12 machine, build, then
+#   packaging/dev.sh run    open the planner on the built-in Tokyo -> San Francisco
+#                           case (the CLI plan of it when there is no display)
+#   packaging/dev.sh test   build and pass the tests
+#   packaging/dev.sh asan   the tests once more under AddressSanitizer + UBSan
+# Idempotent: installs only missing packages, rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode="${1:-run}"
+case "$mode" in run|test|asan) ;; *) echo "usage: $0 run|test|asan" >&2; exit 2 ;; esac
+
+packages=(cmake ninja-build g++ pkg-config
+          qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev
+          libgdal-dev gdal-bin libproj-dev libeigen3-dev nlohmann-json3-dev libxml2-dev
+          libgtest-dev libbenchmark-dev libxml2-utils fonts-dejavu-core xvfb xauth dpkg-dev file)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "passage: installing ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+jobs="$(nproc)"
+configure() { # dir, extra args
+  local dir="$1"; shift
+  if [ ! -f "$dir/build.ninja" ]; then
+    cmake -S . -B "$dir" -G Ninja "$@"
+  fi
+  cmake --build "$dir" -j"$jobs"
+}
+
+case "$mode" in
+  run)
+    configure build/release -DCMAKE_BUILD_TYPE=Release
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x build/release/app/passage ]; then
+      exec build/release/app/passage
+    fi
+    echo "passage: no display; planning the paper case with the CLI"
+    exec build/release/app/passage-cli plan
+    ;;
+  test)
+    configure build/release -DCMAKE_BUILD_TYPE=Release
+    ctest --test-dir build/release --output-on-failure -j"$jobs" --timeout 600
+    ;;
+  asan)
+    configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPASSAGE_SANITIZE=ON -DPASSAGE_BUILD_BENCH=OFF
+    ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 1200
+    ;;
+esac

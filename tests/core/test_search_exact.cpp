@@ -1,0 +1,124 @@
+// The label search against brute force on grids small enough to enumerate
+// every route and every rpm choice.
+#include "environment/PaperEnvironment.h"
+#include "search/ArcCosts.h"
+#include "search/LabelSearch.h"
+#include "search/LagrangianBound.h"
+#include "strategy/LegModel.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+using namespace passage::core;
+
+namespace {
+
+struct Case {
+    Voyage voyage;
+    EnvironmentPtr env;
+    std::unique_ptr<RouteGrid> grid;
+    std::unique_ptr<RouteGraph> graph;
+    std::unique_ptr<LegModel> legs;
+    std::vector<double> rpm;
+    std::unique_ptr<ArcCosts> costs;
+};
+
+std::unique_ptr<Case> smallCase(double timeLimit_h)
+{
+    auto c = std::make_unique<Case>();
+    c->voyage.departure = {"A", {34.8, 140.2}};
+    c->voyage.arrival = {"B", {40.0, 160.0}};
+    c->voyage.grid = {5, 2, 40.0, 1};
+    c->voyage.timeLimit_h = timeLimit_h;
+    c->env = std::make_shared<PaperEnvironment>(PaperEnvironment::Settings{});
+    c->grid = std::make_unique<RouteGrid>(c->voyage.departure.position, c->voyage.arrival.position, c->voyage.grid);
+    c->graph = std::make_unique<RouteGraph>(*c->grid, 1);
+    c->legs = std::make_unique<LegModel>(c->voyage, c->env);
+    c->rpm = {66.0, 72.0, 78.0, 84.0};
+    const auto* legs = c->legs.get();
+    const auto levels = c->rpm;
+    c->costs = std::make_unique<ArcCosts>(*c->graph, 4, [legs, levels](const LegGeometry& g, int o, double t) {
+        return legs->atRps(g, levels[static_cast<size_t>(o)] / 60.0, t);
+    }, false);
+    return c;
+}
+
+// Every path and every rpm per leg: 5 stages, 5 nodes a side, 4 levels.
+double bruteForce(const ArcCosts& c, double T)
+{
+    const RouteGraph& g = c.graph();
+    double best = kInfinity;
+    std::function<void(int, double, double)> go = [&](int v, double t, double f) {
+        if (t > T || f >= best)
+            return;
+        if (v == g.target()) {
+            best = f;
+            return;
+        }
+        for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
+            for (int o = 0; o < c.options(); ++o)
+                if (c.tableTime_s(e, o) < kInfinity)
+                    go(g.edge(e).to, t + c.tableTime_s(e, o), f + c.tableFuel_kg(e, o));
+    };
+    go(g.source(), 0.0, 0.0);
+    return best;
+}
+
+} // namespace
+
+class ExactSearch : public ::testing::TestWithParam<double> {};
+
+TEST_P(ExactSearch, EveryKindMatchesBruteForceAndTheBoundHolds)
+{
+    auto c = smallCase(1000.0);
+    const double leastTime = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const double T = GetParam() * leastTime;
+    const double truth = bruteForce(*c->costs, T);
+    ASSERT_LT(truth, kInfinity);
+    const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+    EXPECT_LE(b.lowerBound_kg, truth * (1.0 + 1e-12));
+    EXPECT_GE(b.upperBound_kg, truth * (1.0 - 1e-12));
+    for (SearchKind kind : {SearchKind::AStar, SearchKind::Dijkstra}) {
+        for (bool pruning : {true, false}) {
+            LabelSearchOptions o;
+            o.kind = kind;
+            o.timeLimit_s = T;
+            o.bound = &b;
+            o.pruneWithBound = pruning;
+            const LabelSearchResult r = labelSearch(*c->costs, o);
+            ASSERT_TRUE(r.found);
+            EXPECT_NEAR(r.fuel_kg, truth, truth * 1e-12);
+            EXPECT_LE(r.time_s, T);
+            // The bound at every node holds for the path found.
+            double f = 0.0, t = 0.0;
+            for (const auto& s : r.path) {
+                const int v = c->graph->edge(s.edge).from;
+                EXPECT_LE(b.fuelToGoBound(v, T - t), r.fuel_kg - f + 1e-6);
+                f += c->costs->tableFuel_kg(s.edge, s.option);
+                t += c->costs->tableTime_s(s.edge, s.option);
+            }
+            EXPECT_NEAR(f, r.fuel_kg, 1e-6);
+        }
+    }
+    LabelSearchOptions paper;
+    paper.kind = SearchKind::PaperAStar;
+    paper.timeLimit_s = T;
+    paper.bound = &b;
+    paper.pruneWithBound = false;
+    const LabelSearchResult p = labelSearch(*c->costs, paper);
+    ASSERT_TRUE(p.found);
+    EXPECT_GE(p.fuel_kg, truth * (1.0 - 1e-12));
+}
+
+// Time limits as multiples of the least time: from tight (near the top rpm
+// everywhere) to loose (the least-fuel route at the lowest rpm meets it).
+INSTANTIATE_TEST_SUITE_P(TimeLimits, ExactSearch, ::testing::Values(1.0, 1.02, 1.07, 1.15, 1.3, 2.0));
+
+TEST(ExactSearch, ALimitBelowTheLeastTimeIsInfeasible)
+{
+    auto c = smallCase(10.0);
+    const LagrangianBound b = computeLagrangianBound(*c->costs, 10.0 * 3600.0);
+    EXPECT_FALSE(b.timeFeasible);
+    EXPECT_GT(b.leastTime_s, 10.0 * 3600.0);
+}

@@ -1,0 +1,102 @@
+#include "util/Error.h"
+#include "voyage/Voyage.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace passage::core;
+
+namespace {
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+nlohmann::json paper() { return voyagePresetJson("paper"); }
+
+} // namespace
+
+TEST(Voyage, PresetsRoundTrip)
+{
+    for (const auto& name : voyagePresetNames()) {
+        const Voyage v = voyageFromJson(voyagePresetJson(name), name);
+        const Voyage again = voyageFromJson(voyageToJson(v), name);
+        EXPECT_EQ(voyageToJson(v), voyageToJson(again));
+        EXPECT_DOUBLE_EQ(v.timeLimit_h, 240.0);
+        EXPECT_EQ(v.grid.stages, 40);
+        EXPECT_EQ(v.strategies.size(), 5U);
+    }
+    EXPECT_DOUBLE_EQ(voyageFromJson(voyagePresetJson("paper"), "p").speedLoss.cformK, 2.7);
+    EXPECT_DOUBLE_EQ(voyageFromJson(voyagePresetJson("paper-smooth"), "p").speedLoss.cformK, 22.0);
+    EXPECT_EQ(voyageFromJson(voyagePresetJson("paper-smooth"), "p").environment.bnAngleUnit, AngleUnit::Degrees);
+}
+
+TEST(Voyage, RangeLevels)
+{
+    EXPECT_EQ((Range{65, 90, 0.5}).levels().size(), 51U);
+    EXPECT_EQ((Range{17, 25, 0.1}).levels().size(), 81U);
+    EXPECT_DOUBLE_EQ((Range{17, 25, 0.1}).levels().back(), 25.0);
+}
+
+TEST(Voyage, BadValuesNameTheKey)
+{
+    auto with = [](const std::string& setting) {
+        return errorOf([&] {
+            nlohmann::json j = paper();
+            applySetting(j, setting);
+            voyageFromJson(j, "voyage file 'v.json'");
+        });
+    };
+    EXPECT_NE(with("grid.stages=0").find("grid.stages"), std::string::npos);
+    EXPECT_NE(with("grid.stages=2.5").find("whole number"), std::string::npos);
+    EXPECT_NE(with("time_limit_h=-1").find("time_limit_h"), std::string::npos);
+    EXPECT_NE(with("departure.lat=95").find("departure.lat"), std::string::npos);
+    EXPECT_NE(with("rpm.max=10").find("rpm.max"), std::string::npos);
+    EXPECT_NE(with("search=bfs").find("\"paper-astar\""), std::string::npos);
+    EXPECT_NE(with("speed_loss.weather_direction=sideways").find("speed_loss.weather_direction"), std::string::npos);
+    EXPECT_NE(with("grid.colour=1").find("grid.colour: unknown key"), std::string::npos);
+    EXPECT_NE(with("strategies=[\"fastest\"]").find("unknown strategy"), std::string::npos);
+    EXPECT_EQ(with("arrival.lat=34.8"), ""); // moved, still a different place: valid
+    const std::string same = errorOf([] {
+        nlohmann::json j = paper();
+        j["arrival"] = j["departure"];
+        voyageFromJson(j, "v.json");
+    });
+    EXPECT_NE(same.find("same place"), std::string::npos);
+    EXPECT_NE(same.find("v.json"), std::string::npos);
+}
+
+TEST(Voyage, SetParsesValuesAndRefusesUnknownPaths)
+{
+    nlohmann::json j = paper();
+    applySetting(j, "grid.stages=80");
+    applySetting(j, "environment.bn_angle_unit=degrees");
+    applySetting(j, "speed_loss.clip_gain=true");
+    const Voyage v = voyageFromJson(j, "x");
+    EXPECT_EQ(v.grid.stages, 80);
+    EXPECT_EQ(v.environment.bnAngleUnit, AngleUnit::Degrees);
+    EXPECT_TRUE(v.speedLoss.clipGain);
+    EXPECT_NE(errorOf([&] { applySetting(j, "nothing"); }).find("KEY=VALUE"), std::string::npos);
+    EXPECT_NE(errorOf([&] { applySetting(j, "weather.k=1"); }).find("unknown key 'weather'"), std::string::npos);
+    EXPECT_NE(errorOf([&] { applySetting(j, "time_limit_h.x=1"); }).find("not an object"), std::string::npos);
+}
+
+TEST(Voyage, MalformedFileNamesLineAndColumn)
+{
+    const std::string path = ::testing::TempDir() + "/bad_voyage.json";
+    {
+        std::ofstream out(path);
+        out << "{\n  \"time_limit_h\": 240,\n  \"grid\": {\"stages\": 40,,}\n}\n";
+    }
+    const std::string e = errorOf([&] { readVoyageFile(path); });
+    EXPECT_NE(e.find("bad_voyage.json"), std::string::npos) << e;
+    EXPECT_NE(e.find("line 3"), std::string::npos) << e;
+    EXPECT_NE(errorOf([] { readVoyageFile("/nonexistent/v.json"); }).find("cannot be opened"), std::string::npos);
+}
