@@ -92,7 +92,7 @@ std::string routeFormatExtension(RouteFormat format)
 std::optional<RouteFormat> routeFormatForPath(const std::string& path)
 {
     const std::string ext = lower(std::filesystem::path(path).extension().string());
-    if (ext == ".rtz")
+    if (ext == ".rtz" || ext == ".rtzp")
         return RouteFormat::Rtz11;
     if (ext == ".gpx")
         return RouteFormat::Gpx;

@@ -23,7 +23,8 @@ std::string routeFormatName(RouteFormat format);
 /// The file extension without dot: "rtz", "gpx", "geojson", "kml", "csv".
 std::string routeFormatExtension(RouteFormat format);
 /// The format a file name's extension stands for (".rtz" reads as any RTZ,
-/// ".json" as GeoJSON); nullopt for others.
+/// ".rtzp" as the RTZ inside an RTZP package, ".json" as GeoJSON); nullopt
+/// for others.
 std::optional<RouteFormat> routeFormatForPath(const std::string& path);
 
 } // namespace passage::core

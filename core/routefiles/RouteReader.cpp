@@ -4,6 +4,11 @@
 #include "routefiles/IsoTime.h"
 #include "util/Error.h"
 
+#include <cpl_string.h>
+#include <cpl_vsi.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +30,47 @@ std::string readWholeFile(const std::string& path, const std::string& where)
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
+}
+
+bool isRtzp(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".rtzp";
+}
+
+/// The one RTZ file at the root of an RTZP package (a ZIP archive, IEC 61174
+/// Ed. 4), read through GDAL's /vsizip/ so no ZIP library is needed.
+std::string readRtzpRoute(const std::string& path, const std::string& where, std::string& entryName)
+{
+    // Braces let /vsizip/ open an archive whose name does not end in .zip.
+    const std::string archive = "/vsizip/{" + path + "}";
+    char** entries = VSIReadDir(archive.c_str());
+    if (!entries)
+        throw InputError(where + ": is not a ZIP archive, expected an RTZP package holding one .rtz file");
+    std::vector<std::string> rtzEntries;
+    for (int i = 0; entries[i]; ++i) {
+        const std::string name = entries[i];
+        std::string lower = name;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (lower.size() > 4 && lower.compare(lower.size() - 4, 4, ".rtz") == 0)
+            rtzEntries.push_back(name);
+    }
+    CSLDestroy(entries);
+    if (rtzEntries.size() != 1)
+        throw InputError(where + ": holds " + std::to_string(rtzEntries.size())
+                         + " .rtz files at its root, expected exactly one");
+    entryName = rtzEntries.front();
+    VSILFILE* file = VSIFOpenL((archive + "/" + entryName).c_str(), "rb");
+    if (!file)
+        throw InputError(where + ": cannot read entry '" + entryName + "'");
+    std::string text;
+    char buf[65536];
+    std::size_t n;
+    while ((n = VSIFReadL(buf, 1, sizeof buf, file)) > 0)
+        text.append(buf, n);
+    VSIFCloseL(file);
+    return text;
 }
 
 } // namespace
@@ -92,7 +138,15 @@ Route routeFromText(const std::string& text, RouteFormat format, const std::stri
 Route readRoute(const std::string& path, RouteFormat format)
 {
     const std::string where = "route file '" + path + "'";
-    Route route = routeFromText(readWholeFile(path, where), format, where);
+    Route route;
+    if ((format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11) && isRtzp(path)) {
+        readWholeFile(path, where);  // the same message for a missing file or a directory
+        std::string entry;
+        const std::string text = readRtzpRoute(path, where, entry);
+        route = routeFromText(text, format, where + " entry '" + entry + "'");
+    } else {
+        route = routeFromText(readWholeFile(path, where), format, where);
+    }
     if (route.name.empty())
         route.name = std::filesystem::path(path).stem().string();
     return route;
@@ -103,7 +157,7 @@ Route readRoute(const std::string& path)
     const std::optional<RouteFormat> format = routeFormatForPath(path);
     if (!format)
         throw InputError("route file '" + path
-                         + "': unknown extension, expected .rtz, .gpx, .geojson, .json, .kml or .csv");
+                         + "': unknown extension, expected .rtz, .rtzp, .gpx, .geojson, .json, .kml or .csv");
     return readRoute(path, *format);
 }
 

@@ -7,8 +7,9 @@
 
 namespace passage::core {
 
-/// Reads a route file, the format taken from the extension (.rtz, .gpx,
-/// .geojson/.json, .kml, .csv). Throws InputError naming the file, the place
+/// Reads a route file, the format taken from the extension (.rtz, .rtzp,
+/// .gpx, .geojson/.json, .kml, .csv). An .rtzp package (ZIP) must hold one
+/// .rtz at its root; attachments are ignored. Throws InputError naming the file, the place
 /// (line, element, waypoint) and what was expected for: a missing or empty
 /// file, malformed XML/JSON/CSV, a wrong RTZ namespace, fewer than two
 /// waypoints, latitudes or longitudes out of range. Longitudes come back in

@@ -211,3 +211,27 @@ TEST(RtzReader, PassageWritesReadBackWithEveryValue)
         }
     }
 }
+
+TEST(RtzReader, RtzpPackagesGiveTheRouteInside)
+{
+    const std::string samples = routeDataDir() + "/rtz/samples/Rtzp/";
+    for (const auto& [package, loose] :
+         {std::pair{"Basic/defaultwaypoint.rtzp", "Basic/DefaultWaypoint.rtz"},
+          std::pair{"WithAttachments/rtzp_with_attachments.rtzp", "WithAttachments/source/rtzp_with_attachments.rtz"}}) {
+        const Route fromPackage = readRoute(samples + package);
+        const Route fromFile = readRoute(samples + loose);
+        EXPECT_GE(fromPackage.waypoints.size(), 2u) << package;
+        EXPECT_EQ(fromPackage.name, fromFile.name) << package;
+        expectSameRoute(fromFile, fromPackage, true, package);
+    }
+    ScratchDir dir;
+    const std::string notZip = dir.file("fake.rtzp");
+    writeText(notZip, "<route/>");
+    try {
+        readRoute(notZip);
+        ADD_FAILURE() << "read a non-ZIP .rtzp";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(notZip), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("ZIP"), std::string::npos) << e.what();
+    }
+}
