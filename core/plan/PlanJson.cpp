@@ -119,6 +119,21 @@ std::string planTable(const Plan& plan)
     return s.str();
 }
 
+std::vector<std::pair<std::string, std::string>> planProvenance(const Plan& plan)
+{
+    std::vector<std::pair<std::string, std::string>> p;
+    const nlohmann::json v = voyageToJson(plan.voyage);
+    p.emplace_back("generator", std::string("passage ") + PASSAGE_VERSION);
+    p.emplace_back("environment", plan.environmentDescription);
+    for (const char* key : {"speed_loss", "current_model", "power_model", "search", "sfoc_g_per_kwh", "grid", "land"})
+        if (v.contains(key))
+            p.emplace_back(key, v.at(key).dump());
+    for (const auto& s : plan.sources)
+        p.emplace_back("source", s.path + " sha256=" + s.sha256 + " reference=" + s.referenceTime + " valid=" +
+                                     s.firstValidTime + ".." + s.lastValidTime);
+    return p;
+}
+
 std::string legsCsv(const StrategyResult& r)
 {
     std::ostringstream s;

@@ -16,6 +16,10 @@ nlohmann::json resultToJson(const StrategyResult& result);
 /// The paper-like comparison table (Table 5) as fixed-width text.
 std::string planTable(const Plan& plan);
 
+/// Key/value provenance for exported route files: model settings and each
+/// data file with its SHA-256.
+std::vector<std::pair<std::string, std::string>> planProvenance(const Plan& plan);
+
 /// The per-leg table of one result as CSV (units in the header).
 std::string legsCsv(const StrategyResult& result);
 

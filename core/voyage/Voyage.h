@@ -84,6 +84,8 @@ struct Voyage {
     /// Land: "none", "default" (Natural Earth 1:50m shipped in resources/),
     /// or the path of a GDAL vector file.
     std::string land = "default";
+    /// The folder of the voyage file, for relative data paths (not saved).
+    std::string baseDirectory;
     double landSafetyDistance_nm = 0.0;
 };
 

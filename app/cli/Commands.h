@@ -1,0 +1,37 @@
+#pragma once
+// Shared pieces of passage-cli's commands.
+#include "voyage/Voyage.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace passage::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInfeasible = 3;
+
+/// The voyage options every planning command takes.
+struct VoyageArgs {
+    std::string voyageFile;
+    std::string preset;
+    std::vector<std::string> strategies;
+    std::vector<std::string> settings;
+};
+
+/// Takes --preset, --strategy and --set (and the positional voyage file)
+/// out of args, leaving the rest. Throws InputError for a second file.
+VoyageArgs takeVoyageArgs(std::vector<std::string>& args);
+
+/// The validated voyage: the file (or preset), then --set, then --strategy.
+core::Voyage loadVoyage(const VoyageArgs& a);
+
+int runPlan(std::vector<std::string> args);
+int runPreset(const std::vector<std::string>& args);
+int runSweep(std::vector<std::string> args);
+int runEvaluate(std::vector<std::string> args);
+
+} // namespace passage::cli

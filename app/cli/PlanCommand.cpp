@@ -1,0 +1,84 @@
+#include "cli/Commands.h"
+
+#include "plan/PlanJson.h"
+#include "plan/Planner.h"
+#include "routefiles/RouteFormat.h"
+#include "routefiles/RouteWriter.h"
+#include "util/AtomicFile.h"
+#include "util/Error.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace passage::cli {
+
+using namespace passage::core;
+
+int runPlan(std::vector<std::string> args)
+{
+    const VoyageArgs va = takeVoyageArgs(args);
+    std::string jsonOut, exportDir, formats = "geojson,csv";
+    bool quiet = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& s = args[i];
+        auto value = [&](const char* flag) -> std::string {
+            if (i + 1 >= args.size())
+                throw InputError(std::string("option ") + flag + ": missing value");
+            return args[++i];
+        };
+        if (s == "--json")
+            jsonOut = value("--json");
+        else if (s == "--export-dir")
+            exportDir = value("--export-dir");
+        else if (s == "--format")
+            formats = value("--format");
+        else if (s == "--quiet" || s == "-q")
+            quiet = true;
+        else if (!s.empty() && s[0] == '-')
+            throw InputError("unknown option '" + s + "'; see passage-cli --help");
+        else
+            throw InputError("unexpected argument '" + s + "': only one voyage file may be given");
+    }
+    const std::vector<RouteFormat> exportFormats = parseRouteFormats(formats);
+    const Voyage voyage = loadVoyage(va);
+    if (!exportDir.empty() && !std::filesystem::is_directory(exportDir))
+        throw InputError("--export-dir '" + exportDir + "': not a directory");
+
+    const Planner planner(voyage);
+    const Plan plan = planner.run();
+    if (!quiet)
+        std::cout << planTable(plan);
+    if (!jsonOut.empty())
+        writeFileAtomically(jsonOut, planToJson(plan).dump(2) + "\n");
+    if (!exportDir.empty()) {
+        ExportOptions options;
+        options.departureTimeIso = voyage.departureTime;
+        options.shipName = voyage.ship.name;
+        options.provenance = planProvenance(plan);
+        for (const auto& r : plan.results)
+            if (r.feasible)
+                exportResult(r, exportFormats, exportDir, options);
+    }
+    std::vector<std::string> infeasible;
+    for (const auto& r : plan.results)
+        if (!r.feasible)
+            infeasible.push_back(r.strategy + ": " + r.infeasibleReason);
+    if (!infeasible.empty()) {
+        std::cerr << "passage-cli: no route meets the constraints for " << infeasible.size() << " of "
+                  << plan.results.size() << " strategies:\n";
+        for (const auto& s : infeasible)
+            std::cerr << "  " << s << "\n";
+        return kExitInfeasible;
+    }
+    return kExitOk;
+}
+
+int runPreset(const std::vector<std::string>& args)
+{
+    if (args.size() != 1)
+        throw InputError("preset: expected one preset name (paper or paper-smooth)");
+    std::cout << voyagePresetJson(args[0]).dump(2) << "\n";
+    return kExitOk;
+}
+
+} // namespace passage::cli

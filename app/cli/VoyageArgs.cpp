@@ -1,0 +1,62 @@
+#include "cli/Commands.h"
+
+#include "util/Error.h"
+
+#include <filesystem>
+
+namespace passage::cli {
+
+using namespace passage::core;
+
+VoyageArgs takeVoyageArgs(std::vector<std::string>& args)
+{
+    VoyageArgs a;
+    std::vector<std::string> rest;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& s = args[i];
+        auto value = [&](const char* flag) -> std::string {
+            if (i + 1 >= args.size())
+                throw InputError(std::string("option ") + flag + ": missing value");
+            return args[++i];
+        };
+        if (s == "--strategy")
+            a.strategies.push_back(value("--strategy"));
+        else if (s == "--set")
+            a.settings.push_back(value("--set"));
+        else if (s == "--preset")
+            a.preset = value("--preset");
+        else if (!s.empty() && s[0] != '-' && a.voyageFile.empty() && (rest.empty() || rest.back()[0] != '-'))
+            a.voyageFile = s;
+        else
+            rest.push_back(s);
+    }
+    if (!a.voyageFile.empty() && !a.preset.empty())
+        throw InputError("give either a voyage file or --preset, not both");
+    args = rest;
+    return a;
+}
+
+Voyage loadVoyage(const VoyageArgs& a)
+{
+    nlohmann::json doc;
+    std::string where;
+    std::string baseDirectory;
+    if (!a.voyageFile.empty()) {
+        doc = readVoyageFile(a.voyageFile);
+        where = "voyage file '" + a.voyageFile + "'";
+        baseDirectory = std::filesystem::absolute(a.voyageFile).parent_path().string();
+    } else {
+        const std::string preset = a.preset.empty() ? "paper" : a.preset;
+        doc = voyagePresetJson(preset);
+        where = "preset '" + preset + "'";
+    }
+    for (const auto& s : a.settings)
+        applySetting(doc, s);
+    if (!a.strategies.empty())
+        doc["strategies"] = a.strategies;
+    Voyage v = voyageFromJson(doc, where);
+    v.baseDirectory = baseDirectory;
+    return v;
+}
+
+} // namespace passage::cli
