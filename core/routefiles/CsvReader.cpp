@@ -152,7 +152,7 @@ Route csvRouteFromText(const std::string& text, const std::string& where)
         if (utcCol && !rec.fields[*utcCol].empty())
             wp.etaUtc = rec.fields[*utcCol];
         if (geomCol && rec.fields[*geomCol] == "Loxodrome")
-            wp.geometryToNext = LegGeometry::Loxodrome;
+            wp.geometryToNext = LegLineType::Loxodrome;
         route.waypoints.push_back(std::move(wp));
     }
     return route;

@@ -41,7 +41,7 @@ std::string csvText(const Route& route)
                           + csvField(absoluteEta(route, i).value_or("")) + ",";
         if (hasLeg) {
             const GeodesicInverse g = geodesicInverse(wp.position, wps[i + 1].position);
-            row += std::string(wp.geometryToNext == LegGeometry::Orthodrome ? "Orthodrome" : "Loxodrome") + ","
+            row += std::string(wp.geometryToNext == LegLineType::Orthodrome ? "Orthodrome" : "Loxodrome") + ","
                    + formatNumber(g.initialBearing_deg, 3) + "," + formatNumber(g.distance_m / kMetresPerNauticalMile, 6)
                    + "," + cell(wp.speedMin_kn) + "," + cell(wp.speedMax_kn) + "," + cell(wp.rpm) + ","
                    + cell(wp.stw_kn) + "," + cell(wp.speed_kn) + "," + cell(wp.power_kw) + "," + cell(wp.fuel_t);

@@ -68,7 +68,7 @@ RouteWaypoint waypointFromPoint(const Json& feature, const LatLon& position, con
     wp.power_kw = numberProperty(props, "power_kw", place);
     wp.fuel_t = numberProperty(props, "fuel_t", place);
     if (stringProperty(props, "geometry_to_next") == "Loxodrome")
-        wp.geometryToNext = LegGeometry::Loxodrome;
+        wp.geometryToNext = LegLineType::Loxodrome;
     return wp;
 }
 

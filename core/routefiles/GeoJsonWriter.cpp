@@ -75,7 +75,7 @@ Json pointFeature(const Route& route, std::size_t i)
         optionalProperty(props, "rpm", wp.rpm);
         optionalProperty(props, "power_kw", wp.power_kw);
         optionalProperty(props, "fuel_t", wp.fuel_t);
-        props["geometry_to_next"] = wp.geometryToNext == LegGeometry::Orthodrome ? "Orthodrome" : "Loxodrome";
+        props["geometry_to_next"] = wp.geometryToNext == LegLineType::Orthodrome ? "Orthodrome" : "Loxodrome";
     }
     Json geometry{{"type", "Point"}, {"coordinates", position({wp.position.lat_deg, normaliseLongitude(wp.position.lon_deg)})}};
     return Json{{"type", "Feature"}, {"properties", props}, {"geometry", geometry}};

@@ -48,7 +48,7 @@ RouteWaypoint readPoint(const XmlDocument& doc, const xmlNode* pt, std::size_t i
         wp.fuel_t = passageValue(doc, ext, "fuel_t", what);
         const std::vector<xmlNode*> g = descendantsInNamespace(ext, kPassageNamespace, "geometry");
         if (!g.empty())
-            wp.geometryToNext = elementText(g.front()) == "Loxodrome" ? LegGeometry::Loxodrome : LegGeometry::Orthodrome;
+            wp.geometryToNext = elementText(g.front()) == "Loxodrome" ? LegLineType::Loxodrome : LegLineType::Orthodrome;
     }
     return wp;
 }

@@ -79,7 +79,7 @@ std::string gpxText(const Route& route)
             optionalValue(w, "power_kw", wp.power_kw);
             optionalValue(w, "fuel_t", wp.fuel_t);
             w.textElement(passageName("geometry"),
-                          wp.geometryToNext == LegGeometry::Orthodrome ? "Orthodrome" : "Loxodrome");
+                          wp.geometryToNext == LegLineType::Orthodrome ? "Orthodrome" : "Loxodrome");
         }
         w.endElement();
         w.endElement();

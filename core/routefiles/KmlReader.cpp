@@ -128,7 +128,7 @@ Route kmlRouteFromText(const std::string& text, const std::string& where)
             wp.power_kw = dataNumber(doc, pm, values, "power_kw", what);
             wp.fuel_t = dataNumber(doc, pm, values, "fuel_t", what);
             if (const auto g = values.find("geometry_to_next"); g != values.end() && g->second == "Loxodrome")
-                wp.geometryToNext = LegGeometry::Loxodrome;
+                wp.geometryToNext = LegLineType::Loxodrome;
             fromPoints.push_back(std::move(wp));
         } else if (lineParts.empty()) {
             std::vector<const xmlNode*> lines;

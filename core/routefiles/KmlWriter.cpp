@@ -79,7 +79,7 @@ void writeWaypoint(XmlWriter& w, const Route& route, std::size_t i)
         optionalData(w, "rpm", wp.rpm);
         optionalData(w, "power_kw", wp.power_kw);
         optionalData(w, "fuel_t", wp.fuel_t);
-        data(w, "geometry_to_next", wp.geometryToNext == LegGeometry::Orthodrome ? "Orthodrome" : "Loxodrome");
+        data(w, "geometry_to_next", wp.geometryToNext == LegLineType::Orthodrome ? "Orthodrome" : "Loxodrome");
     }
     w.endElement();
     w.startElement("Point");

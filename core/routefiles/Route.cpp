@@ -14,11 +14,11 @@ namespace {
 // same ends lies within metres of it, so the leg is written as a Loxodrome.
 constexpr double kRhumbEquivalentCourseChange_deg = 0.05;
 
-LegGeometry geometryOf(const LatLon& from, const LatLon& to)
+LegLineType geometryOf(const LatLon& from, const LatLon& to)
 {
     const GeodesicInverse g = geodesicInverse(from, to);
     const double change_deg = std::abs(longitudeDifference(g.initialBearing_deg, g.finalBearing_deg));
-    return change_deg < kRhumbEquivalentCourseChange_deg ? LegGeometry::Loxodrome : LegGeometry::Orthodrome;
+    return change_deg < kRhumbEquivalentCourseChange_deg ? LegLineType::Loxodrome : LegLineType::Orthodrome;
 }
 
 std::string describe(double v)

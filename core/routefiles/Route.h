@@ -15,7 +15,7 @@ struct StrategyResult;
 /// How a leg is to be steered. Passage plans sail geodesics; a leg whose
 /// course barely changes along the geodesic is written as a rhumb line, the
 /// convention every ECDIS handles (see routeFromResult).
-enum class LegGeometry { Orthodrome, Loxodrome };
+enum class LegLineType { Orthodrome, Loxodrome };
 
 /// One turning point of a route. The leg values describe the leg that starts
 /// at this waypoint and ends at the next; they are unset on the last waypoint
@@ -33,7 +33,7 @@ struct RouteWaypoint {
     std::optional<double> rpm;
     std::optional<double> power_kw;      ///< duration-weighted mean
     std::optional<double> fuel_t;        ///< fuel burnt on the leg
-    LegGeometry geometryToNext = LegGeometry::Orthodrome;
+    LegLineType geometryToNext = LegLineType::Orthodrome;
 };
 
 /// A neutral route: what the exchange formats have in common, plus the

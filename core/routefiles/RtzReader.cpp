@@ -21,15 +21,15 @@ bool isRtzNamespace(const std::string& ns)
     return false;
 }
 
-std::optional<LegGeometry> geometryAttribute(const XmlDocument& doc, const xmlNode* leg, const std::string& what)
+std::optional<LegLineType> geometryAttribute(const XmlDocument& doc, const xmlNode* leg, const std::string& what)
 {
     const std::optional<std::string> text = attributeText(leg, "geometryType");
     if (!text)
         return std::nullopt;
     if (*text == "Orthodrome")
-        return LegGeometry::Orthodrome;
+        return LegLineType::Orthodrome;
     if (*text == "Loxodrome")
-        return LegGeometry::Loxodrome;
+        return LegLineType::Loxodrome;
     throw InputError(doc.place(leg) + what + ": geometryType '" + *text + "', expected Loxodrome or Orthodrome");
 }
 
@@ -87,7 +87,7 @@ void readPassageLeg(const XmlDocument& doc, const xmlNode* ext, RouteWaypoint& l
 /// Waypoints in file order, and the index of each waypoint id.
 std::map<long long, std::size_t> readWaypoints(const XmlDocument& doc, const xmlNode* waypoints, Route& route)
 {
-    LegGeometry defaultGeometry = LegGeometry::Loxodrome;  // RTZ's default when a leg says nothing
+    LegLineType defaultGeometry = LegLineType::Loxodrome;  // RTZ's default when a leg says nothing
     if (const xmlNode* def = firstChildElement(waypoints, "defaultWaypoint"))
         if (const xmlNode* leg = firstChildElement(def, "leg"))
             defaultGeometry = geometryAttribute(doc, leg, "defaultWaypoint").value_or(defaultGeometry);

@@ -120,7 +120,7 @@ void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10)
         if (legStart) {
             w.startElement("leg");
             w.attribute("geometryType",
-                        legStart->geometryToNext == LegGeometry::Orthodrome ? "Orthodrome" : "Loxodrome");
+                        legStart->geometryToNext == LegLineType::Orthodrome ? "Orthodrome" : "Loxodrome");
             if (legStart->speedMin_kn)
                 w.attribute("speedMin", std::max(0.0, *legStart->speedMin_kn));
             if (legStart->speedMax_kn)

@@ -128,7 +128,7 @@ RouteWaypoint mergedLeg(const std::vector<RouteWaypoint>& wps, std::size_t start
         merged.speed_kn = distance_nm / total_h;
     else
         merged.speed_kn = mean(&RouteWaypoint::speed_kn);
-    merged.geometryToNext = LegGeometry::Orthodrome;
+    merged.geometryToNext = LegLineType::Orthodrome;
     return merged;
 }
 

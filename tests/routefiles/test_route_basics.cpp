@@ -59,8 +59,8 @@ TEST(RouteFromResult, OneWaypointPerLegEndWithScheduleAndLegValues)
     const Route short_ = routeFromResult(equator, "r", "2026-12-14T18:00:00Z");
     EXPECT_EQ(*short_.waypoints[1].etaUtc, "2026-12-15T04:30:00Z");
     // A long east-west leg at 47N is a great circle; a meridian leg is a rhumb line too.
-    EXPECT_EQ(route.waypoints[20].geometryToNext, LegGeometry::Orthodrome);
-    EXPECT_EQ(short_.waypoints[0].geometryToNext, LegGeometry::Loxodrome);  // along the equator
+    EXPECT_EQ(route.waypoints[20].geometryToNext, LegLineType::Orthodrome);
+    EXPECT_EQ(short_.waypoints[0].geometryToNext, LegLineType::Loxodrome);  // along the equator
 }
 
 TEST(RouteFromResult, RejectsEmptyResultsAndBadDepartureTimes)

@@ -138,8 +138,8 @@ TEST(RtzReader, KnownSamplesReadAsTheyAre)
     // Speeds come from the manual schedule (the calculated one has none).
     EXPECT_DOUBLE_EQ(*r11.waypoints[1].speed_kn, 20.0);
     // defaultWaypoint says Orthodrome; the waypoint "Pilots" ends a Loxodrome leg.
-    EXPECT_EQ(r11.waypoints[0].geometryToNext, LegGeometry::Loxodrome);
-    EXPECT_EQ(r11.waypoints[1].geometryToNext, LegGeometry::Orthodrome);
+    EXPECT_EQ(r11.waypoints[0].geometryToNext, LegLineType::Loxodrome);
+    EXPECT_EQ(r11.waypoints[1].geometryToNext, LegLineType::Orthodrome);
     EXPECT_DOUBLE_EQ(*r11.waypoints[1].speedMin_kn, 15.0);
 }
 

@@ -137,7 +137,7 @@ TEST(WaypointReduction, GreatCircleWithOneRpmIsOneLeg)
                                             "great-circle-fixed-rpm");
     const Route reduced = reduceWaypoints(routeFromResult(plan, "gc", ""));
     ASSERT_EQ(reduced.waypoints.size(), 2u);
-    EXPECT_EQ(reduced.waypoints[0].geometryToNext, LegGeometry::Orthodrome);
+    EXPECT_EQ(reduced.waypoints[0].geometryToNext, LegLineType::Orthodrome);
     EXPECT_NEAR(*reduced.waypoints[0].fuel_t, plan.fuel_t, 1e-9 * plan.fuel_t);
     EXPECT_NEAR(*reduced.waypoints[0].speed_kn * plan.eta_h, plan.distance_nm, 1e-6 * plan.distance_nm);
 }
