@@ -1,6 +1,9 @@
 #include "plan/Planner.h"
 
+#include "environment/GriddedEnvironment.h"
 #include "environment/PaperEnvironment.h"
+#include "geo/Geodesy.h"
+#include "land/LandMask.h"
 #include "search/RouteGraph.h"
 #include "strategy/LegModel.h"
 #include "strategy/StrategySolver.h"
@@ -9,11 +12,186 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 namespace passage::core {
+namespace {
+
+std::string fixed(double v, int decimals)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    return text;
+}
+
+std::string describePosition(const LatLon& p)
+{
+    return fixed(std::fabs(p.lat_deg), 3) + (p.lat_deg < 0 ? "S " : "N ") + fixed(std::fabs(p.lon_deg), 3) +
+           (p.lon_deg < 0 ? "W" : "E");
+}
+
+/// The land file a voyage names, resolved against its folder; empty for none.
+std::string landPath(const Voyage& v)
+{
+    if (v.land == "none")
+        return {};
+    if (v.land == "default")
+        return defaultLandPath();
+    std::filesystem::path p(v.land);
+    if (p.is_relative() && !v.baseDirectory.empty())
+        p = std::filesystem::path(v.baseDirectory) / p;
+    return p.lexically_normal().string();
+}
+
+/// Land polygons are read once per file per process: the window plans again
+/// on every change, and reading and indexing the 1:50m coast takes longer
+/// than a whole static solve. A failed read is not cached, so a file fixed
+/// on disk is read again.
+LandMaskPtr landFor(const Voyage& v)
+{
+    const std::string path = landPath(v);
+    if (path.empty())
+        return nullptr;
+    static std::mutex mutex;
+    static std::map<std::string, LandMaskPtr> cache;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(path); it != cache.end())
+        return it->second;
+    auto mask = std::make_shared<const LandMask>(LandMask::load(path));
+    cache.emplace(path, mask);
+    return mask;
+}
+
+void requirePortAtSea(const LandMask& land, const Port& port, const char* which)
+{
+    if (land.isLand(port.position))
+        throw InputError(std::string(which) + " " + (port.name.empty() ? "" : "'" + port.name + "' ") + "at " +
+                         describePosition(port.position) + " is on land (" + land.sourceName() +
+                         "); expected a position at sea, e.g. off the port's entrance");
+}
+
+bool samePlace(const LatLon& a, const LatLon& b)
+{
+    return std::fabs(a.lat_deg - b.lat_deg) < 1e-9 && std::fabs(longitudeDifference(a.lon_deg, b.lon_deg)) < 1e-9;
+}
+
+/// A leg is usable when it crosses no land and keeps the safety distance;
+/// within the safety distance of the departure or arrival the leg need only
+/// stay off the land, since the ports themselves lie closer to the coast
+/// than any useful safety distance (Tokyo's departure point is 14.7 nm off).
+bool legAtSea(const LandMask& land, const Voyage& v, const LatLon& a, const LatLon& b)
+{
+    const double safety_nm = v.landSafetyDistance_nm;
+    if (safety_nm <= 0.0)
+        return !land.segmentCrossesLand(a, b, 0.0);
+    const bool fromPort = samePlace(a, v.departure.position);
+    const bool toPort = samePlace(b, v.arrival.position);
+    if (!fromPort && !toPort)
+        return !land.segmentCrossesLand(a, b, safety_nm);
+    if (land.segmentCrossesLand(a, b, 0.0))
+        return false;
+    const double length_nm = geodesicInverse(a, b).distance_m / kMetresPerNauticalMile;
+    double f0 = fromPort ? safety_nm / length_nm : 0.0;
+    double f1 = toPort ? 1.0 - safety_nm / length_nm : 1.0;
+    if (f0 >= f1)
+        return true;
+    return !land.segmentCrossesLand(geodesicInterpolate(a, b, f0), geodesicInterpolate(a, b, f1), safety_nm);
+}
+
+bool nodeAtSea(const LandMask& land, const Voyage& v, const LatLon& p)
+{
+    if (land.isLand(p))
+        return false;
+    if (v.landSafetyDistance_nm <= 0.0 || samePlace(p, v.departure.position) || samePlace(p, v.arrival.position))
+        return true;
+    return land.distanceToLand_nm(p, v.landSafetyDistance_nm + 1.0) > v.landSafetyDistance_nm;
+}
+
+/// True when some path joins the departure to the arrival.
+bool connected(const RouteGraph& g)
+{
+    std::vector<char> seen(static_cast<size_t>(g.nodeCount()), 0);
+    std::vector<int> stack{g.source()};
+    seen[static_cast<size_t>(g.source())] = 1;
+    while (!stack.empty()) {
+        const int v = stack.back();
+        stack.pop_back();
+        if (v == g.target())
+            return true;
+        for (int e = g.outBegin(v); e < g.outEnd(v); ++e) {
+            const int w = g.edge(e).to;
+            if (!seen[static_cast<size_t>(w)]) {
+                seen[static_cast<size_t>(w)] = 1;
+                stack.push_back(w);
+            }
+        }
+    }
+    return false;
+}
+
+/// Which hard limits are set and how many edges of the grid they close, for
+/// the result: at all departure times considered, or only at some.
+std::vector<std::string> limitNotes(const Voyage& v, const LegModel& legs, const RouteGraph& g, const Environment& env)
+{
+    std::vector<std::string> notes;
+    if (!v.limits.any())
+        return notes;
+    std::vector<double> times{0.0};
+    if (env.timeDependent()) {
+        times.clear();
+        const double step_s = 3.0 * 3600.0;
+        for (double t = 0.0; t <= v.timeLimit_h * 3600.0 + 1e-6; t += step_s)
+            times.push_back(t);
+    }
+    struct Count {
+        int always = 0;
+        int sometimes = 0;
+    };
+    Count count[2];
+    bool waveHeightKnown = false;
+    for (int e = 0; e < g.edgeCount(); ++e) {
+        int brokenAlways = 3, brokenSometimes = 0;
+        for (double t : times) {
+            int broken = 0;
+            for (const LegSample& s : g.geometry(e).samples) {
+                const Conditions c = env.at(s.midpoint, t);
+                waveHeightKnown = waveHeightKnown || !std::isnan(c.waveHeight_m);
+                broken |= legs.limitsBroken(c);
+            }
+            brokenAlways &= broken;
+            brokenSometimes |= broken;
+        }
+        for (int i = 0; i < 2; ++i) {
+            count[i].always += (brokenAlways >> i) & 1;
+            count[i].sometimes += (brokenSometimes >> i) & 1;
+        }
+    }
+    const std::string edges = " of " + std::to_string(g.edgeCount()) + " legs of the grid";
+    auto describe = [&](int i, const std::string& what) {
+        if (!env.timeDependent())
+            return what + ": excludes " + std::to_string(count[i].always) + edges;
+        return what + ": excludes " + std::to_string(count[i].sometimes) + edges + " at some time within " +
+               fixed(v.timeLimit_h, 0) + " h of departure (" + std::to_string(count[i].always) + " at every time)";
+    };
+    if (v.limits.maxBeaufort)
+        notes.push_back(describe(0, "limit max_beaufort " + fixed(*v.limits.maxBeaufort, 1)));
+    if (v.limits.maxWaveHeight_m) {
+        notes.push_back(describe(1, "limit max_wave_height_m " + fixed(*v.limits.maxWaveHeight_m, 1)));
+        if (!waveHeightKnown)
+            notes.push_back("limit max_wave_height_m is set but the environment gives no wave height: it excludes nothing");
+    }
+    return notes;
+}
+
+} // namespace
 
 const StrategyResult* Plan::find(const std::string& strategy) const
 {
@@ -37,6 +215,14 @@ EnvironmentPtr makeEnvironment(const Voyage& v)
         s.semiAxisLat_deg = v.environment.gyreSemiAxisLat_deg;
         return std::make_shared<PaperEnvironment>(s);
     }
+    if (v.environment.source == "files") {
+        nlohmann::json e = v.environment.extra.is_object() ? v.environment.extra : nlohmann::json::object();
+        std::optional<std::string> departure;
+        if (!v.departureTime.empty())
+            departure = v.departureTime;
+        return std::make_shared<GriddedEnvironment>(
+            GriddedEnvironmentOptions::fromJson(e, v.baseDirectory, departure));
+    }
     throw InputError("environment.source: \"" + v.environment.source + "\" is not supported by this build");
 }
 
@@ -45,7 +231,25 @@ Planner::Planner(Voyage voyage) : Planner(voyage, makeEnvironment(voyage)) {}
 Planner::Planner(Voyage voyage, EnvironmentPtr environment)
     : voyage_(std::move(voyage)), environment_(std::move(environment))
 {
-    grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid);
+    const LandMaskPtr land = landFor(voyage_);
+    std::function<bool(const LatLon&)> usable;
+    if (land) {
+        requirePortAtSea(*land, voyage_.departure, "departure");
+        requirePortAtSea(*land, voyage_.arrival, "arrival");
+        usable = [&](const LatLon& p) { return nodeAtSea(*land, voyage_, p); };
+    }
+    grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
+    if (const auto* gridded = dynamic_cast<const GriddedEnvironment*>(environment_.get())) {
+        // The data must hold every node a route may pass and the whole time
+        // window, or legs would silently meet NaN and look unusable. Nodes on
+        // land are left out: a regional sea model need not reach inland.
+        std::vector<LatLon> corridor;
+        for (int k = 0; k <= grid_->stages(); ++k)
+            for (int i = grid_->minLateral(k); i <= grid_->maxLateral(k); ++i)
+                if (grid_->usable(k, i))
+                    corridor.push_back(grid_->node(k, i));
+        gridded->requireCoverage(corridor, 0.0, voyage_.timeLimit_h * 3600.0);
+    }
 }
 
 Plan Planner::run(const ProgressCallback& progress) const
@@ -58,8 +262,32 @@ Plan Planner::run(const ProgressCallback& progress) const
     plan.notes = environment_->notes();
 
     const LegModel legs(voyage_, environment_);
-    const RouteGraph full(*grid_, voyage_.environment.samplesPerLeg);
-    const RouteGraph centre(*grid_, voyage_.environment.samplesPerLeg, true);
+    const LandMaskPtr land = landFor(voyage_);
+    std::function<bool(const LatLon&, const LatLon&)> atSea;
+    if (land)
+        atSea = [&](const LatLon& a, const LatLon& b) { return legAtSea(*land, voyage_, a, b); };
+    const RouteGraph full(*grid_, voyage_.environment.samplesPerLeg, false, atSea);
+    const RouteGraph centre(*grid_, voyage_.environment.samplesPerLeg, true, atSea);
+    const bool fullOpen = connected(full);
+    const bool centreOpen = connected(centre);
+    const std::string safety =
+        voyage_.landSafetyDistance_nm > 0.0 ? " keeping " + fixed(voyage_.landSafetyDistance_nm, 1) + " nm off the coast" : "";
+    const std::string noSeaRoute =
+        "no sea route within ±" + fixed(voyage_.grid.lateralNodes * voyage_.grid.lateralSpacing_nm, 0) +
+        " nm of the great circle" + safety + "; widen grid.lateral_nodes or grid.lateral_spacing_nm";
+    const std::string greatCircleBlocked = "the great circle crosses land" + safety + " (" +
+                                           (land ? land->sourceName() : std::string()) + ")";
+    if (land) {
+        int landNodes = 0;
+        for (int k = 0; k <= grid_->stages(); ++k)
+            for (int i = grid_->minLateral(k); i <= grid_->maxLateral(k); ++i)
+                landNodes += grid_->usable(k, i) ? 0 : 1;
+        plan.notes.push_back("land: " + land->sourceName() + "; " + std::to_string(landNodes) + " of " +
+                             std::to_string(grid_->nodeCount()) + " grid nodes on land or within the safety distance" +
+                             (fullOpen && !centreOpen ? "; the great circle crosses land" : ""));
+    }
+    for (auto& note : limitNotes(voyage_, legs, full, *environment_))
+        plan.notes.push_back(note);
 
     std::vector<std::string> requested = voyage_.strategies.empty() ? allStrategyNames() : voyage_.strategies;
     // The great circle at fixed rpm is always solved: it is the reference
@@ -87,6 +315,12 @@ Plan Planner::run(const ProgressCallback& progress) const
         ctx.greatCircleGraph = &centre;
         ctx.threads = threads;
         const std::string& name = order[i];
+        const bool onGreatCircle = name.rfind("great-circle", 0) == 0;
+        if (!fullOpen || (onGreatCircle && !centreOpen)) {
+            solved[i].strategy = name;
+            solved[i].infeasibleReason = !fullOpen ? noSeaRoute : greatCircleBlocked;
+            return;
+        }
         ctx.progress = [&, i](double f) {
             if (cancelled.load())
                 return false;

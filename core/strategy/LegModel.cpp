@@ -37,8 +37,19 @@ LegModel::LegModel(const Voyage& v, EnvironmentPtr environment)
       sfoc_g_per_kWh_(v.sfoc_g_per_kWh),
       rpsMin_(v.rpm.min / 60.0),
       rpsMax_(v.rpm.max / 60.0),
-      clampAtRpmLimit_(v.fixedSpeedClampAtRpmLimit)
+      clampAtRpmLimit_(v.fixedSpeedClampAtRpmLimit),
+      limits_(v.limits)
 {
+}
+
+int LegModel::limitsBroken(const Conditions& c) const
+{
+    int broken = 0;
+    if (limits_.maxBeaufort && c.beaufort > *limits_.maxBeaufort + 1e-9)
+        broken |= 1;
+    if (limits_.maxWaveHeight_m && c.waveHeight_m > *limits_.maxWaveHeight_m)
+        broken |= 2;
+    return broken;
 }
 
 double LegModel::weatherAngle(double course_deg, const Conditions& c) const
@@ -82,7 +93,7 @@ LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, do
 {
     Piece p;
     const double calm = ship_.calmSpeed_mps(rps);
-    if (!(calm > 0.0) || std::isnan(c.beaufort))
+    if (!(calm > 0.0) || std::isnan(c.beaufort) || limitsBroken(c) != 0)
         return p;
     p.bn = c.beaufort;
     p.angle_deg = weatherAngle(s.course_deg, c);

@@ -67,6 +67,11 @@ public:
     /// conditions met (0 head … 180 following).
     double weatherAngle(double course_deg, const Conditions& c) const;
 
+    /// Which of the voyage's hard limits (SeaLimits) the conditions break:
+    /// bit 1 Beaufort, bit 2 wave height; 0 when none. A missing wave
+    /// height (NaN) breaks no limit: the data cannot say.
+    int limitsBroken(const Conditions& c) const;
+
     const ShipModel& ship() const { return ship_; }
     const SpeedLossModel& speedLoss() const { return loss_; }
     const EnvironmentPtr& environment() const { return environment_; }
@@ -97,6 +102,7 @@ private:
     double rpsMin_;
     double rpsMax_;
     bool clampAtRpmLimit_;
+    SeaLimits limits_;
 };
 
 } // namespace passage::core

@@ -273,7 +273,7 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
             g.finish();
         }
         v.environment.samplesPerLeg = e.integer("samples_per_leg", v.environment.samplesPerLeg, 1, 50);
-        for (const char* key : {"files", "variables", "bn_from"})
+        for (const char* key : {"files", "variables", "bn_from", "beaufort_scale"})
             if (e.has(key))
                 v.environment.extra[key] = e.raw(key);
         if (v.environment.source == "files" && !v.environment.extra.contains("files"))
@@ -303,6 +303,14 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
     if (v.land.empty())
         r.fail("land", "expected \"none\", \"default\" or the path of a vector file, got an empty string");
     v.landSafetyDistance_nm = r.number("land_safety_distance_nm", v.landSafetyDistance_nm, 0.0, 200.0);
+    if (r.has("limits")) {
+        Reader l = r.object("limits");
+        if (l.has("max_beaufort"))
+            v.limits.maxBeaufort = l.number("max_beaufort", 12.0, 0.0, 12.0);
+        if (l.has("max_wave_height_m"))
+            v.limits.maxWaveHeight_m = l.number("max_wave_height_m", 30.0, 0.0, 30.0);
+        l.finish();
+    }
     r.finish();
 
     // Rpm levels must give a calm-water speed: the curve must be defined there.
@@ -355,6 +363,14 @@ nlohmann::json voyageToJson(const Voyage& v)
         j["departure_time"] = v.departureTime;
     j["land"] = v.land;
     j["land_safety_distance_nm"] = v.landSafetyDistance_nm;
+    // Always written (empty = no limit) so that --set limits.max_beaufort=7
+    // finds its parent key on a saved voyage or a preset.
+    nlohmann::json limits = nlohmann::json::object();
+    if (v.limits.maxBeaufort)
+        limits["max_beaufort"] = *v.limits.maxBeaufort;
+    if (v.limits.maxWaveHeight_m)
+        limits["max_wave_height_m"] = *v.limits.maxWaveHeight_m;
+    j["limits"] = limits;
     return j;
 }
 

@@ -45,7 +45,7 @@ struct SpeedLossSettings {
 };
 
 struct EnvironmentSettings {
-    std::string source = "paper";      ///< "paper", "calm" (and "files" in a later issue)
+    std::string source = "paper";      ///< "paper", "calm" or "files"
     AngleUnit bnAngleUnit = AngleUnit::Radians;
     double currentSpeed_mps = 0.2;
     double gyreCentreLat_deg = 40.0;
@@ -53,7 +53,17 @@ struct EnvironmentSettings {
     double gyreSemiAxisLon_deg = 40.0;
     double gyreSemiAxisLat_deg = 15.0;
     int samplesPerLeg = 1;
-    nlohmann::json extra;              ///< keys for file-based environments (issue 4)
+    /// Keys of file-based environments ("files", "variables", "bn_from",
+    /// "beaufort_scale"), passed as they are to GriddedEnvironmentOptions.
+    nlohmann::json extra;
+};
+
+/// Hard limits of the sea a leg may be sailed in (absent = no limit). A leg
+/// that meets more than a limit at any of its sample points is not used.
+struct SeaLimits {
+    std::optional<double> maxBeaufort;
+    std::optional<double> maxWaveHeight_m;
+    bool any() const { return maxBeaufort.has_value() || maxWaveHeight_m.has_value(); }
 };
 
 /// A validated voyage: every field in range. Units as named.
@@ -87,6 +97,7 @@ struct Voyage {
     /// The folder of the voyage file, for relative data paths (not saved).
     std::string baseDirectory;
     double landSafetyDistance_nm = 0.0;
+    SeaLimits limits;
 };
 
 /// All strategy names, in the order results are reported.
