@@ -1,0 +1,177 @@
+// passage-cli with forecast files: bad inputs stop with exit 2, a message
+// naming the culprit and no output file; sweep finds the departure that
+// lets a moving storm pass.
+#include "SyntheticForecast.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+using passage::test::NetcdfVariable;
+using passage::test::SyntheticGrid;
+
+namespace {
+
+struct CliRun {
+    int status = -1;
+    std::string output; // stdout and stderr together
+};
+
+CliRun run(const std::string& args)
+{
+    CliRun r;
+    const std::string cmd = std::string(PASSAGE_CLI_PATH) + " " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe)
+        return r;
+    std::array<char, 4096> buf{};
+    while (fgets(buf.data(), buf.size(), pipe))
+        r.output += buf.data();
+    const int st = pclose(pipe);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+/// 10 m wind as ERA5 names it (u10, v10), on 20N..40N, 170W..140W every 1°,
+/// every 3 h for `hours_h` hours from 2026-06-01T00Z. `speed(lat, t_h)` is
+/// the wind speed; it blows from the west (u > 0, v = 0).
+void writeWind(const std::string& dir, double hours_h, const std::function<double(double, double)>& speed)
+{
+    const SyntheticGrid grid{-170.0, 1.0, 31, 40.0, -1.0, 21};
+    std::vector<double> hours;
+    for (double h = 0.0; h <= hours_h + 1e-9; h += 3.0)
+        hours.push_back(h);
+    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                               {"u10", "eastward_wind", "m s-1",
+                                [&](double, double lat, int step) { return speed(lat, hours[static_cast<size_t>(step)]); }});
+    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
+}
+
+/// 30N 160W to 30N 150W (about 520 nm, 28 h), open sea.
+nlohmann::json stormVoyage(const std::string& windDir)
+{
+    return {{"departure", {{"name", "west"}, {"lat", 30.0}, {"lon", -160.0}}},
+            {"arrival", {{"name", "east"}, {"lat", 30.0}, {"lon", -150.0}}},
+            {"time_limit_h", 36.0},
+            {"strategies", {"variable-rpm"}},
+            {"rpm", {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}}},
+            {"grid", {{"stages", 10}, {"lateral_nodes", 2}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}}},
+            {"speed_loss", {{"cform_k", 22.0}}},
+            {"environment",
+             {{"source", "files"},
+              {"files", {windDir + "/u10.nc", windDir + "/v10.nc"}},
+              {"bn_from", "wind"},
+              {"beaufort_scale", "continuous"}}},
+            {"departure_time", "2026-06-01T00:00:00Z"}};
+}
+
+nlohmann::json readJson(const std::string& path)
+{
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+} // namespace
+
+TEST(ForecastCli, SweepFindsTheDepartureThatLetsAMovingStormPass)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_cli_storm");
+    std::filesystem::create_directories(dir + "/calm");
+    std::filesystem::create_directories(dir + "/storm");
+    // A light breeze freshening slowly: without a storm, the earlier the better.
+    auto breeze = [](double, double t_h) { return 3.0 + 0.02 * t_h; };
+    // A band of gale 4° of latitude wide moving north at 0.5°/h: over the
+    // track's 30N from t = 12 h to 20 h, so every departure before 20 h meets it.
+    auto storm = [&](double lat, double t_h) {
+        const double centre = 22.0 + 0.5 * t_h;
+        return std::fabs(lat - centre) < 2.0 ? 17.0 : breeze(lat, t_h);
+    };
+    writeWind(dir + "/calm", 72.0, breeze);
+    writeWind(dir + "/storm", 72.0, storm);
+    const std::string voyage = dir + "/voyage.json";
+    writeText(voyage, stormVoyage(dir + "/storm").dump(2));
+    const std::string window = " --from 2026-06-01T00:00:00Z --to 2026-06-02T06:00:00Z --step 6 ";
+
+    const CliRun calm = run("sweep " + voyage + window + "--set 'environment.files=[\"calm/u10.nc\",\"calm/v10.nc\"]' --json " +
+                            dir + "/calm.json");
+    ASSERT_EQ(calm.status, 0) << calm.output;
+    const CliRun stormy = run("sweep " + voyage + window + "--json " + dir + "/storm.json");
+    ASSERT_EQ(stormy.status, 0) << stormy.output;
+    EXPECT_NE(stormy.output.find("<- best"), std::string::npos) << stormy.output;
+
+    const nlohmann::json c = readJson(dir + "/calm.json");
+    const nlohmann::json s = readJson(dir + "/storm.json");
+    ASSERT_EQ(c["departures"].size(), 6u);
+    ASSERT_EQ(s["departures"].size(), 6u);
+    EXPECT_EQ(c["best"]["variable-rpm"]["departure_time"], "2026-06-01T00:00:00Z");
+    // 06Z, 12Z and 18Z still meet the band; 00Z the next day is the first clear.
+    EXPECT_EQ(s["best"]["variable-rpm"]["departure_time"], "2026-06-02T00:00:00Z");
+    EXPECT_NE(s["best"]["variable-rpm"]["departure_time"], c["best"]["variable-rpm"]["departure_time"]);
+    // The best stormy departure burns what the calm file says for that hour:
+    // it met only the breeze.
+    const auto fuelAt = [](const nlohmann::json& j, size_t i) {
+        return j["departures"][i]["results"][0]["fuel_t"].get<double>();
+    };
+    EXPECT_NEAR(fuelAt(s, 4), fuelAt(c, 4), 1e-9 * fuelAt(c, 4));
+    EXPECT_GT(fuelAt(s, 0), fuelAt(c, 0) * 1.01);
+    // The sources are the storm files, with their checksums.
+    ASSERT_EQ(s["environment"]["sources"].size(), 2u);
+    EXPECT_NE(s["environment"]["sources"][0]["path"].get<std::string>().find("storm"), std::string::npos);
+}
+
+TEST(ForecastCli, BadForecastInputsExitTwoNamingTheProblemAndWriteNothing)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_cli_bad");
+    writeWind(dir, 72.0, [](double, double) { return 5.0; });
+    const std::string voyage = dir + "/voyage.json";
+    writeText(voyage, stormVoyage(dir).dump(2));
+    const std::string out = dir + "/out.json";
+    writeText(dir + "/broken.grib2", "GRIB this is not a forecast file at all\n");
+
+    struct BadCase {
+        const char* name;
+        std::string args;
+        std::vector<std::string> mustMention;
+    };
+    const std::vector<BadCase> cases = {
+        {"departure on land", "--set departure.lat=35.0 --set departure.lon=140.0",
+         {"departure 'west' at 35.000N 140.000E is on land"}},
+        {"corridor not covered", "--set departure.lat=45.0 --set arrival.lat=45.5",
+         {"do not cover the voyage", "u10", "lat 19.50..40.50"}},
+        {"time window not covered", "--set time_limit_h=96", {"do not cover the voyage's time", "2026-06-04T00:00:00Z"}},
+        {"file GDAL cannot read", "--set 'environment.files=[\"broken.grib2\"]'", {"broken.grib2"}},
+        {"missing variable", "--set environment.variables.wind_u=UGRD_NOPE", {"UGRD_NOPE"}},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        std::filesystem::remove(out);
+        const CliRun r = run("plan " + voyage + " " + c.args + " --json " + out);
+        EXPECT_EQ(r.status, 2) << r.output;
+        for (const auto& m : c.mustMention)
+            EXPECT_NE(r.output.find(m), std::string::npos) << "message lacks '" << m << "': " << r.output;
+        EXPECT_FALSE(std::filesystem::exists(out));
+        // The sweep refuses the same inputs the same way.
+        const CliRun s = run("sweep " + voyage + " " + c.args +
+                             " --from 2026-06-01T00:00:00Z --to 2026-06-01T06:00:00Z --step 6 --json " + out);
+        EXPECT_EQ(s.status, 2) << s.output;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    }
+    // A window whose later departures run past the data is refused before
+    // anything is solved.
+    const CliRun late = run("sweep " + voyage + " --from 2026-06-01T00:00:00Z --to 2026-06-03T00:00:00Z --step 12 --json " + out);
+    EXPECT_EQ(late.status, 2) << late.output;
+    EXPECT_NE(late.output.find("departure 2026-06-03T00:00:00Z"), std::string::npos) << late.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    const CliRun badStep = run("sweep " + voyage + " --from 2026-06-01T00:00:00Z --to 2026-06-01T06:00:00Z --step 0");
+    EXPECT_EQ(badStep.status, 2) << badStep.output;
+    EXPECT_NE(badStep.output.find("--step"), std::string::npos);
+}
