@@ -58,7 +58,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     // The bottom dock spans under the map only, so the voyage panel keeps its height.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
-    resizeDocks({voyageDock, layerDock}, {380, 190}, Qt::Horizontal);
+    resizeDocks({voyageDock, layerDock}, {380, 175}, Qt::Horizontal);
     resizeDocks({resultsDock}, {330}, Qt::Vertical);
 
     cursorLabel_ = new QLabel(QStringLiteral("Move the pointer over the map"));

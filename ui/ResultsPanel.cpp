@@ -87,12 +87,12 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(tables);
     split->addWidget(chart_);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 1);
     // Room for the five strategies of the comparison at once; the legs scroll.
     comparison_->setMinimumHeight(6 * 20 + 28);
     tables->setSizes({6 * 20 + 28, 200});
-    split->setSizes({720, 480});
+    split->setSizes({800, 380});
     layout->addWidget(split, 1);
     layout->addWidget(notes_);
 

@@ -124,8 +124,11 @@ TEST(MainWindow, CancelStopsASlowRunWithin200ms)
     ASSERT_TRUE(w.optimiseJob()->isRunning()) << w.lastError().toStdString();
     EXPECT_FALSE(w.voyagePanel()->optimiseButton()->isEnabled());
     EXPECT_TRUE(w.voyagePanel()->cancelButton()->isEnabled());
-    // Let the solve get going; the GUI keeps answering meanwhile.
-    QTest::qWait(600);
+    // Cancel once the solver is really at work (its first progress report);
+    // the GUI keeps answering meanwhile.
+    if (progress.isEmpty())
+        ASSERT_TRUE(progress.wait(10000)) << "no progress from the solver";
+    QTest::qWait(50);
     ASSERT_TRUE(w.optimiseJob()->isRunning()) << "the slow case finished before Cancel";
     w.map()->zoomBy(1.25);
     QElapsedTimer t;

@@ -223,6 +223,19 @@ TEST_F(MapRender, FullRedrawAt1600x1000IsQuick)
     EXPECT_LT(ms, 2000.0);
 }
 
+TEST_F(MapRender, EquirectangularDrawsTheSameVoyage)
+{
+    MapScene s = paperScene(QSize(800, 500));
+    s.viewport = MapViewport::fitVoyage(s.greatCircle, QSize(800, 500), ProjectionKind::Equirectangular);
+    const QImage image = MapRenderer::render(s);
+    for (const LatLon& p : {LatLon{36.3, 138.6}, LatLon{37.0, -120.0}})
+        EXPECT_TRUE(colourNear(image, s.viewport.toScreen(p), MapStyle::land(), 1, 3));
+    const std::vector<MapRenderer::DrawnRoute> drawn = MapRenderer::drawnRoutes(s);
+    ASSERT_FALSE(drawn.empty());
+    const QPolygonF& selected = drawn.back().screen;
+    EXPECT_TRUE(colourNear(image, selected[selected.size() / 2], MapStyle::selectedRoute(), 1, 40));
+}
+
 TEST_F(MapRender, CancelStopsARender)
 {
     std::atomic<bool> cancel{true};
