@@ -55,9 +55,10 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     resultsDock->setWidget(results_);
     resultsDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
     addDockWidget(Qt::BottomDockWidgetArea, resultsDock);
-    // The bottom dock spans under the map only, so the voyage panel keeps its height.
+    // The voyage panel keeps the full height on the left; the results take
+    // the whole width under the map and the (short) layer list.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
-    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
     resizeDocks({voyageDock, layerDock}, {380, 175}, Qt::Horizontal);
     resizeDocks({resultsDock}, {330}, Qt::Vertical);
 

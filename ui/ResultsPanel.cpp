@@ -62,7 +62,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
                                             QStringLiteral("Distance (nm)")});
     styleTable(comparison_);
     comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    comparison_->horizontalHeader()->setStretchLastSection(true);
+    comparison_->horizontalHeader()->setStretchLastSection(false);
 
     legs_ = new QTableWidget(0, 10);
     legs_->setObjectName(QStringLiteral("legTable"));
@@ -92,7 +92,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     // Room for the five strategies of the comparison at once; the legs scroll.
     comparison_->setMinimumHeight(6 * 20 + 28);
     tables->setSizes({6 * 20 + 28, 200});
-    split->setSizes({800, 380});
+    split->setSizes({760, 460});
     layout->addWidget(split, 1);
     layout->addWidget(notes_);
 

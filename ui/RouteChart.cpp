@@ -20,7 +20,7 @@ RouteChart::RouteChart(QWidget* parent)
     chart->setMargins(QMargins(4, 4, 4, 4));
     chart->legend()->setAlignment(Qt::AlignTop);
     rpm_ = new QLineSeries(chart);
-    rpm_->setName(QStringLiteral("Engine speed (rpm)"));
+    rpm_->setName(QStringLiteral("Engine (rpm)"));
     rpm_->setPen(QPen(MapStyle::selectedRoute(), 2.0));
     speed_ = new QLineSeries(chart);
     speed_->setName(QStringLiteral("Speed over ground (kn)"));
@@ -47,7 +47,7 @@ RouteChart::RouteChart(QWidget* parent)
     speed_->attachAxis(speedAxis_);
     setChart(chart);
     setRenderHint(QPainter::Antialiasing, true);
-    setMinimumSize(260, 160);
+    setMinimumSize(400, 160);
     setResult(nullptr);
 }
 
@@ -84,8 +84,12 @@ void RouteChart::setResult(const core::StrategyResult* result)
     };
     pad(rMin, rMax, 4.0);
     pad(sMin, sMax, 2.0);
-    time_->setRange(0.0, std::ceil(tMax / 24.0) * 24.0);
-    time_->setTickCount(int(std::ceil(tMax / 24.0)) + 1 <= 12 ? int(std::ceil(tMax / 24.0)) + 1 : 6);
+    // Ticks every 2 days (the paper's 240 h voyage: 0, 48, …, 240) keep the
+    // labels readable in a narrow chart.
+    const double tick = tMax > 120.0 ? 48.0 : 12.0;
+    const int ticks = int(std::ceil(tMax / tick));
+    time_->setRange(0.0, ticks * tick);
+    time_->setTickCount(std::min(ticks, 12) + 1);
     rpmAxis_->setRange(rMin, rMax);
     speedAxis_->setRange(sMin, sMax);
 }
