@@ -52,11 +52,14 @@ LandGeometry::LandGeometry(const Polygons& polygons)
     }
 }
 
-std::shared_ptr<const LandGeometry> LandGeometry::loadDefault(QString* error)
+std::shared_ptr<const LandGeometry> LandGeometry::loadDefault(QString* error,
+                                                              std::shared_ptr<const core::LandMask>* maskOut)
 {
     try {
-        const core::LandMask mask = core::LandMask::load(core::defaultLandPath());
-        return std::make_shared<const LandGeometry>(mask.polygons());
+        auto mask = std::make_shared<const core::LandMask>(core::LandMask::load(core::defaultLandPath()));
+        if (maskOut)
+            *maskOut = mask;
+        return std::make_shared<const LandGeometry>(mask->polygons());
     } catch (const std::exception& e) {
         if (error)
             *error = QString::fromStdString(e.what());

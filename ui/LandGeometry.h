@@ -2,6 +2,7 @@
 
 #include "MapProjection.h"
 #include "geo/LatLon.h"
+#include "land/LandMask.h"
 
 #include <QPainterPath>
 #include <QRectF>
@@ -40,7 +41,9 @@ public:
     /// Land polygons from core's land mask at its default path (the copy of
     /// Natural Earth shipped in resources/); an empty geometry when none is
     /// found, so the map still draws.
-    static std::shared_ptr<const LandGeometry> loadDefault(QString* error = nullptr);
+    /// `mask` receives core's land mask too, for "is this land?" queries.
+    static std::shared_ptr<const LandGeometry> loadDefault(QString* error = nullptr,
+                                                           std::shared_ptr<const core::LandMask>* mask = nullptr);
 
 private:
     std::vector<Piece> pieces_;

@@ -103,7 +103,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     });
 
     QString landError;
-    map_->setLand(LandGeometry::loadDefault(&landError));
+    map_->setLand(LandGeometry::loadDefault(&landError, &landMask_));
     if (!landError.isEmpty())
         statusBar()->showMessage(QStringLiteral("No land drawn: %1").arg(landError), 10000);
     if (!portError.isEmpty())
@@ -297,7 +297,9 @@ void MainWindow::onCursor(const core::LatLon& p)
 {
     QString text = formatPosition(p, 2);
     const core::EnvironmentPtr& env = map_->scene().environment;
-    if (env) {
+    if (landMask_ && landMask_->isLand(p)) {
+        text += QStringLiteral("    land");
+    } else if (env) {
         const core::Conditions c = env->at(p, map_->scene().environmentTime_s);
         if (std::isfinite(c.beaufort))
             text += QStringLiteral("    BN %1").arg(c.beaufort, 0, 'f', std::floor(c.beaufort) == c.beaufort ? 0 : 1);
@@ -343,6 +345,22 @@ void MainWindow::restoreLayout()
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // Layers as a string of 0/1 in MapLayers order; a missing or short
+    // value leaves the defaults.
+    const QString bits = settings.value(QStringLiteral("map/layers")).toString();
+    MapLayers l = layers_->layers();
+    bool* flags[] = {&l.beaufort, &l.currents, &l.land, &l.graticule, &l.gridNodes,
+                     &l.greatCircle, &l.routes, &l.markers, &l.legend};
+    if (bits.size() == int(std::size(flags))) {
+        for (int i = 0; i < bits.size(); ++i)
+            *flags[i] = bits[i] == QLatin1Char('1');
+        layers_->setLayers(l);
+        map_->setLayers(l);
+    }
+    if (settings.value(QStringLiteral("map/projection")).toString() == projectionName(ProjectionKind::Equirectangular)) {
+        layers_->setProjection(ProjectionKind::Equirectangular);
+        map_->setProjection(ProjectionKind::Equirectangular);
+    }
 }
 
 void MainWindow::saveLayout()
@@ -350,6 +368,12 @@ void MainWindow::saveLayout()
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
+    const MapLayers l = layers_->layers();
+    QString bits;
+    for (bool b : {l.beaufort, l.currents, l.land, l.graticule, l.gridNodes, l.greatCircle, l.routes, l.markers, l.legend})
+        bits += b ? QLatin1Char('1') : QLatin1Char('0');
+    settings.setValue(QStringLiteral("map/layers"), bits);
+    settings.setValue(QStringLiteral("map/projection"), projectionName(map_->scene().viewport.projectionKind()));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -94,6 +94,7 @@ private:
     std::shared_ptr<const core::Plan> plan_;
     std::shared_ptr<const core::Planner> planner_;
     core::EnvironmentPtr previewEnvironment_;
+    std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out
     bool stale_ = false;
     int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
     QString lastError_;

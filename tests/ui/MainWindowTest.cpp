@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -190,6 +191,41 @@ TEST(MainWindow, HoverShowsPositionBeaufortAndCurrent)
     EXPECT_TRUE(label->text().contains(QStringLiteral("BN"))) << label->text().toStdString();
     EXPECT_TRUE(label->text().contains(QStringLiteral("m/s"))) << label->text().toStdString();
     EXPECT_TRUE(label->text().contains(QStringLiteral("° W"))) << label->text().toStdString();
+}
+
+TEST(MainWindow, HoverOverLandSaysLand)
+{
+    MainWindow w(testOptions());
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    QTest::mouseMove(w.map(), w.map()->scene().viewport.toScreen({36.3, 138.6}).toPoint());
+    const QLabel* label = w.statusBar()->findChild<QLabel*>(QStringLiteral("cursorLabel"));
+    ASSERT_NE(label, nullptr);
+    EXPECT_TRUE(label->text().contains(QStringLiteral("land"))) << label->text().toStdString();
+}
+
+TEST(MainWindow, RemembersLayoutLayersAndProjection)
+{
+    QSettings settings;
+    settings.clear();
+    {
+        MainWindowOptions o = testOptions();
+        o.rememberLayout = true;
+        MainWindow w(o);
+        w.show();
+        w.layerPanel()->toggle(QStringLiteral("gridNodes"))->setChecked(true);
+        w.layerPanel()->setProjection(ProjectionKind::Equirectangular);
+        w.map()->setProjection(ProjectionKind::Equirectangular);
+        w.resize(1234, 876);
+        w.close();
+    }
+    MainWindowOptions o = testOptions();
+    o.rememberLayout = true;
+    MainWindow again(o);
+    EXPECT_TRUE(again.map()->layers().gridNodes);
+    EXPECT_EQ(again.map()->scene().viewport.projectionKind(), ProjectionKind::Equirectangular);
+    EXPECT_EQ(again.size(), QSize(1234, 876));
+    settings.clear();
 }
 
 TEST(MainWindow, PickDepartureOnTheMap)
