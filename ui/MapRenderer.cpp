@@ -7,6 +7,7 @@
 #include <QPainterPath>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace passage::ui {
@@ -73,18 +74,27 @@ bool paintBeaufort(QPainter& p, const MapScene& scene, const std::atomic<bool>* 
     QImage raster(cols, rows, QImage::Format_ARGB32);
     raster.fill(Qt::transparent);
     const double half = kRasterCell_px / 2.0;
+    // The cell centres' longitudes depend only on the column and latitudes
+    // only on the row; the colours only on the rounded BN.
+    std::vector<double> lon(static_cast<std::size_t>(cols));
+    for (int c = 0; c < cols; ++c)
+        lon[std::size_t(c)] = core::normaliseLongitude(vp.toGeoUnwrapped({c * kRasterCell_px + half, half}).lon_deg);
+    std::array<QRgb, 13> colours{};
+    for (int bn = 0; bn <= 12; ++bn) {
+        QColor colour = MapStyle::beaufortColour(bn);
+        colour.setAlpha(MapStyle::kBeaufortAlpha);
+        colours[std::size_t(bn)] = colour.rgba();
+    }
     for (int r = 0; r < rows; ++r) {
         if (cancelled(cancel))
             return false;
+        const double lat = vp.toGeoUnwrapped({half, r * kRasterCell_px + half}).lat_deg;
         auto* line = reinterpret_cast<QRgb*>(raster.scanLine(r));
         for (int c = 0; c < cols; ++c) {
-            const LatLon geo = vp.toGeo({c * kRasterCell_px + half, r * kRasterCell_px + half});
-            const double bn = scene.environment->at(geo, scene.environmentTime_s).beaufort;
+            const double bn = scene.environment->at({lat, lon[std::size_t(c)]}, scene.environmentTime_s).beaufort;
             if (!std::isfinite(bn))
                 continue;
-            QColor colour = MapStyle::beaufortColour(bn);
-            colour.setAlpha(MapStyle::kBeaufortAlpha);
-            line[c] = colour.rgba();
+            line[c] = colours[std::size_t(std::clamp(int(std::lround(bn)), 0, 12))];
         }
     }
     p.save();

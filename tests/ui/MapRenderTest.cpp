@@ -220,6 +220,20 @@ TEST_F(MapRender, FullRedrawAt1600x1000IsQuick)
     const double ms = t.nsecsElapsed() / 1e6 / runs;
     RecordProperty("redraw_1600x1000_ms", std::to_string(ms));
     std::printf("full redraw, every layer, 1600x1000: %.1f ms\n", ms);
+    // Where the time goes: each layer alone over the sea fill.
+    const std::pair<const char*, bool MapLayers::*> layers[] = {
+        {"beaufort", &MapLayers::beaufort}, {"currents", &MapLayers::currents}, {"land", &MapLayers::land},
+        {"graticule", &MapLayers::graticule}, {"grid nodes", &MapLayers::gridNodes},
+        {"great circle", &MapLayers::greatCircle}, {"routes", &MapLayers::routes}, {"legend", &MapLayers::legend}};
+    for (const auto& [name, member] : layers) {
+        MapScene one = big;
+        one.layers = MapLayers{false, false, false, false, false, false, false, false, false};
+        one.layers.*member = true;
+        QElapsedTimer lt;
+        lt.start();
+        MapRenderer::render(one);
+        std::printf("  %-12s %6.1f ms\n", name, lt.nsecsElapsed() / 1e6);
+    }
     EXPECT_LT(ms, 2000.0);
 }
 
