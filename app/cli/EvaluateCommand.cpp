@@ -1,12 +1,146 @@
 #include "cli/Commands.h"
 
+#include "plan/PlanJson.h"
+#include "plan/Planner.h"
+#include "routefiles/RouteReader.h"
+#include "search/RouteGraph.h"
+#include "strategy/LegModel.h"
+#include "strategy/StrategySolver.h"
+#include "util/AtomicFile.h"
 #include "util/Error.h"
+
+#include <cmath>
+#include <iostream>
+#include <thread>
 
 namespace passage::cli {
 
-int runEvaluate(std::vector<std::string>)
+using namespace passage::core;
+
+namespace {
+
+double positiveNumber(const std::string& flag, const std::string& text)
 {
-    throw core::InputError("evaluate: not available in this build yet");
+    try {
+        size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && v > 0.0)
+            return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError(flag + " '" + text + "': expected a positive number");
+}
+
+} // namespace
+
+// Fuel, ETA and legs of a route planned elsewhere, sailed one of three ways:
+// a fixed rpm, a fixed speed, or the least fuel within the voyage's time
+// limit (variable rpm along the given track).
+int runEvaluate(std::vector<std::string> args)
+{
+    std::string routePath, voyageFile, jsonOut, strategy = "variable-rpm";
+    double rpm = 0.0, speed_kn = 0.0;
+    bool quiet = false;
+    std::vector<std::string> rest;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& s = args[i];
+        auto value = [&](const char* flag) -> std::string {
+            if (i + 1 >= args.size())
+                throw InputError(std::string("option ") + flag + ": missing value");
+            return args[++i];
+        };
+        if (s == "--voyage")
+            voyageFile = value("--voyage");
+        else if (s == "--strategy")
+            strategy = value("--strategy");
+        else if (s == "--rpm")
+            rpm = positiveNumber("--rpm", value("--rpm"));
+        else if (s == "--speed-kn")
+            speed_kn = positiveNumber("--speed-kn", value("--speed-kn"));
+        else if (s == "--json")
+            jsonOut = value("--json");
+        else if (s == "--quiet" || s == "-q")
+            quiet = true;
+        else if (s == "--set" || s == "--preset") {
+            rest.push_back(s);
+            rest.push_back(value(s.c_str()));
+        } else if (!s.empty() && s[0] == '-')
+            throw InputError("unknown option '" + s + "'; see passage-cli --help");
+        else if (routePath.empty())
+            routePath = s;
+        else
+            throw InputError("unexpected argument '" + s + "': evaluate takes one route file");
+    }
+    if (routePath.empty())
+        throw InputError("evaluate: missing ROUTE (an RTZ, GPX, GeoJSON or CSV route file)");
+    if (strategy == "fixed-rpm" && rpm <= 0.0)
+        throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
+    if (strategy == "fixed-speed" && speed_kn <= 0.0)
+        throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
+    if (strategy != "fixed-rpm" && strategy != "fixed-speed" && strategy != "variable-rpm")
+        throw InputError("evaluate --strategy '" + strategy + "': expected fixed-rpm, fixed-speed or variable-rpm");
+    if (!voyageFile.empty())
+        rest.insert(rest.begin(), voyageFile);
+    VoyageArgs va = takeVoyageArgs(rest);
+    if (!rest.empty())
+        throw InputError("unexpected argument '" + rest.front() + "'");
+
+    const Route route = readRoute(routePath);
+    std::vector<LatLon> track;
+    for (const auto& w : route.waypoints)
+        track.push_back(w.position);
+
+    // The voyage gives the ship, the sea and the model settings; the route
+    // replaces departure, arrival and the grid.
+    if (strategy == "fixed-rpm")
+        va.settings.push_back("rpm={\"min\":" + std::to_string(rpm) + ",\"max\":" + std::to_string(rpm) + ",\"step\":1}");
+    if (strategy == "fixed-speed")
+        va.settings.push_back("speed_kn={\"min\":" + std::to_string(speed_kn) + ",\"max\":" + std::to_string(speed_kn) +
+                              ",\"step\":1}");
+    Voyage voyage = loadVoyage(va);
+    voyage.departure = {route.waypoints.front().name.empty() ? "start" : route.waypoints.front().name, track.front()};
+    voyage.arrival = {route.waypoints.back().name.empty() ? "end" : route.waypoints.back().name, track.back()};
+    voyage.strategies = {strategy};
+    const double limit_h = voyage.timeLimit_h;
+    if (strategy != "variable-rpm")
+        voyage.timeLimit_h = 1e6; // sailed as told; the limit is checked below
+
+    const EnvironmentPtr env = makeEnvironment(voyage);
+    const LegModel legs(voyage, env);
+    const RouteGrid grid(track);
+    const RouteGraph chain(grid, voyage.environment.samplesPerLeg);
+    StrategyContext ctx;
+    ctx.voyage = &voyage;
+    ctx.legs = &legs;
+    ctx.routeGraph = &chain;
+    ctx.greatCircleGraph = &chain;
+    ctx.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    const std::string solved = strategy == "fixed-rpm"     ? "great-circle-fixed-rpm"
+                               : strategy == "fixed-speed" ? "great-circle-fixed-speed"
+                                                           : "variable-rpm";
+    StrategyResult r = solveStrategy(solved, ctx);
+    r.strategy = strategy;
+
+    Plan plan;
+    voyage.timeLimit_h = limit_h;
+    plan.voyage = voyage;
+    plan.environmentDescription = env->describe();
+    plan.sources = env->sources();
+    plan.notes = env->notes();
+    plan.notes.push_back("evaluated route: " + routePath + " (" + std::to_string(track.size()) + " waypoints)");
+    if (r.feasible && r.eta_h > limit_h)
+        plan.notes.push_back("the ETA " + std::to_string(static_cast<int>(std::ceil(r.eta_h))) +
+                             " h exceeds the voyage's time limit of " + std::to_string(static_cast<int>(limit_h)) + " h");
+    plan.results.push_back(r);
+    if (!quiet)
+        std::cout << planTable(plan);
+    if (!jsonOut.empty())
+        writeFileAtomically(jsonOut, planToJson(plan).dump(2) + "\n");
+    if (!r.feasible) {
+        std::cerr << "passage-cli: the route cannot be sailed so: " << r.infeasibleReason << "\n";
+        return kExitInfeasible;
+    }
+    return kExitOk;
 }
 
 } // namespace passage::cli

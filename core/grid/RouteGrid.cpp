@@ -36,4 +36,18 @@ RouteGrid::RouteGrid(const LatLon& departure, const LatLon& arrival, const GridS
     }
 }
 
+RouteGrid::RouteGrid(const std::vector<LatLon>& waypoints)
+    : stages_(static_cast<int>(waypoints.size()) - 1), lateral_(0), maxStep_(0)
+{
+    if (waypoints.size() < 2)
+        throw InputError("route: expected at least two waypoints, got " + std::to_string(waypoints.size()));
+    for (const LatLon& p : waypoints) {
+        LatLon q{p.lat_deg, normaliseLongitude(p.lon_deg)};
+        centre_.push_back(q);
+        nodes_.push_back(q);
+    }
+    usable_.assign(nodes_.size(), 1);
+    gcDistance_m_ = geodesicInverse(waypoints.front(), waypoints.back()).distance_m;
+}
+
 } // namespace passage::core

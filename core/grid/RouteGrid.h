@@ -23,6 +23,10 @@ public:
     RouteGrid(const LatLon& departure, const LatLon& arrival, const GridSettings& settings,
               const std::function<bool(const LatLon&)>& usable = nullptr);
 
+    /// A single line of nodes through given waypoints (no lateral nodes),
+    /// for evaluating a route someone else planned: stage k is waypoint k.
+    explicit RouteGrid(const std::vector<LatLon>& waypoints);
+
     int stages() const { return stages_; }
     int lateralNodes() const { return lateral_; }
     int maxLateralStep() const { return maxStep_; }

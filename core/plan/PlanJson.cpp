@@ -104,9 +104,10 @@ std::string planTable(const Plan& plan)
             continue;
         }
         char line[320];
-        std::snprintf(line, sizeof line, "%-26s %10s %10s %8s %8s%% %9s %8s %10s %11s %7s %9lld\n", r.strategy.c_str(),
+        const std::string relative = std::isfinite(r.relativeFuel_pct) ? cell(r.relativeFuel_pct, 2, 8) + "%" : cell(kNaN, 0, 9);
+        std::snprintf(line, sizeof line, "%-26s %10s %10s %8s %9s %9s %8s %10s %11s %7s %9lld\n", r.strategy.c_str(),
                       cell(r.fuel_t, 1, 10).c_str(), cell(r.co2_t, 1, 10).c_str(), cell(r.eta_h, 1, 8).c_str(),
-                      cell(r.relativeFuel_pct, 2, 8).c_str(), cell(r.speed_kn, 1, 9).c_str(), cell(r.rpm, 1, 8).c_str(),
+                      relative.c_str(), cell(r.speed_kn, 1, 9).c_str(), cell(r.rpm, 1, 8).c_str(),
                       cell(r.distance_nm, 0, 10).c_str(), cell(r.lowerBoundFuel_t, 1, 11).c_str(),
                       cell(r.gap_pct, 3, 7).c_str(), r.expandedNodes);
         s << line;

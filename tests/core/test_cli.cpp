@@ -142,3 +142,50 @@ TEST(Cli, NothingHalfWrittenOnFailure)
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
+
+// A route planned here, exported and read back, sailed the way it was
+// planned, costs what the plan said.
+TEST(Cli, EvaluateReproducesThePlanFromItsExportedRoute)
+{
+    const std::string dir = tempDir() + "/evaluate";
+    std::filesystem::create_directories(dir);
+    const CliRun plan = run("plan --strategy fixed-speed --strategy fixed-rpm --export-dir " + dir + " --format geojson --json " +
+                            dir + "/plan.json --quiet");
+    ASSERT_EQ(plan.status, 0) << plan.output;
+    std::ifstream in(dir + "/plan.json");
+    const auto doc = nlohmann::json::parse(in);
+    const auto& fs = doc.at("results")[0];
+    const auto& fr = doc.at("results")[1];
+    char speed[32], rpm[32];
+    std::snprintf(speed, sizeof speed, "%.1f", fs.at("speed_kn").get<double>());
+    std::snprintf(rpm, sizeof rpm, "%.1f", fr.at("rpm").get<double>());
+    const CliRun a = run("evaluate " + dir + "/fixed-speed.geojson --strategy fixed-speed --speed-kn " + speed +
+                         " --quiet --json " + dir + "/a.json");
+    ASSERT_EQ(a.status, 0) << a.output;
+    const CliRun b = run("evaluate " + dir + "/fixed-rpm.geojson --strategy fixed-rpm --rpm " + rpm + " --quiet --json " +
+                         dir + "/b.json");
+    ASSERT_EQ(b.status, 0) << b.output;
+    const auto ra = nlohmann::json::parse(std::ifstream(dir + "/a.json")).at("results")[0];
+    const auto rb = nlohmann::json::parse(std::ifstream(dir + "/b.json")).at("results")[0];
+    EXPECT_NEAR(ra.at("fuel_t").get<double>(), fs.at("fuel_t").get<double>(), 1e-6 * fs.at("fuel_t").get<double>());
+    EXPECT_NEAR(ra.at("eta_h").get<double>(), fs.at("eta_h").get<double>(), 1e-6);
+    EXPECT_NEAR(rb.at("fuel_t").get<double>(), fr.at("fuel_t").get<double>(), 1e-6 * fr.at("fuel_t").get<double>());
+    // The least fuel along the same track within 240 h can only be lower.
+    const CliRun c = run("evaluate " + dir + "/fixed-rpm.geojson --quiet --json " + dir + "/c.json");
+    ASSERT_EQ(c.status, 0) << c.output;
+    const auto rc = nlohmann::json::parse(std::ifstream(dir + "/c.json")).at("results")[0];
+    EXPECT_LE(rc.at("fuel_t").get<double>(), fr.at("fuel_t").get<double>() + 1e-9);
+    EXPECT_LE(rc.at("eta_h").get<double>(), 240.0);
+}
+
+TEST(Cli, EvaluateRejectsBadRoutes)
+{
+    const std::string empty = writeFile("empty.gpx", "");
+    const std::string one = writeFile("one.csv", "lat_deg,lon_deg\n35,140\n");
+    for (const auto& args : {"evaluate " + empty, "evaluate " + one, std::string("evaluate /nonexistent.rtz"),
+                             std::string("evaluate"), "evaluate " + one + " --strategy fixed-rpm"}) {
+        const CliRun r = run(args);
+        EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find("error"), std::string::npos) << args;
+    }
+}
