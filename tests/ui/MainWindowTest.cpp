@@ -127,21 +127,24 @@ TEST(MainWindow, CancelStopsASlowRunWithin200ms)
     EXPECT_TRUE(w.voyagePanel()->cancelButton()->isEnabled());
     // Cancel once the solver is really at work (its first progress report);
     // the GUI keeps answering meanwhile.
-    if (progress.isEmpty())
+    if (progress.isEmpty()) {
         ASSERT_TRUE(progress.wait(10000)) << "no progress from the solver";
+    }
     QTest::qWait(50);
     ASSERT_TRUE(w.optimiseJob()->isRunning()) << "the slow case finished before Cancel";
     w.map()->zoomBy(1.25);
     QElapsedTimer t;
     t.start();
     QTest::mouseClick(w.voyagePanel()->cancelButton(), Qt::LeftButton);
-    if (done.isEmpty())
+    if (done.isEmpty()) {
         ASSERT_TRUE(done.wait(2000));
+    }
     const double stopped_ms = t.nsecsElapsed() / 1e6;
     // The worker itself returns at the solver's next progress check.
     QSignalSpy workerStopped(w.optimiseJob(), &OptimiseJob::workerStopped);
-    if (w.optimiseJob()->workerBusy())
+    if (w.optimiseJob()->workerBusy()) {
         ASSERT_TRUE(workerStopped.wait(5000));
+    }
     std::printf("cancel to finished signal: %.1f ms (worker returned after %.1f ms); last progress before Cancel: %s\n",
                 stopped_ms, w.optimiseJob()->lastWorkerCancelLatency_s() * 1000.0,
                 progress.isEmpty() ? "none"
