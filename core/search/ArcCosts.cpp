@@ -6,14 +6,32 @@
 namespace passage::core {
 
 ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
-                   const std::vector<double>& boundTimes_s, int threads)
-    : graph_(&graph), options_(options), evaluator_(std::move(evaluator)), timeDependent_(timeDependent)
+                   const std::vector<double>& boundTimes_s, int threads, BatchEvaluator batch)
+    : graph_(&graph), options_(options), evaluator_(std::move(evaluator)), batch_(std::move(batch)),
+      timeDependent_(timeDependent)
 {
     const size_t n = static_cast<size_t>(graph.edgeCount()) * static_cast<size_t>(options);
     time_.assign(n, kInfinity);
     fuel_.assign(n, kInfinity);
     std::vector<double> times = timeDependent && !boundTimes_s.empty() ? boundTimes_s : std::vector<double>{0.0};
     auto work = [&](int first, int step) {
+        if (batch_) {
+            std::vector<LegOutcome> out(static_cast<size_t>(options_));
+            for (int e = first; e < graph.edgeCount(); e += step) {
+                double* bestT = time_.data() + slot(e, 0);
+                double* bestF = fuel_.data() + slot(e, 0);
+                for (double t : times) {
+                    batch_(graph.geometry(e), t, out.data());
+                    for (int o = 0; o < options_; ++o) {
+                        if (!out[static_cast<size_t>(o)].feasible)
+                            continue;
+                        bestT[o] = std::min(bestT[o], out[static_cast<size_t>(o)].time_s);
+                        bestF[o] = std::min(bestF[o], out[static_cast<size_t>(o)].fuel_kg);
+                    }
+                }
+            }
+            return;
+        }
         for (int e = first; e < graph.edgeCount(); e += step) {
             for (int o = 0; o < options_; ++o) {
                 double bestT = kInfinity, bestF = kInfinity;
@@ -52,6 +70,80 @@ bool ArcCosts::evaluate(int edge, int option, double departure_s, double& time_s
     time_s = r.time_s;
     fuel_kg = r.fuel_kg;
     return r.feasible;
+}
+
+void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
+                                 const std::vector<double>& boundTimes_s, int threads)
+{
+    if (!timeDependent_ || boundTimes_s.empty())
+        return;
+    auto work = [&](int first, int step) {
+        std::vector<LegOutcome> outcomes(static_cast<size_t>(options_));
+        for (int e = first; e < graph_->edgeCount(); e += step) {
+            const int from = graph_->edge(e).from;
+            const double lo = earliest_s[static_cast<size_t>(from)];
+            const double hi = latest_s[static_cast<size_t>(from)];
+            double* bestT = time_.data() + slot(e, 0);
+            double* bestF = fuel_.data() + slot(e, 0);
+            std::fill(bestT, bestT + options_, kInfinity);
+            std::fill(bestF, bestF + options_, kInfinity);
+            if (!(lo <= hi))
+                continue;
+            // The samples bracketing the window, and all inside it.
+            const auto first = std::upper_bound(boundTimes_s.begin(), boundTimes_s.end(), lo);
+            const auto last = std::lower_bound(boundTimes_s.begin(), boundTimes_s.end(), hi);
+            const auto begin = first == boundTimes_s.begin() ? first : first - 1;
+            const auto end = last == boundTimes_s.end() ? last : last + 1;
+            for (auto it = begin; it != end; ++it) {
+                if (batch_) {
+                    batch_(graph_->geometry(e), *it, outcomes.data());
+                } else {
+                    for (int o = 0; o < options_; ++o)
+                        outcomes[static_cast<size_t>(o)] = evaluator_(graph_->geometry(e), o, *it);
+                }
+                for (int o = 0; o < options_; ++o) {
+                    const LegOutcome& r = outcomes[static_cast<size_t>(o)];
+                    if (!r.feasible)
+                        continue;
+                    bestT[o] = std::min(bestT[o], r.time_s);
+                    bestF[o] = std::min(bestF[o], r.fuel_kg);
+                }
+            }
+        }
+    };
+    threads = std::max(1, std::min(threads, graph_->edgeCount() / 64 + 1));
+    if (threads == 1) {
+        work(0, 1);
+        return;
+    }
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i)
+        pool.emplace_back(work, i, threads);
+    for (auto& t : pool)
+        t.join();
+}
+
+void ArcCosts::evaluateAll(int edge, double departure_s, double* time_s, double* fuel_kg) const
+{
+    if (!timeDependent_) {
+        std::copy(timeRow(edge), timeRow(edge) + options_, time_s);
+        std::copy(fuelRow(edge), fuelRow(edge) + options_, fuel_kg);
+        return;
+    }
+    if (batch_) {
+        thread_local std::vector<LegOutcome> out;
+        out.resize(static_cast<size_t>(options_));
+        batch_(graph_->geometry(edge), departure_s, out.data());
+        for (int o = 0; o < options_; ++o) {
+            const LegOutcome& r = out[static_cast<size_t>(o)];
+            time_s[o] = r.feasible ? r.time_s : kInfinity;
+            fuel_kg[o] = r.feasible ? r.fuel_kg : kInfinity;
+        }
+        return;
+    }
+    for (int o = 0; o < options_; ++o)
+        if (!evaluate(edge, o, departure_s, time_s[o], fuel_kg[o]))
+            time_s[o] = fuel_kg[o] = kInfinity;
 }
 
 LegOutcome ArcCosts::outcome(int edge, int option, double departure_s) const

@@ -21,12 +21,16 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 class ArcCosts {
 public:
     using Evaluator = std::function<LegOutcome(const LegGeometry&, int option, double departure_s)>;
+    /// Every option of an edge at one departure time, into perOption[0..options).
+    /// Optional: with a sea that changes in time, the options share the
+    /// weather look-ups (see LegModel::atRpsLevels).
+    using BatchEvaluator = std::function<void(const LegGeometry&, double departure_s, LegOutcome* perOption)>;
 
     /// `boundTimes_s`: the departure times sampled for the optimistic table
     /// when `timeDependent`; ignored otherwise. Evaluation is spread over
     /// `threads` threads.
     ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
-             const std::vector<double>& boundTimes_s = {}, int threads = 1);
+             const std::vector<double>& boundTimes_s = {}, int threads = 1, BatchEvaluator batch = nullptr);
 
     int options() const { return options_; }
     bool timeDependent() const { return timeDependent_; }
@@ -36,8 +40,19 @@ public:
     /// The table rows of an edge (options() values each), for tight loops.
     const double* timeRow(int edge) const { return time_.data() + slot(edge, 0); }
     const double* fuelRow(int edge) const { return fuel_.data() + slot(edge, 0); }
+    /// With a sea that changes in time: recompute the optimistic table of
+    /// each edge over only the sampled times at which a ship can leave its
+    /// first node, [earliest_s, latest_s] of that node (plus the samples
+    /// either side). The table becomes a much tighter bound, since a leg met
+    /// on day 3 no longer borrows the calm of day 9. Edges whose node cannot
+    /// be left in time become kInfinity.
+    void restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
+                           const std::vector<double>& boundTimes_s, int threads = 1);
     /// The cost departing at `departure_s`; false when infeasible.
     bool evaluate(int edge, int option, double departure_s, double& time_s, double& fuel_kg) const;
+    /// Every option of an edge departing at `departure_s`: time_s[o] and
+    /// fuel_kg[o], kInfinity where the option cannot sail it.
+    void evaluateAll(int edge, double departure_s, double* time_s, double* fuel_kg) const;
     /// Full details (for the result's legs).
     LegOutcome outcome(int edge, int option, double departure_s) const;
 
@@ -49,6 +64,7 @@ private:
     const RouteGraph* graph_;
     int options_;
     Evaluator evaluator_;
+    BatchEvaluator batch_;
     bool timeDependent_;
     std::vector<double> time_;
     std::vector<double> fuel_;

@@ -1,6 +1,7 @@
 #include "search/LabelSearch.h"
 
 #include <algorithm>
+#include <cmath>
 #include <queue>
 
 namespace passage::core {
@@ -22,15 +23,23 @@ struct QueueItem {
     bool operator>(const QueueItem& o) const { return key > o.key; }
 };
 
-// The Pareto staircase of one node: times ascending, fuels descending.
+// The Pareto staircase of one node: time keys ascending, fuels descending.
 struct FrontEntry {
-    double time_s;
+    double timeKey_s;
     double fuel_kg;
     int label;
 };
 struct Front {
     std::vector<FrontEntry> entries;
 };
+
+// With a sea that changes in time every arrival time is a state of its own,
+// and a node's front grew to thousands of labels that differ by seconds.
+// The state is then (node, arrival time to this resolution), as model.md §7
+// puts it: a label dominates another at the same node when it burns no more
+// and arrives in the same 0.1 h or an earlier one. The time limit is still
+// checked on the labels' own times.
+constexpr double kTimeResolution_s = 360.0;
 
 } // namespace
 
@@ -62,15 +71,17 @@ LabelSearchResult labelSearch(const ArcCosts& c, const LabelSearchOptions& opt)
     auto timeToGo = [&](int v) { return opt.bound ? opt.bound->leastTimeToGo_s[static_cast<size_t>(v)] : 0.0; };
 
     // Inserts into the node's front unless dominated; returns the new id or -1.
+    const bool bucketed = c.timeDependent();
     auto insert = [&](const Label& l) -> int {
         std::vector<FrontEntry>& f = fronts[static_cast<size_t>(l.node)].entries;
-        auto pos = std::lower_bound(f.begin(), f.end(), l.time_s,
-                                    [](const FrontEntry& e, double t) { return e.time_s < t; });
-        // The entry just before (time ≤) dominates when it burns no more;
-        // one at equal time at pos may too.
+        const double key = bucketed ? std::floor(l.time_s / kTimeResolution_s) : l.time_s;
+        auto pos = std::lower_bound(f.begin(), f.end(), key,
+                                    [](const FrontEntry& e, double k) { return e.timeKey_s < k; });
+        // The entry just before (key ≤) dominates when it burns no more;
+        // one with an equal key at pos may too.
         if (pos != f.begin() && (pos - 1)->fuel_kg <= l.fuel_kg)
             return -1;
-        if (pos != f.end() && pos->time_s == l.time_s && pos->fuel_kg <= l.fuel_kg)
+        if (pos != f.end() && pos->timeKey_s == key && pos->fuel_kg <= l.fuel_kg)
             return -1;
         auto end = pos;
         while (end != f.end() && end->fuel_kg >= l.fuel_kg) {
@@ -80,16 +91,19 @@ LabelSearchResult labelSearch(const ArcCosts& c, const LabelSearchOptions& opt)
         const int id = static_cast<int>(labels.size());
         labels.push_back(l);
         if (end != pos) {
-            *pos = {l.time_s, l.fuel_kg, id};
+            *pos = {key, l.fuel_kg, id};
             f.erase(pos + 1, end);
         } else {
-            f.insert(pos, {l.time_s, l.fuel_kg, id});
+            f.insert(pos, {key, l.fuel_kg, id});
         }
         return id;
     };
 
     const int start = insert({0.0, 0.0, g.source(), -1, -1, -1, true});
     queue.push({0.0, start});
+
+    // Costs of one edge's options at the label's time (time-dependent sea).
+    std::vector<double> dynamicTime(static_cast<size_t>(c.options())), dynamicFuel(static_cast<size_t>(c.options()));
 
     int bestTarget = -1;
     while (!queue.empty()) {
@@ -123,10 +137,25 @@ LabelSearchResult labelSearch(const ArcCosts& c, const LabelSearchOptions& opt)
             const double lambda = bound ? bound->lambda : 0.0;
             const double* timeRow = c.timeRow(e);
             const double* fuelRow = c.fuelRow(e);
-            for (int o = 0; o < c.options(); ++o) {
-                double dt = timeRow[o], df = fuelRow[o];
-                if (dynamic && !c.evaluate(e, o, cur.time_s, dt, df))
+            if (dynamic) {
+                // The table holds each option's least time and fuel over the
+                // sampled departures: when even those cannot pass the cuts
+                // below, the weather need not be looked up for this edge.
+                bool promising = false;
+                for (int o = 0; o < c.options() && !promising; ++o) {
+                    const double t = cur.time_s + timeRow[o];
+                    const double f = cur.fuel_kg + fuelRow[o];
+                    promising = timeRow[o] < kInfinity && t + restTime <= T * (1.0 + 1e-12) && f < limit &&
+                                (!bound || (f + cut + lambda * t < limit && f + bound->fuelToGoBound(w, T - t) < limit));
+                }
+                if (!promising)
                     continue;
+                c.evaluateAll(e, cur.time_s, dynamicTime.data(), dynamicFuel.data());
+                timeRow = dynamicTime.data();
+                fuelRow = dynamicFuel.data();
+            }
+            for (int o = 0; o < c.options(); ++o) {
+                const double dt = timeRow[o], df = fuelRow[o];
                 if (dt == kInfinity)
                     continue;
                 const double t = cur.time_s + dt;

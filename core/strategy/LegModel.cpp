@@ -120,11 +120,25 @@ double LegModel::fuelForEnergy_kg(double energy_J) const
 
 LegOutcome LegModel::atRps(const LegGeometry& leg, double rps, double departure_s) const
 {
+    return atRpsGiven(leg, rps, departure_s, nullptr);
+}
+
+void LegModel::atRpsLevels(const LegGeometry& leg, const double* rps, int count, double departure_s, LegOutcome* out) const
+{
+    if (leg.samples.empty() || count <= 0)
+        return;
+    const Conditions first = environment_->at(leg.samples.front().midpoint, departure_s);
+    for (int i = 0; i < count; ++i)
+        out[i] = atRpsGiven(leg, rps[i], departure_s, &first);
+}
+
+LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* first) const
+{
     LegOutcome out;
     double t = departure_s;
     double rpsTime = 0.0, stwDistance = 0.0, angleTime = 0.0;
     for (const LegSample& s : leg.samples) {
-        const Conditions c = environment_->at(s.midpoint, t);
+        const Conditions c = first && &s == &leg.samples.front() ? *first : environment_->at(s.midpoint, t);
         const Piece p = pieceAtRps(s, c, rps);
         if (!p.feasible)
             return LegOutcome{};

@@ -51,6 +51,11 @@ public:
 
     /// Sail the leg at a fixed propeller speed (fixed-rpm and variable-rpm).
     LegOutcome atRps(const LegGeometry& leg, double rps, double departure_s) const;
+    /// atRps for `count` propeller speeds at once, into out[0..count). Every
+    /// level starts the leg at the same time, so the sea at the first sample
+    /// is looked up once for all: with forecast files that look-up costs
+    /// more than the ship's physics (one sample per leg: one look-up in all).
+    void atRpsLevels(const LegGeometry& leg, const double* rps, int count, double departure_s, LegOutcome* out) const;
     /// Hold a speed over ground (fixed-speed): each piece's rpm is the one
     /// that makes good `speedOverGround_mps` after weather and current.
     /// Where that rpm is outside the limits, the piece is sailed at the
@@ -90,6 +95,7 @@ private:
         double currentAlong_mps = 0.0;
     };
     Piece pieceAtRps(const LegSample& s, const Conditions& c, double rps) const;
+    LegOutcome atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* first) const;
     double fuelForEnergy_kg(double energy_J) const;
 
     ShipModel ship_;

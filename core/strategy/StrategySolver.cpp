@@ -93,8 +93,9 @@ public:
             if (!s.bound.timeFeasible)
                 continue;
             lowerBound = std::min(lowerBound, s.bound.lowerBound_kg);
-            if (s.bound.upperBound_kg < kInfinity && !timeDependent_ && s.bound.upperBound_kg < incumbent) {
-                incumbent = s.bound.upperBound_kg;
+            const double upper = timeDependent_ ? costedIfInTime(*s.costs, s.bound.upperBoundPath) : s.bound.upperBound_kg;
+            if (upper < kInfinity && upper < incumbent) {
+                incumbent = upper;
                 best = &s;
                 bestPath = s.bound.upperBoundPath;
             }
@@ -167,10 +168,23 @@ public:
         }
         report(0.0);
         const RouteGraph& graph = *ctx_.routeGraph;
+        std::vector<double> rps;
+        for (double l : levels)
+            rps.push_back(l / 60.0);
+        const LegModel* legModel = ctx_.legs;
+        // With a sea that changes in time the optimistic table is first
+        // built at one departure only, then over the times each edge can
+        // really be sailed (restrictToWindows): a tighter bound, and a table
+        // sampled over ~1/4 of the times.
         auto costs = std::make_unique<ArcCosts>(
             graph, static_cast<int>(levels.size()),
-            [this, levels](const LegGeometry& g, int o, double t) { return ctx_.legs->atRps(g, levels[static_cast<size_t>(o)] / 60.0, t); },
-            timeDependent_, boundTimes_, ctx_.threads);
+            [legModel, rps](const LegGeometry& g, int o, double t) { return legModel->atRps(g, rps[static_cast<size_t>(o)], t); },
+            timeDependent_, timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads,
+            [legModel, rps](const LegGeometry& g, double t, LegOutcome* out) {
+                legModel->atRpsLevels(g, rps.data(), static_cast<int>(rps.size()), t, out);
+            });
+        if (timeDependent_)
+            tightenToWindows(*costs, rps.back());
         report(0.3);
         LagrangianBound bound = computeLagrangianBound(*costs, T_s_);
         if (!bound.timeFeasible) {
@@ -179,6 +193,19 @@ public:
         }
         double incumbent = timeDependent_ ? kInfinity : bound.upperBound_kg;
         std::vector<PathStep> bestPath = bound.upperBoundPath;
+        if (timeDependent_) {
+            // The relaxed path, sailed at the real times, often runs a little
+            // late; the same path a few rpm steps faster is a feasible start.
+            const int top = static_cast<int>(levels.size()) - 1;
+            for (int up = 0; up <= top && incumbent == kInfinity; ++up) {
+                std::vector<PathStep> faster = bound.upperBoundPath;
+                for (auto& s : faster)
+                    s.option = std::min(top, s.option + up);
+                incumbent = costedIfInTime(*costs, faster);
+                if (incumbent < kInfinity)
+                    bestPath = faster;
+            }
+        }
         if (seed && seed->fuel_kg < incumbent) {
             std::vector<PathStep> p;
             for (size_t i = 0; i < seed->edges.size(); ++i) {
@@ -200,7 +227,9 @@ public:
             bestPath = found.path;
         }
         if (incumbent == kInfinity) {
-            r.infeasibleReason = "no path meets the time limit of " + formatNumber(v_.timeLimit_h, 1) + " h";
+            r.infeasibleReason = exhausted_ ? "the search stopped at its label limit before finding a path that meets "
+                                              "the time limit of " + formatNumber(v_.timeLimit_h, 1) + " h"
+                                            : "no path meets the time limit of " + formatNumber(v_.timeLimit_h, 1) + " h";
             return r;
         }
         fill(r, *costs, bestPath, bound.lowerBound_kg);
@@ -235,6 +264,58 @@ public:
     }
 
 private:
+    /// With a sea that changes in time the bound's relaxed path is costed on
+    /// the optimistic table; sailed at the times the ship is really on each
+    /// leg it is a true upper bound when it still meets the limit, and the
+    /// exact search then prunes against it from the start.
+    double costedIfInTime(const ArcCosts& costs, const std::vector<PathStep>& path) const
+    {
+        if (path.empty())
+            return kInfinity;
+        double t = 0.0, fuel = 0.0;
+        for (const auto& s : path) {
+            double dt = 0.0, df = 0.0;
+            if (!costs.evaluate(s.edge, s.option, t, dt, df))
+                return kInfinity;
+            t += dt;
+            fuel += df;
+        }
+        return t <= T_s_ * (1.0 + 1e-12) ? fuel : kInfinity;
+    }
+
+    /// The times a ship can be at each node: no earlier than the least time
+    /// from the departure, no later than the limit less the least time to
+    /// go. Both come from the top rpm alone (speed made good rises with rpm,
+    /// LegModel::atSpeedOverGround), sampled at every bound time, which costs
+    /// one option instead of all. The grid is a DAG by stage with node ids
+    /// in stage order, so one pass each way gives both.
+    void tightenToWindows(ArcCosts& costs, double topRps) const
+    {
+        const RouteGraph& g = costs.graph();
+        const ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, boundTimes_, ctx_.threads);
+        const size_t n = static_cast<size_t>(g.nodeCount());
+        std::vector<double> earliest(n, kInfinity), toGo(n, kInfinity);
+        earliest[static_cast<size_t>(g.source())] = 0.0;
+        for (int v = 0; v < g.nodeCount(); ++v) {
+            const double t0 = earliest[static_cast<size_t>(v)];
+            if (t0 == kInfinity)
+                continue;
+            for (int e = g.outBegin(v); e < g.outEnd(v); ++e) {
+                double& w = earliest[static_cast<size_t>(g.edge(e).to)];
+                w = std::min(w, t0 + fastest.tableTime_s(e, 0));
+            }
+        }
+        toGo[static_cast<size_t>(g.target())] = 0.0;
+        for (int v = g.nodeCount() - 1; v >= 0; --v)
+            for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
+                toGo[static_cast<size_t>(v)] =
+                    std::min(toGo[static_cast<size_t>(v)], fastest.tableTime_s(e, 0) + toGo[static_cast<size_t>(g.edge(e).to)]);
+        std::vector<double> latest(n);
+        for (size_t v = 0; v < n; ++v)
+            latest[v] = T_s_ - toGo[v];
+        costs.restrictToWindows(earliest, latest, boundTimes_, ctx_.threads);
+    }
+
     ArcCosts::Evaluator evaluatorFor(Held held, double level) const
     {
         const LegModel* legs = ctx_.legs;

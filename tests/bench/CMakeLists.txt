@@ -2,3 +2,7 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_plan bench_plan.cpp)
 target_link_libraries(bench_plan PRIVATE passage_core benchmark::benchmark)
+add_executable(bench_forecast bench_forecast.cpp ${CMAKE_SOURCE_DIR}/tests/environment_data/SyntheticForecast.cpp)
+target_include_directories(bench_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)
+target_compile_definitions(bench_forecast PRIVATE PASSAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(bench_forecast PRIVATE passage_core benchmark::benchmark GDAL::GDAL)

@@ -1,0 +1,93 @@
+// Time-dependent planning on a forecast: issue 4's target, under 10 s and
+// under 1 GiB for a 10-day forecast at 0.5° every 3 h over the North Pacific,
+// 80 stages × 21 nodes a side, variable rpm at 0.5 rpm steps.
+//   build/tests/bench/bench_forecast --benchmark_repetitions=3
+//   /usr/bin/time -v build/tests/bench/bench_forecast --benchmark_repetitions=3
+#include "SyntheticForecast.h"
+
+#include "plan/Planner.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace passage::core;
+using passage::test::SyntheticGrid;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Writes wind (u10, v10) and current (uo, vo) once per process: 120E..120W
+/// (0..360 longitudes) × 10N..65N at 0.5°, 81 steps 3 h apart (10 days).
+/// Weather systems drift east and the gyre turns clockwise.
+const std::vector<std::string>& forecastFiles()
+{
+    static const std::vector<std::string> files = [] {
+        const std::string dir = passage::test::scratchDirectory("bench_forecast");
+        const SyntheticGrid grid{120.0, 0.5, 241, 65.0, -0.5, 111};
+        std::vector<double> hours;
+        for (int i = 0; i <= 80; ++i)
+            hours.push_back(3.0 * i);
+        auto wave = [&](double lon, double lat, int step) {
+            const double t_h = hours[static_cast<size_t>(step)];
+            return std::sin((lon - 0.4 * t_h) * kPi / 12.0) * std::cos((lat - 40.0) * kPi / 18.0);
+        };
+        passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                                   {"u10", "eastward_wind", "m s-1",
+                                    [&](double lon, double lat, int s) { return 6.0 + 9.0 * wave(lon, lat, s); }});
+        passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                                   {"v10", "northward_wind", "m s-1",
+                                    [&](double lon, double lat, int s) { return 7.0 * wave(lon + 6.0, lat, s); }});
+        passage::test::writeNetcdf(dir + "/uo.nc", grid, hours, "2026-06-01T00:00:00",
+                                   {"uo", "eastward_sea_water_velocity", "m s-1",
+                                    [](double, double lat, int) { return 0.3 * std::sin((lat - 40.0) * kPi / 30.0); }});
+        passage::test::writeNetcdf(dir + "/vo.nc", grid, hours, "2026-06-01T00:00:00",
+                                   {"vo", "northward_sea_water_velocity", "m s-1",
+                                    [](double lon, double, int) { return -0.2 * std::sin((lon - 180.0) * kPi / 60.0); }});
+        return std::vector<std::string>{dir + "/u10.nc", dir + "/v10.nc", dir + "/uo.nc", dir + "/vo.nc"};
+    }();
+    return files;
+}
+
+Voyage forecastVoyage()
+{
+    nlohmann::json doc = voyagePresetJson("paper");
+    doc["strategies"] = {"variable-rpm"};
+    doc["grid"] = {{"stages", 80}, {"lateral_nodes", 21}, {"lateral_spacing_nm", 30.0}, {"max_lateral_step", 2}};
+    doc["rpm"] = {{"min", 65.0}, {"max", 90.0}, {"step", 0.5}};
+    doc["environment"] = {{"source", "files"}, {"files", forecastFiles()}, {"bn_from", "wind"}};
+    doc["speed_loss"]["weather_direction"] = "data";
+    doc["departure_time"] = "2026-06-01T00:00:00Z";
+    return voyageFromJson(doc, "bench_forecast");
+}
+
+} // namespace
+
+// Reading the four files, the land check and the exact time-dependent solve
+// (variable-rpm, plus the great circle at fixed rpm it is measured against).
+static void BM_ForecastVariableRpm(benchmark::State& state)
+{
+    const Voyage v = forecastVoyage();
+    double fuel_t = 0.0, gap_pct = 0.0, expanded = 0.0;
+    for (auto _ : state) {
+        const Planner planner(v);
+        const Plan p = planner.run();
+        const StrategyResult* r = p.find("variable-rpm");
+        if (!r || !r->feasible) {
+            state.SkipWithError(r ? r->infeasibleReason.c_str() : "no variable-rpm result");
+            return;
+        }
+        fuel_t = r->fuel_t;
+        gap_pct = r->gap_pct;
+        expanded = static_cast<double>(r->expandedNodes);
+        benchmark::DoNotOptimize(p.results.data());
+    }
+    state.counters["fuel_t"] = fuel_t;
+    state.counters["gap_pct"] = gap_pct;
+    state.counters["expanded"] = expanded;
+}
+BENCHMARK(BM_ForecastVariableRpm)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+BENCHMARK_MAIN();
