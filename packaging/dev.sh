@@ -37,7 +37,7 @@ configure() { # dir, extra args
 
 case "$mode" in
   run)
-    configure build/release -DCMAKE_BUILD_TYPE=Release
+    configure build/release -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x build/release/app/passage ]; then
       exec build/release/app/passage
     fi
@@ -45,7 +45,7 @@ case "$mode" in
     exec build/release/app/passage-cli plan
     ;;
   test)
-    configure build/release -DCMAKE_BUILD_TYPE=Release
+    configure build/release -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr
     ctest --test-dir build/release --output-on-failure -j"$jobs" --timeout 600
     ;;
   asan)
