@@ -3,7 +3,8 @@
 #   packaging/dev.sh run    open the planner on the built-in Tokyo -> San Francisco
 #                           case (the CLI plan of it when there is no display)
 #   packaging/dev.sh test   build and pass the tests
-#   packaging/dev.sh asan   the tests once more under AddressSanitizer + UBSan
+#   packaging/dev.sh asan   the core and CLI tests once more under AddressSanitizer + UBSan
+#                           (the GUI is left out: Qt under ASan takes most of a CI run)
 # Idempotent: installs only missing packages, rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,7 +50,8 @@ case "$mode" in
     ctest --test-dir build/release --output-on-failure -j"$jobs" --timeout 600
     ;;
   asan)
-    configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPASSAGE_SANITIZE=ON -DPASSAGE_BUILD_BENCH=OFF
+    configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPASSAGE_SANITIZE=ON -DPASSAGE_BUILD_BENCH=OFF \
+      -DPASSAGE_BUILD_GUI=OFF
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 1200
     ;;
