@@ -349,7 +349,9 @@ Plan Planner::run(const ProgressCallback& progress) const
         }
     };
     if (parallel) {
-        std::thread big(solveOne, order.size() - 1, 1);
+        // The big solve's table is spread over the cores too: on a forecast
+        // it is most of variable-rpm's time, and the others are small.
+        std::thread big(solveOne, order.size() - 1, hardware);
         for (size_t i = 0; i + 1 < order.size() && !cancelled.load(); ++i)
             solveOne(i, 1);
         big.join();

@@ -22,6 +22,8 @@ LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPer
         s.midpoint = geodesicInterpolate(from, to, (i + 0.5) / n);
         s.distance_m = g.distance_m / n;
         s.course_deg = geodesicInverse(s.midpoint, to).initialBearing_deg;
+        s.sinCourse = std::sin(s.course_deg * kDegToRad);
+        s.cosCourse = std::cos(s.course_deg * kDegToRad);
         g.samples.push_back(s);
     }
     return g;
@@ -99,11 +101,10 @@ LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, do
     p.angle_deg = weatherAngle(s.course_deg, c);
     const double pct = loss_.lossPercent(ship_, calm, c.beaufort, p.angle_deg);
     p.stw_mps = calm * (1.0 - pct / 100.0);
-    const double course = s.course_deg * kDegToRad;
     const double ce = std::isnan(c.currentEast_mps) ? 0.0 : c.currentEast_mps;
     const double cn = std::isnan(c.currentNorth_mps) ? 0.0 : c.currentNorth_mps;
-    p.currentAlong_mps = ce * std::sin(course) + cn * std::cos(course);
-    const double across = ce * std::cos(course) - cn * std::sin(course);
+    p.currentAlong_mps = ce * s.sinCourse + cn * s.cosCourse;
+    const double across = ce * s.cosCourse - cn * s.sinCourse;
     p.current_mps = std::hypot(ce, cn);
     p.sog_mps = speedMadeGood(p.stw_mps, p.currentAlong_mps, across);
     if (std::isnan(p.sog_mps))

@@ -15,6 +15,8 @@ struct LegSample {
     LatLon midpoint;
     double distance_m = 0.0;
     double course_deg = 0.0;   ///< track direction at the midpoint, true
+    double sinCourse = 0.0;    ///< of course_deg: every rpm level and time splits the current with it
+    double cosCourse = 1.0;
 };
 
 /// The geometry of a leg between two grid nodes.
