@@ -34,11 +34,14 @@ struct Front {
 };
 
 // With a sea that changes in time every arrival time is a state of its own,
-// and a node's front grew to thousands of labels that differ by seconds.
-// The state is then (node, arrival time to this resolution), as model.md §7
-// puts it: a label dominates another at the same node when it burns no more
-// and arrives in the same 0.1 h or an earlier one. The time limit is still
-// checked on the labels' own times.
+// and a node's front grew to thousands of labels that differ by seconds (the
+// 10-day forecast benchmark hit the label limit). The state is then (node,
+// arrival time to this resolution): a label dominates another at the same
+// node when it burns no more and arrives in the same 0.1 h or an earlier
+// one. The time limit is still checked on the labels' own times. This is an
+// approximation where the limit binds: a dropped label up to 0.1 h earlier
+// may have been the one that met it (0.034 % more fuel in the test against
+// the static search; 0.01 h would be 0.003 % but exhausts the benchmark).
 constexpr double kTimeResolution_s = 360.0;
 
 } // namespace

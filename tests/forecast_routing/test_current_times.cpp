@@ -128,3 +128,47 @@ TEST(ForecastRouting, ProvenanceOfTheCurrentFilesIsInThePlan)
         EXPECT_EQ(s.lastValidTime, "2026-06-03T00:00:00Z") << s.path;
     }
 }
+
+TEST(ForecastRouting, TimeDependentSearchMatchesTheStaticOneWhenTheSeaHoldsStill)
+{
+    // The same wind field (varying in space only) once as a single step,
+    // which holds at all times (static search), and once as three equal
+    // steps (time-dependent search: windows, time buckets, incumbents).
+    // Over the same grid they must agree up to the time buckets.
+    const std::string dir = passage::test::scratchDirectory("forecast_routing_still_sea");
+    const SyntheticGrid grid{-176.0, 0.5, 29, 6.0, -0.5, 25};
+    auto speed = [](double lon, double lat, int) { return 9.0 + 6.0 * std::sin(lon * 1.3) * std::cos(lat * 0.9); };
+    for (const char* kind : {"static", "dynamic"}) {
+        const std::vector<double> hours = std::string(kind) == "static" ? std::vector<double>{0.0} : std::vector<double>{0.0, 24.0, 48.0};
+        passage::test::writeNetcdf(dir + "/u10_" + kind + ".nc", grid, hours, "2026-06-01T00:00:00",
+                                   {"u10", "eastward_wind", "m s-1", speed});
+        passage::test::writeNetcdf(dir + "/v10_" + kind + ".nc", grid, hours, "2026-06-01T00:00:00",
+                                   {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
+    }
+    double fuel[2] = {0.0, 0.0};
+    int i = 0;
+    for (const char* kind : {"static", "dynamic"}) {
+        nlohmann::json j = equatorVoyage({dir + "/u10_" + kind + ".nc", dir + "/v10_" + kind + ".nc"});
+        j["arrival"]["lon"] = -166.0;
+        j["time_limit_h"] = 17.0;
+        j["strategies"] = {"variable-rpm"};
+        j["rpm"] = {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}};
+        j["grid"] = {{"stages", 8}, {"lateral_nodes", 3}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}};
+        j["environment"]["beaufort_scale"] = "continuous";
+        const Planner planner(voyageFromJson(j, kind));
+        EXPECT_EQ(planner.environment()->timeDependent(), std::string(kind) == "dynamic");
+        const Plan plan = planner.run();
+        const StrategyResult* r = plan.find("variable-rpm");
+        ASSERT_NE(r, nullptr);
+        ASSERT_TRUE(r->feasible) << kind << ": " << r->infeasibleReason;
+        for (const auto& note : r->notes)
+            EXPECT_EQ(note.find("label limit"), std::string::npos) << kind << ": " << note;
+        fuel[i++] = r->fuel_t;
+    }
+    // The static search is exact. The time-dependent one keeps one label per
+    // node and 0.1 h of arrival time (LabelSearch.cpp), so it can miss the
+    // optimum by a little when the limit binds, never beat it: 0.034 % here
+    // (with 0.01 h buckets 0.003 %, exact with continuous time).
+    EXPECT_GE(fuel[1], fuel[0] * (1.0 - 1e-9));
+    EXPECT_LE(fuel[1], fuel[0] * (1.0 + 5e-4));
+}
