@@ -78,7 +78,14 @@ public:
                 continue; // even the great circle takes longer than the limit
             LevelSolve s;
             s.level = level;
-            s.costs = std::make_unique<ArcCosts>(graph, 1, evaluatorFor(held, level), timeDependent_, boundTimes_, ctx_.threads);
+            // As for variable-rpm: on a forecast the table is sampled only
+            // over the times a ship can be on each edge.
+            s.costs = std::make_unique<ArcCosts>(graph, 1, evaluatorFor(held, level), timeDependent_,
+                                                 timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads);
+            if (timeDependent_) {
+                const std::vector<double> rpmLevels = usableRpmLevels(v_);
+                tightenToWindows(*s.costs, (rpmLevels.empty() ? v_.rpm.max : rpmLevels.back()) / 60.0);
+            }
             s.bound = computeLagrangianBound(*s.costs, T_s_);
             solves.push_back(std::move(s));
         }
@@ -289,9 +296,14 @@ private:
     /// LegModel::atSpeedOverGround), sampled at every bound time, which costs
     /// one option instead of all. The grid is a DAG by stage with node ids
     /// in stage order, so one pass each way gives both.
-    void tightenToWindows(ArcCosts& costs, double topRps) const
+    void tightenToWindows(ArcCosts& costs, double topRps)
     {
         const RouteGraph& g = costs.graph();
+        // The windows depend on the graph only: the fixed levels share them.
+        if (windowsGraph_ == &g && windowsRps_ == topRps) {
+            costs.restrictToWindows(earliest_, latest_, boundTimes_, ctx_.threads);
+            return;
+        }
         const ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, boundTimes_, ctx_.threads);
         const size_t n = static_cast<size_t>(g.nodeCount());
         std::vector<double> earliest(n, kInfinity), toGo(n, kInfinity);
@@ -313,7 +325,11 @@ private:
         std::vector<double> latest(n);
         for (size_t v = 0; v < n; ++v)
             latest[v] = T_s_ - toGo[v];
-        costs.restrictToWindows(earliest, latest, boundTimes_, ctx_.threads);
+        windowsGraph_ = &g;
+        windowsRps_ = topRps;
+        earliest_ = std::move(earliest);
+        latest_ = std::move(latest);
+        costs.restrictToWindows(earliest_, latest_, boundTimes_, ctx_.threads);
     }
 
     ArcCosts::Evaluator evaluatorFor(Held held, double level) const
@@ -437,6 +453,10 @@ private:
     std::vector<PathStep> lastPath_;
     const ArcCosts* lastCosts_ = nullptr;
     std::unique_ptr<ArcCosts> keptCosts_;
+    const RouteGraph* windowsGraph_ = nullptr;
+    double windowsRps_ = 0.0;
+    std::vector<double> earliest_;
+    std::vector<double> latest_;
 };
 
 } // namespace
