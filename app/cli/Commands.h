@@ -14,6 +14,10 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInfeasible = 3;
 
+/// The value that follows option args[i]; advances i past it. Throws
+/// InputError naming the option when it is the last argument.
+std::string optionValue(const std::vector<std::string>& args, size_t& i);
+
 /// The voyage options every planning command takes.
 struct VoyageArgs {
     std::string voyageFile;

@@ -44,26 +44,21 @@ int runEvaluate(std::vector<std::string> args)
     std::vector<std::string> rest;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& s = args[i];
-        auto value = [&](const char* flag) -> std::string {
-            if (i + 1 >= args.size())
-                throw InputError(std::string("option ") + flag + ": missing value");
-            return args[++i];
-        };
         if (s == "--voyage")
-            voyageFile = value("--voyage");
+            voyageFile = optionValue(args, i);
         else if (s == "--strategy")
-            strategy = value("--strategy");
+            strategy = optionValue(args, i);
         else if (s == "--rpm")
-            rpm = positiveNumber("--rpm", value("--rpm"));
+            rpm = positiveNumber("--rpm", optionValue(args, i));
         else if (s == "--speed-kn")
-            speed_kn = positiveNumber("--speed-kn", value("--speed-kn"));
+            speed_kn = positiveNumber("--speed-kn", optionValue(args, i));
         else if (s == "--json")
-            jsonOut = value("--json");
+            jsonOut = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
         else if (s == "--set" || s == "--preset") {
             rest.push_back(s);
-            rest.push_back(value(s.c_str()));
+            rest.push_back(optionValue(args, i));
         } else if (!s.empty() && s[0] == '-')
             throw InputError("unknown option '" + s + "'; see passage-cli --help");
         else if (routePath.empty())

@@ -21,17 +21,12 @@ int runPlan(std::vector<std::string> args)
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& s = args[i];
-        auto value = [&](const char* flag) -> std::string {
-            if (i + 1 >= args.size())
-                throw InputError(std::string("option ") + flag + ": missing value");
-            return args[++i];
-        };
         if (s == "--json")
-            jsonOut = value("--json");
+            jsonOut = optionValue(args, i);
         else if (s == "--export-dir")
-            exportDir = value("--export-dir");
+            exportDir = optionValue(args, i);
         else if (s == "--format")
-            formats = value("--format");
+            formats = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
         else if (!s.empty() && s[0] == '-')

@@ -146,19 +146,14 @@ int runSweep(std::vector<std::string> args)
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& s = args[i];
-        auto value = [&](const char* flag) -> std::string {
-            if (i + 1 >= args.size())
-                throw InputError(std::string("option ") + flag + ": missing value");
-            return args[++i];
-        };
         if (s == "--from")
-            fromText = value("--from");
+            fromText = optionValue(args, i);
         else if (s == "--to")
-            toText = value("--to");
+            toText = optionValue(args, i);
         else if (s == "--step")
-            stepText = value("--step");
+            stepText = optionValue(args, i);
         else if (s == "--json")
-            jsonOut = value("--json");
+            jsonOut = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
         else if (!s.empty() && s[0] == '-')

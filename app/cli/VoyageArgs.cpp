@@ -8,23 +8,25 @@ namespace passage::cli {
 
 using namespace passage::core;
 
+std::string optionValue(const std::vector<std::string>& args, size_t& i)
+{
+    if (i + 1 >= args.size())
+        throw InputError("option " + args[i] + ": missing value");
+    return args[++i];
+}
+
 VoyageArgs takeVoyageArgs(std::vector<std::string>& args)
 {
     VoyageArgs a;
     std::vector<std::string> rest;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& s = args[i];
-        auto value = [&](const char* flag) -> std::string {
-            if (i + 1 >= args.size())
-                throw InputError(std::string("option ") + flag + ": missing value");
-            return args[++i];
-        };
         if (s == "--strategy")
-            a.strategies.push_back(value("--strategy"));
+            a.strategies.push_back(optionValue(args, i));
         else if (s == "--set")
-            a.settings.push_back(value("--set"));
+            a.settings.push_back(optionValue(args, i));
         else if (s == "--preset")
-            a.preset = value("--preset");
+            a.preset = optionValue(args, i);
         else if (!s.empty() && s[0] != '-' && a.voyageFile.empty() && (rest.empty() || rest.back()[0] != '-'))
             a.voyageFile = s;
         else
