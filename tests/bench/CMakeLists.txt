@@ -6,3 +6,8 @@ add_executable(bench_forecast bench_forecast.cpp ${CMAKE_SOURCE_DIR}/tests/envir
 target_include_directories(bench_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)
 target_compile_definitions(bench_forecast PRIVATE PASSAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(bench_forecast PRIVATE passage_core benchmark::benchmark GDAL::GDAL)
+
+if(PASSAGE_BUILD_GUI)
+  add_executable(bench_map bench_map.cpp)
+  target_link_libraries(bench_map PRIVATE passage_ui passage_core benchmark::benchmark Qt6::Gui)
+endif()

@@ -164,17 +164,19 @@ TEST(LandMask, NearCoastDistanceIsPlausible)
     EXPECT_LT(tokyo, 20.0);
 }
 
+// Natural Earth's raw conversion keeps rings that jump across 180° between
+// two vertices (Chukotka, Fiji); read as planar they paint the Pacific as land.
 TEST(LandMask, RawAntimeridianRingsAreRefused)
 {
-    const std::string raw = PASSAGE_TEST_DATA_DIR "/../../../shared/data/natural_earth_world_atlas/land-50m.raw.geojson";
-    if (!std::ifstream(raw).good())
-        GTEST_SKIP() << "shared data not present";
+    const std::string raw = ::testing::TempDir() + "/raw_chukotka.geojson";
+    std::ofstream(raw) << R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+        "geometry": {"type": "Polygon", "coordinates": [[[170, 65], [-170, 65], [-170, 70], [170, 70], [170, 65]]]}}]})";
     try {
         LandMask::load(raw);
-        FAIL() << "the raw file paints the Pacific as land and must be refused";
+        FAIL() << "a ring jumping across 180 degrees must be refused";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("land-50m.raw.geojson"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("180"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("raw_chukotka.geojson"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("180"), std::string::npos) << e.what();
     }
 }
 
