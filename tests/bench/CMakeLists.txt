@@ -9,5 +9,5 @@ target_link_libraries(bench_forecast PRIVATE passage_core benchmark::benchmark G
 
 if(PASSAGE_BUILD_GUI)
   add_executable(bench_map bench_map.cpp)
-  target_link_libraries(bench_map PRIVATE passage_ui passage_core benchmark::benchmark Qt6::Gui)
+  target_link_libraries(bench_map PRIVATE passage_ui passage_core benchmark::benchmark Qt6::Widgets)
 endif()

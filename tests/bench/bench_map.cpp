@@ -5,7 +5,7 @@
 #include "ui/MapRenderer.h"
 #include "ui/ResultsPanel.h"
 
-#include <QGuiApplication>
+#include <QApplication>
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -63,7 +63,7 @@ BENCHMARK(BM_MapRedrawDefaultLayers800x500)->Unit(benchmark::kMillisecond)->UseR
 int main(int argc, char** argv)
 {
     setenv("QT_QPA_PLATFORM", "offscreen", 0);
-    QGuiApplication app(argc, argv);
+    QApplication app(argc, argv); // the bundled font is set on QApplication
     installBundledFonts();
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
