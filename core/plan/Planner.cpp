@@ -263,11 +263,23 @@ Plan Planner::run(const ProgressCallback& progress) const
 
     const LegModel legs(voyage_, environment_);
     const LandMaskPtr land = landFor(voyage_);
-    std::function<bool(const LatLon&, const LatLon&)> atSea;
-    if (land)
-        atSea = [&](const LatLon& a, const LatLon& b) { return legAtSea(*land, voyage_, a, b); };
+    // Building a large grid's legs (geodesics, land checks) takes a while:
+    // ask every few hundred legs whether to go on.
+    bool stopped = false;
+    long legsSeen = 0;
+    const std::function<bool(const LatLon&, const LatLon&)> atSea = [&](const LatLon& a, const LatLon& b) {
+        if (!stopped && progress && (++legsSeen & 255) == 0 && !progress(0.0, "building the grid"))
+            stopped = true;
+        if (stopped)
+            return false;
+        return !land || legAtSea(*land, voyage_, a, b);
+    };
     const RouteGraph full(*grid_, voyage_.environment.samplesPerLeg, false, atSea);
     const RouteGraph centre(*grid_, voyage_.environment.samplesPerLeg, true, atSea);
+    if (stopped) {
+        plan.cancelled = true;
+        return plan;
+    }
     const bool fullOpen = connected(full);
     const bool centreOpen = connected(centre);
     const std::string safety =

@@ -6,7 +6,8 @@
 namespace passage::core {
 
 ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
-                   const std::vector<double>& boundTimes_s, int threads, BatchEvaluator batch)
+                   const std::vector<double>& boundTimes_s, int threads, BatchEvaluator batch,
+                   const std::function<bool()>& keepGoing)
     : graph_(&graph), options_(options), evaluator_(std::move(evaluator)), batch_(std::move(batch)),
       timeDependent_(timeDependent)
 {
@@ -14,10 +15,18 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
     time_.assign(n, kInfinity);
     fuel_.assign(n, kInfinity);
     std::vector<double> times = timeDependent && !boundTimes_s.empty() ? boundTimes_s : std::vector<double>{0.0};
+    // Every 32nd edge of a thread asks whether to go on.
+    auto stop = [&](int e, int first, int step) {
+        if (((e - first) / step) % 32 != 31 || !keepGoing)
+            return cancelled_.load();
+        if (!cancelled_.load() && !keepGoing())
+            cancelled_.store(true);
+        return cancelled_.load();
+    };
     auto work = [&](int first, int step) {
         if (batch_) {
             std::vector<LegOutcome> out(static_cast<size_t>(options_));
-            for (int e = first; e < graph.edgeCount(); e += step) {
+            for (int e = first; e < graph.edgeCount() && !stop(e, first, step); e += step) {
                 double* bestT = time_.data() + slot(e, 0);
                 double* bestF = fuel_.data() + slot(e, 0);
                 for (double t : times) {
@@ -32,7 +41,7 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
             }
             return;
         }
-        for (int e = first; e < graph.edgeCount(); e += step) {
+        for (int e = first; e < graph.edgeCount() && !stop(e, first, step); e += step) {
             for (int o = 0; o < options_; ++o) {
                 double bestT = kInfinity, bestF = kInfinity;
                 for (double t : times) {

@@ -2,6 +2,7 @@
 
 #include "search/RouteGraph.h"
 
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -29,8 +30,14 @@ public:
     /// `boundTimes_s`: the departure times sampled for the optimistic table
     /// when `timeDependent`; ignored otherwise. Evaluation is spread over
     /// `threads` threads.
+    /// `keepGoing`, when given, is asked every few dozen edges (from any of
+    /// the threads); once it returns false the table is left unfinished and
+    /// cancelled() is true.
     ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
-             const std::vector<double>& boundTimes_s = {}, int threads = 1, BatchEvaluator batch = nullptr);
+             const std::vector<double>& boundTimes_s = {}, int threads = 1, BatchEvaluator batch = nullptr,
+             const std::function<bool()>& keepGoing = nullptr);
+
+    bool cancelled() const { return cancelled_.load(); }
 
     int options() const { return options_; }
     bool timeDependent() const { return timeDependent_; }
@@ -66,6 +73,7 @@ private:
     Evaluator evaluator_;
     BatchEvaluator batch_;
     bool timeDependent_;
+    std::atomic<bool> cancelled_{false};
     std::vector<double> time_;
     std::vector<double> fuel_;
 };

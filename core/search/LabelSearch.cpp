@@ -116,7 +116,7 @@ LabelSearchResult labelSearch(const ArcCosts& c, const LabelSearchOptions& opt)
         if (!cur.alive)
             continue;
         ++res.expanded;
-        if ((res.expanded & 2047) == 0 && opt.keepGoing && !opt.keepGoing()) {
+        if ((res.expanded & 255) == 0 && opt.keepGoing && !opt.keepGoing()) {
             res.cancelled = true;
             return res;
         }

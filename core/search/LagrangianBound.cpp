@@ -120,9 +120,15 @@ void buildEnvelope(LagrangianBound& b, const std::vector<std::pair<double, std::
 
 } // namespace
 
-LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iterations)
+LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iterations,
+                                       const std::function<bool()>& keepGoing)
 {
     LagrangianBound b;
+    auto stop = [&] {
+        if (keepGoing && !b.cancelled && !keepGoing())
+            b.cancelled = true;
+        return b.cancelled;
+    };
     const RouteGraph& g = c.graph();
     b.envelopeBegin.assign(static_cast<size_t>(g.nodeCount()) + 1, 0);
     Relaxed r;
@@ -166,14 +172,14 @@ LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iteratio
     // Find λ large enough that the relaxed path meets the limit.
     double lo = 0.0;
     double hi = std::max(1e-9, b.leastFuelToGo_kg[static_cast<size_t>(g.source())] / T);
-    for (int i = 0; i < 80; ++i) {
+    for (int i = 0; i < 80 && !stop(); ++i) {
         relax(c, hi, 1.0, r);
         if (consider(hi, r) <= T)
             break;
         lo = hi;
         hi *= 2.0;
     }
-    for (int i = 0; i < iterations && (hi - lo) > 1e-12 * hi; ++i) {
+    for (int i = 0; i < iterations && (hi - lo) > 1e-12 * hi && !stop(); ++i) {
         const double mid = 0.5 * (lo + hi);
         relax(c, mid, 1.0, r);
         if (consider(mid, r) <= T)
@@ -185,6 +191,8 @@ LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iteratio
     }
     // Multipliers well above the best one bound labels that are short of time.
     for (double factor : {1.5, 2.0, 3.0, 5.0, 10.0}) {
+        if (stop())
+            return b;
         relax(c, b.lambda * factor, 1.0, r);
         history.emplace_back(b.lambda * factor, r.toGo);
     }

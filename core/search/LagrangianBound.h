@@ -2,6 +2,7 @@
 
 #include "search/ArcCosts.h"
 
+#include <functional>
 #include <vector>
 
 namespace passage::core {
@@ -16,6 +17,7 @@ namespace passage::core {
 /// bound of the optimistic relaxation (still a lower bound).
 struct LagrangianBound {
     bool timeFeasible = false;       ///< the least-time path meets the limit
+    bool cancelled = false;          ///< keepGoing said stop; the fields are incomplete
     double leastTime_s = kInfinity;  ///< of the least-time path
     double lambda = 0.0;             ///< the multiplier of the best bound
     double lowerBound_kg = kInfinity;
@@ -60,6 +62,9 @@ struct LagrangianBound {
     }
 };
 
-LagrangianBound computeLagrangianBound(const ArcCosts& costs, double timeLimit_s, int iterations = 50);
+/// `keepGoing`, when given, is asked before every relaxation; when it
+/// returns false the bound stops where it is and `cancelled` is set.
+LagrangianBound computeLagrangianBound(const ArcCosts& costs, double timeLimit_s, int iterations = 50,
+                                       const std::function<bool()>& keepGoing = nullptr);
 
 } // namespace passage::core

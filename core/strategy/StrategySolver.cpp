@@ -81,12 +81,15 @@ public:
             // As for variable-rpm: on a forecast the table is sampled only
             // over the times a ship can be on each edge.
             s.costs = std::make_unique<ArcCosts>(graph, 1, evaluatorFor(held, level), timeDependent_,
-                                                 timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads);
+                                                 timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads,
+                                                 nullptr, keepGoing());
+            throwIfCancelled(s.costs->cancelled());
             if (timeDependent_) {
                 const std::vector<double> rpmLevels = usableRpmLevels(v_);
                 tightenToWindows(*s.costs, (rpmLevels.empty() ? v_.rpm.max : rpmLevels.back()) / 60.0);
             }
-            s.bound = computeLagrangianBound(*s.costs, T_s_);
+            s.bound = computeLagrangianBound(*s.costs, T_s_, 50, keepGoing());
+            throwIfCancelled(s.bound.cancelled);
             solves.push_back(std::move(s));
         }
         StrategyResult r = emptyResult();
@@ -189,11 +192,14 @@ public:
             timeDependent_, timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads,
             [legModel, rps](const LegGeometry& g, double t, LegOutcome* out) {
                 legModel->atRpsLevels(g, rps.data(), static_cast<int>(rps.size()), t, out);
-            });
+            },
+            keepGoing());
+        throwIfCancelled(costs->cancelled());
         if (timeDependent_)
             tightenToWindows(*costs, rps.back());
         report(0.3);
-        LagrangianBound bound = computeLagrangianBound(*costs, T_s_);
+        LagrangianBound bound = computeLagrangianBound(*costs, T_s_, 50, keepGoing());
+        throwIfCancelled(bound.cancelled);
         if (!bound.timeFeasible) {
             r.infeasibleReason = infeasibleReason(Held::Rpm, levels, graph);
             return r;
@@ -352,7 +358,7 @@ private:
         o.pruneWithBound = v_.search != SearchKind::PaperAStar;
         o.incumbent_kg = v_.search == SearchKind::PaperAStar ? kInfinity : incumbent;
         o.relativeTolerance = v_.optimalityGap_pct / 100.0;
-        o.keepGoing = [this] { return !ctx_.progress || ctx_.progress(lastFraction_); };
+        o.keepGoing = keepGoing();
         LabelSearchResult r = labelSearch(costs, o);
         expanded_ += r.expanded;
         if (r.cancelled)
@@ -362,6 +368,18 @@ private:
         if (v_.search == SearchKind::PaperAStar && r.found && r.fuel_kg >= incumbent)
             r.found = false; // the paper's search only replaces a worse answer
         return r;
+    }
+
+    /// Asked by long loops (tables, bounds, the search), from any thread.
+    std::function<bool()> keepGoing() const
+    {
+        return [this] { return !ctx_.progress || ctx_.progress(lastFraction_); };
+    }
+
+    static void throwIfCancelled(bool cancelled)
+    {
+        if (cancelled)
+            throw SolveCancelled{};
     }
 
     void report(double fraction)
