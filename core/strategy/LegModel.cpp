@@ -6,6 +6,54 @@
 #include <cmath>
 
 namespace passage::core {
+namespace {
+
+/// Sums the sampled pieces of a leg into its outcome: energy and time in
+/// total, rpm, speed through water, weather angle and along-track current
+/// as time-weighted means, the worst Beaufort number and current met.
+class LegSum {
+public:
+    explicit LegSum(double departure_s) : start_s_(departure_s), now_s_(departure_s) {}
+
+    double now_s() const { return now_s_; }
+
+    void add(double dt_s, double rps, double power_W, double stw_mps, double angle_deg, double bn, double current_mps,
+             double currentAlong_mps)
+    {
+        out_.energy_J += power_W * dt_s;
+        rpsTime_ += rps * dt_s;
+        stwDistance_ += stw_mps * dt_s;
+        angleTime_ += angle_deg * dt_s;
+        out_.beaufort = std::max(out_.beaufort, bn);
+        out_.current_mps = std::max(out_.current_mps, current_mps);
+        out_.currentAlong_mps += currentAlong_mps * dt_s;
+        now_s_ += dt_s;
+    }
+
+    /// The outcome, all but fuel (the caller's SFOC turns energy into fuel).
+    LegOutcome finish(double distance_m) const
+    {
+        LegOutcome o = out_;
+        o.time_s = now_s_ - start_s_;
+        o.rps = rpsTime_ / o.time_s;
+        o.speedThroughWater_mps = stwDistance_ / o.time_s;
+        o.speedOverGround_mps = distance_m / o.time_s;
+        o.weatherAngle_deg = angleTime_ / o.time_s;
+        o.currentAlong_mps /= o.time_s;
+        o.feasible = true;
+        return o;
+    }
+
+private:
+    LegOutcome out_;
+    double start_s_;
+    double now_s_;
+    double rpsTime_ = 0.0;
+    double stwDistance_ = 0.0;
+    double angleTime_ = 0.0;
+};
+
+} // namespace
 
 LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPerLeg)
 {
@@ -135,42 +183,24 @@ void LegModel::atRpsLevels(const LegGeometry& leg, const double* rps, int count,
 
 LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* first) const
 {
-    LegOutcome out;
-    double t = departure_s;
-    double rpsTime = 0.0, stwDistance = 0.0, angleTime = 0.0;
+    LegSum sum(departure_s);
     for (const LegSample& s : leg.samples) {
-        const Conditions c = first && &s == &leg.samples.front() ? *first : environment_->at(s.midpoint, t);
+        const Conditions c = first && &s == &leg.samples.front() ? *first : environment_->at(s.midpoint, sum.now_s());
         const Piece p = pieceAtRps(s, c, rps);
         if (!p.feasible)
             return LegOutcome{};
-        const double dt = s.distance_m / p.sog_mps;
-        out.energy_J += p.power_W * dt;
-        rpsTime += rps * dt;
-        stwDistance += p.stw_mps * dt;
-        angleTime += p.angle_deg * dt;
-        out.beaufort = std::max(out.beaufort, p.bn);
-        out.current_mps = std::max(out.current_mps, p.current_mps);
-        out.currentAlong_mps += p.currentAlong_mps * dt;
-        t += dt;
+        sum.add(s.distance_m / p.sog_mps, rps, p.power_W, p.stw_mps, p.angle_deg, p.bn, p.current_mps, p.currentAlong_mps);
     }
-    out.time_s = t - departure_s;
+    LegOutcome out = sum.finish(leg.distance_m);
     out.fuel_kg = fuelForEnergy_kg(out.energy_J);
-    out.rps = rpsTime / out.time_s;
-    out.speedThroughWater_mps = stwDistance / out.time_s;
-    out.speedOverGround_mps = leg.distance_m / out.time_s;
-    out.weatherAngle_deg = angleTime / out.time_s;
-    out.currentAlong_mps /= out.time_s;
-    out.feasible = true;
     return out;
 }
 
 LegOutcome LegModel::atSpeedOverGround(const LegGeometry& leg, double target_mps, double departure_s) const
 {
-    LegOutcome out;
-    double t = departure_s;
-    double rpsTime = 0.0, stwDistance = 0.0, angleTime = 0.0;
+    LegSum sum(departure_s);
     for (const LegSample& s : leg.samples) {
-        const Conditions c = environment_->at(s.midpoint, t);
+        const Conditions c = environment_->at(s.midpoint, sum.now_s());
         // Speed over ground rises with rpm (calm speed rises, Kwon's loss
         // falls with Froude number), so the rpm that holds the target is
         // bracketed by the limits and found by the Illinois method.
@@ -220,23 +250,10 @@ LegOutcome LegModel::atSpeedOverGround(const LegGeometry& leg, double target_mps
         const double power = powerModel_ == PowerModel::Paper ? ship_.paperPower_W(ship_.calmSpeed_mps(n)) : pm.power_W;
         if (!(power > 0.0))
             return LegOutcome{};
-        out.energy_J += power * dt;
-        rpsTime += n * dt;
-        stwDistance += pm.stw_mps * dt;
-        angleTime += pm.angle_deg * dt;
-        out.beaufort = std::max(out.beaufort, pm.bn);
-        out.current_mps = std::max(out.current_mps, pm.current_mps);
-        out.currentAlong_mps += pm.currentAlong_mps * dt;
-        t += dt;
+        sum.add(dt, n, power, pm.stw_mps, pm.angle_deg, pm.bn, pm.current_mps, pm.currentAlong_mps);
     }
-    out.time_s = t - departure_s;
+    LegOutcome out = sum.finish(leg.distance_m);
     out.fuel_kg = fuelForEnergy_kg(out.energy_J);
-    out.rps = rpsTime / out.time_s;
-    out.speedThroughWater_mps = stwDistance / out.time_s;
-    out.speedOverGround_mps = leg.distance_m / out.time_s;
-    out.weatherAngle_deg = angleTime / out.time_s;
-    out.currentAlong_mps /= out.time_s;
-    out.feasible = true;
     return out;
 }
 
