@@ -1,3 +1,5 @@
+#include "../support/CliRun.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,25 +12,9 @@
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string output; // stdout and stderr together
-};
+using passage::test::CliRun;
 
-CliRun run(const std::string& args)
-{
-    CliRun r;
-    const std::string cmd = std::string(PASSAGE_CLI_PATH) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf{};
-    while (fgets(buf.data(), buf.size(), pipe))
-        r.output += buf.data();
-    const int st = pclose(pipe);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+CliRun run(const std::string& args) { return passage::test::runCli(args); }
 
 std::string tempDir()
 {

@@ -3,6 +3,8 @@
 // lets a moving storm pass.
 #include "SyntheticForecast.h"
 
+#include "../support/CliRun.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,25 +20,9 @@ using passage::test::SyntheticGrid;
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string output; // stdout and stderr together
-};
+using passage::test::CliRun;
 
-CliRun run(const std::string& args)
-{
-    CliRun r;
-    const std::string cmd = std::string(PASSAGE_CLI_PATH) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf{};
-    while (fgets(buf.data(), buf.size(), pipe))
-        r.output += buf.data();
-    const int st = pclose(pipe);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+CliRun run(const std::string& args) { return passage::test::runCli(args); }
 
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
