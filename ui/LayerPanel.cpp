@@ -78,6 +78,12 @@ LayerPanel::LayerPanel(QWidget* parent)
     }));
     greatCircle_ = add(QStringLiteral("greatCircle"), QStringLiteral("Great circle"), lineSwatch(MapStyle::greatCircle(), true));
     routes_ = add(QStringLiteral("routes"), QStringLiteral("Routes (selected in blue)"), lineSwatch(MapStyle::selectedRoute(), false, 3.0));
+    importedRoutes_ = add(QStringLiteral("importedRoutes"), QStringLiteral("Imported routes"), swatch([](QPainter& p) {
+        QPen pen(MapStyle::importedRoute(), 2.4, Qt::CustomDashLine, Qt::FlatCap);
+        pen.setDashPattern({5.0, 2.0, 1.0, 2.0});
+        p.setPen(pen);
+        p.drawLine(QPointF(2, 7), QPointF(26, 7));
+    }));
     markers_ = add(QStringLiteral("markers"), QStringLiteral("Departure and arrival"), swatch([](QPainter& p) {
         p.setPen(QPen(Qt::white, 1.5));
         p.setBrush(MapStyle::departure());
@@ -123,6 +129,7 @@ void LayerPanel::setLayers(const MapLayers& l)
     gridNodes_->setChecked(l.gridNodes);
     greatCircle_->setChecked(l.greatCircle);
     routes_->setChecked(l.routes);
+    importedRoutes_->setChecked(l.importedRoutes);
     markers_->setChecked(l.markers);
     legend_->setChecked(l.legend);
 }
@@ -137,6 +144,7 @@ MapLayers LayerPanel::layers() const
     l.gridNodes = gridNodes_->isChecked();
     l.greatCircle = greatCircle_->isChecked();
     l.routes = routes_->isChecked();
+    l.importedRoutes = importedRoutes_->isChecked();
     l.markers = markers_->isChecked();
     l.legend = legend_->isChecked();
     return l;

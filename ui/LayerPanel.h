@@ -39,6 +39,7 @@ private:
     QCheckBox* gridNodes_;
     QCheckBox* greatCircle_;
     QCheckBox* routes_;
+    QCheckBox* importedRoutes_;
     QCheckBox* markers_;
     QCheckBox* legend_;
     QVBoxLayout* layout_;

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 
 #include <cmath>
+#include <limits>
 
 namespace passage::ui {
 
@@ -95,6 +96,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
             [this](const std::string& s) { map_->setSelectedStrategy(s); });
     connect(job_, &OptimiseJob::progress, voyagePanel_, &VoyagePanel::setProgress);
     connect(job_, &OptimiseJob::finished, this, &MainWindow::onOptimised);
+    connect(job_, &OptimiseJob::evaluationFinished, this, &MainWindow::onRouteEvaluated);
     connect(job_, &OptimiseJob::workerStopped, this, [this](double latency_s) {
         if (!job_->isRunning())
             statusBar()->showMessage(
@@ -281,9 +283,7 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     map_->setEnvironment(planner_->environment());
     map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
     map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
-    map_->setPlan(plan_);
-    results_->setPlan(plan_);
-    map_->setSelectedStrategy(results_->selectedStrategy());
+    showPlan();
     setStale(false);
     voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
     statusBar()->showMessage(QStringLiteral("Optimised %1 strategies in %2 s")
@@ -291,6 +291,32 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
                                  .arg(out.elapsed_s, 0, 'f', 2),
                              10000);
     emit optimisationFinished(true);
+}
+
+void MainWindow::showPlan()
+{
+    if (!plan_ && imported_.empty()) {
+        shownPlan_.reset();
+    } else {
+        auto shown = std::make_shared<core::Plan>(plan_ ? *plan_ : core::Plan{});
+        if (!plan_ && importVoyage_)
+            shown->voyage = *importVoyage_;
+        // Relative fuel as in the plan: against its great circle at fixed rpm.
+        const core::StrategyResult* reference = shown->find("great-circle-fixed-rpm");
+        const double referenceFuel_t =
+            reference && reference->feasible ? reference->fuel_t : std::numeric_limits<double>::quiet_NaN();
+        for (const auto& r : imported_) {
+            core::StrategyResult row = *r;
+            row.relativeFuel_pct = std::isfinite(referenceFuel_t) && row.feasible
+                ? 100.0 * row.fuel_t / referenceFuel_t
+                : std::numeric_limits<double>::quiet_NaN();
+            shown->results.push_back(std::move(row));
+        }
+        shownPlan_ = std::move(shown);
+    }
+    map_->setPlan(shownPlan_);
+    results_->setPlan(shownPlan_);
+    map_->setSelectedStrategy(results_->selectedStrategy());
 }
 
 void MainWindow::onCursor(const core::LatLon& p)

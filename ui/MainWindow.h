@@ -12,6 +12,8 @@
 #include <QMenu>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace passage::ui {
 
@@ -40,6 +42,11 @@ public:
     LayerPanel* layerPanel() const { return layers_; }
     OptimiseJob* optimiseJob() const { return job_; }
     const std::shared_ptr<const core::Plan>& plan() const { return plan_; }
+    /// What the map and the results table show: the plan's results followed
+    /// by those of the imported routes (null when there is neither).
+    const std::shared_ptr<const core::Plan>& shownPlan() const { return shownPlan_; }
+    /// The evaluations of the imported routes, in import order.
+    const std::vector<std::shared_ptr<const core::StrategyResult>>& importedResults() const { return imported_; }
     bool resultsStale() const { return stale_; }
     /// The last error shown (message box or status), for tests and the CLI.
     const QString& lastError() const { return lastError_; }
@@ -60,10 +67,21 @@ public:
     bool startOptimisation();
     void cancelOptimisation();
 
+public slots:
+    /// File → Import route…: reads a route file (RTZ, GPX, GeoJSON, CSV,
+    /// KML) and evaluates it on the worker with the current voyage as
+    /// "imported: <file name>", least fuel along its track within the time
+    /// limit. False (with an error naming the file) when the file cannot be
+    /// read, the voyage is invalid or an import is being evaluated;
+    /// routeImported() reports the end of an evaluation that started.
+    bool importRoute(const QString& path);
+
 signals:
     void optimisationStarted();
     /// After every run: ok, cancelled or failed (see optimiseJob()->lastOutcome()).
     void optimisationFinished(bool ok);
+    /// After every import: ok, or failed (see lastError()).
+    void routeImported(bool ok);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -74,6 +92,9 @@ private:
     void onVoyageEdited();
     void updatePreview(const core::Voyage& voyage);
     void onOptimised(const OptimiseOutcome& outcome);
+    void onRouteEvaluated(const EvaluationOutcome& outcome);
+    /// Composes shownPlan_ from plan_ and imported_ and hands it to the map and tables.
+    void showPlan();
     void onCursor(const core::LatLon& position);
     void onMapClicked(const core::LatLon& position);
     void setStale(bool stale);
@@ -93,6 +114,9 @@ private:
     QString voyagePath_;
     std::shared_ptr<const core::Plan> plan_;
     std::shared_ptr<const core::Planner> planner_;
+    std::shared_ptr<const core::Plan> shownPlan_;
+    std::vector<std::shared_ptr<const core::StrategyResult>> imported_;
+    std::optional<core::Voyage> importVoyage_;   ///< the voyage of the last import, for a plan-less view
     core::EnvironmentPtr previewEnvironment_;
     std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out
     bool stale_ = false;

@@ -4,6 +4,7 @@
 
 #include "MapRenderer.h"
 #include "routefiles/RouteFormat.h"
+#include "routefiles/RouteReader.h"
 #include "routefiles/RouteWriter.h"
 #include "routefiles/WaypointReduction.h"
 #include "util/AtomicFile.h"
@@ -40,6 +41,13 @@ void MainWindow::buildFileMenu(QMenu* file)
             saveVoyageFile(path);
     });
     file->addSeparator();
+    file->addAction(QStringLiteral("&Import route…"), QKeySequence(Qt::CTRL | Qt::Key_I), this, [this] {
+        const QString path = askPath(false, QStringLiteral("Import route"),
+                                     QStringLiteral("Routes (*.rtz *.rtzp *.gpx *.geojson *.json *.kml *.csv);;All files (*)"),
+                                     QString());
+        if (!path.isEmpty())
+            importRoute(path);
+    });
     file->addAction(QStringLiteral("&Export selected route…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
         const QString path = askPath(true, QStringLiteral("Export route"),
                                      QStringLiteral("RTZ for ECDIS (*.rtz);;GPX (*.gpx);;GeoJSON (*.geojson);;KML (*.kml);;CSV (*.csv)"),
@@ -118,7 +126,7 @@ bool MainWindow::saveVoyageFile(const QString& path)
 
 bool MainWindow::exportRoute(const QString& path)
 {
-    const core::StrategyResult* r = plan_ ? plan_->find(results_->selectedStrategy()) : nullptr;
+    const core::StrategyResult* r = shownPlan_ ? shownPlan_->find(results_->selectedStrategy()) : nullptr;
     if (!r) {
         showError(QStringLiteral("Export route"), QStringLiteral("%1: nothing to export; optimise first").arg(path));
         return false;
@@ -130,8 +138,8 @@ bool MainWindow::exportRoute(const QString& path)
         return false;
     }
     try {
-        core::Route route = core::routeFromResult(*r, r->strategy, plan_->voyage.departureTime);
-        route.ship = plan_->voyage.ship.name;
+        core::Route route = core::routeFromResult(*r, r->strategy, shownPlan_->voyage.departureTime);
+        route.ship = shownPlan_->voyage.ship.name;
         // A bridge (ECDIS) wants few waypoints; the analysis formats keep every leg.
         const bool bridge = *format == core::RouteFormat::Rtz10 || *format == core::RouteFormat::Rtz11
             || *format == core::RouteFormat::Gpx;
@@ -143,6 +151,61 @@ bool MainWindow::exportRoute(const QString& path)
     }
     statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
     return true;
+}
+
+bool MainWindow::importRoute(const QString& path)
+{
+    const QString title = QStringLiteral("Import route");
+    if (job_->isEvaluating()) {
+        showError(title, QStringLiteral("%1: not imported; another route is still being evaluated").arg(path));
+        return false;
+    }
+    std::vector<core::LatLon> track;
+    try {
+        const core::Route route = core::readRoute(path.toStdString());
+        for (const core::RouteWaypoint& w : route.waypoints)
+            track.push_back(w.position);
+    } catch (const std::exception& e) {
+        const QString why = QString::fromStdString(e.what());
+        showError(title, why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why));
+        return false;
+    }
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        showError(title, QStringLiteral("%1: not evaluated, the voyage is not valid:\n• %2")
+                             .arg(path, problems.join(QStringLiteral("\n• "))));
+        return false;
+    }
+    importVoyage_ = *v;
+    const QString label = QStringLiteral("imported: %1").arg(QFileInfo(path).fileName());
+    if (!job_->startEvaluation(*v, std::move(track), label, path)) {
+        showError(title, QStringLiteral("%1: the evaluation could not start").arg(path));
+        return false;
+    }
+    statusBar()->showMessage(QStringLiteral("Evaluating %1…").arg(label));
+    return true;
+}
+
+void MainWindow::onRouteEvaluated(const EvaluationOutcome& out)
+{
+    if (!out.ok()) {
+        showError(QStringLiteral("Import route"), out.error);
+        emit routeImported(false);
+        return;
+    }
+    // Importing the same file name again replaces the earlier evaluation.
+    const std::string name = out.result->strategy;
+    std::erase_if(imported_, [&](const auto& r) { return r->strategy == name; });
+    imported_.push_back(out.result);
+    showPlan();
+    results_->selectStrategy(name);
+    map_->setSelectedStrategy(results_->selectedStrategy());
+    const QString fuel = out.result->feasible ? QStringLiteral("%1 t").arg(out.result->fuel_t, 0, 'f', 1)
+                                              : QString::fromStdString(out.result->infeasibleReason);
+    statusBar()->showMessage(QStringLiteral("Evaluated %1: %2 in %3 s").arg(out.label, fuel).arg(out.elapsed_s, 0, 'f', 2),
+                             10000);
+    emit routeImported(true);
 }
 
 bool MainWindow::exportMapPng(const QString& path)

@@ -109,13 +109,17 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
         QString label;
         QColor colour;
         bool dashed;
+        bool dashDot = false;
     };
     std::vector<Entry> lines;
     if (scene.layers.greatCircle && scene.greatCircle.size() >= 2)
         lines.push_back({QStringLiteral("Great circle"), MapStyle::greatCircle(), true});
-    if (scene.layers.routes && scene.plan) {
+    if ((scene.layers.routes || scene.layers.importedRoutes) && scene.plan) {
         for (const core::StrategyResult& r : scene.plan->results) {
             if (!r.feasible || r.legs.empty())
+                continue;
+            const bool imported = MapStyle::isImportedStrategy(r.strategy);
+            if (!(imported ? scene.layers.importedRoutes : scene.layers.routes))
                 continue;
             const bool selected = r.strategy == scene.selectedStrategy;
             if (MapStyle::isGreatCircleStrategy(r.strategy) && !selected)
@@ -125,7 +129,8 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
                 label += QStringLiteral("  %1 t").arg(r.fuel_t, 0, 'f', 1);
             if (selected)
                 label += QStringLiteral(" (selected)");
-            lines.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false});
+            lines.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false,
+                             imported});
         }
     }
 
@@ -192,6 +197,8 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
         QPen pen(e.colour, e.dashed ? 2.2 : 3.0, e.dashed ? Qt::CustomDashLine : Qt::SolidLine, Qt::FlatCap);
         if (e.dashed)
             pen.setDashPattern({4.0, 2.5});
+        if (e.dashDot)
+            pen.setDashPattern({5.0, 2.0, 1.0, 2.0});
         p.setPen(pen);
         p.drawLine(QPointF(x, y + 8), QPointF(x + 32, y + 8));
         p.setPen(ink);

@@ -255,6 +255,10 @@ void paintRoutes(QPainter& p, const MapScene& scene)
         QPen casing(QColor(255, 255, 255, casingAlpha), route.selected ? 6.0 : 4.6, Qt::SolidLine, Qt::RoundCap,
                     Qt::RoundJoin);
         QPen pen(colour, route.selected ? 3.2 : 2.4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+        if (route.imported) {
+            pen.setCapStyle(Qt::FlatCap);
+            pen.setDashPattern({5.0, 2.0, 1.0, 2.0});
+        }
         double west = 1e9, east = -1e9;
         for (const QPointF& q : route.screen) {
             west = std::min(west, vp.toGeoUnwrapped(q).lon_deg);
@@ -317,6 +321,8 @@ std::vector<MapRenderer::DrawnRoute> MapRenderer::drawnRoutes(const MapScene& sc
     for (const core::StrategyResult& r : scene.plan->results) {
         if (!r.feasible || r.legs.empty())
             continue;
+        if (!(MapStyle::isImportedStrategy(r.strategy) ? scene.layers.importedRoutes : scene.layers.routes))
+            continue;
         if (r.strategy == scene.selectedStrategy) {
             selected = &r;
             continue;
@@ -325,11 +331,11 @@ std::vector<MapRenderer::DrawnRoute> MapRenderer::drawnRoutes(const MapScene& sc
         if (MapStyle::isGreatCircleStrategy(r.strategy))
             continue;
         routes.push_back({r.strategy, screenPolyline(vp, routePoints(r, vp.centralMeridian_deg()), 0.0),
-                          MapStyle::strategyColour(r.strategy), false});
+                          MapStyle::strategyColour(r.strategy), false, MapStyle::isImportedStrategy(r.strategy)});
     }
     if (selected)
         routes.push_back({selected->strategy, screenPolyline(vp, routePoints(*selected, vp.centralMeridian_deg()), 0.0),
-                          MapStyle::selectedRoute(), true});
+                          MapStyle::selectedRoute(), true, MapStyle::isImportedStrategy(selected->strategy)});
 
     // Routes often share stretches (two strategies choosing the same nodes).
     // Where a waypoint coincides with another route's, move it sideways by a
@@ -422,7 +428,7 @@ bool MapRenderer::paint(QPainter& p, const MapScene& scene, const std::atomic<bo
         paintGridNodes(p, scene);
     if (scene.layers.greatCircle)
         paintGreatCircle(p, scene);
-    if (scene.layers.routes && scene.plan)
+    if ((scene.layers.routes || scene.layers.importedRoutes) && scene.plan)
         paintRoutes(p, scene);
     if (scene.layers.markers) {
         paintMarker(p, vp, scene.departure, MapStyle::departure(), false);

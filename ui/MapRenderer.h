@@ -32,6 +32,7 @@ public:
         QPolygonF screen;
         QColor colour;
         bool selected = false;
+        bool imported = false;   ///< an imported route: drawn dash-dot
     };
     /// How far a route is moved aside where it shares waypoints with another.
     static constexpr double kSharedRouteOffset_px = 5.0;

@@ -24,6 +24,7 @@ struct MapLayers {
     bool gridNodes = false;
     bool greatCircle = true;
     bool routes = true;
+    bool importedRoutes = true;   ///< only drawn once a route is imported
     bool markers = true;
     bool legend = true;
 };

@@ -49,8 +49,20 @@ QColor selectedRoute() { return QColor(0x00, 0x3d, 0xe6); }
 QColor departure() { return QColor(0x10, 0x8a, 0x3c); }
 QColor arrival() { return QColor(0x9c, 0x12, 0x30); }
 
+bool isImportedStrategy(const std::string& strategy)
+{
+    return strategy.rfind("imported: ", 0) == 0;
+}
+
+QColor importedRoute()
+{
+    return QColor(0xf0, 0x6c, 0x00);
+}
+
 QColor strategyColour(const std::string& strategy)
 {
+    if (isImportedStrategy(strategy))
+        return importedRoute();
     if (strategy == "fixed-speed")
         return QColor(0xd0, 0x1c, 0x8b);
     if (strategy == "fixed-rpm")

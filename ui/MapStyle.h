@@ -35,6 +35,10 @@ QColor strategyColour(const std::string& strategy);
 /// Human name, e.g. "Variable rpm", "Great circle, fixed rpm".
 QString strategyLabel(const std::string& strategy);
 bool isGreatCircleStrategy(const std::string& strategy);
+/// Results of imported routes are named "imported: <file name>".
+bool isImportedStrategy(const std::string& strategy);
+/// Imported routes: orange, drawn dash-dot.
+QColor importedRoute();
 
 /// Bundled font family for deterministic pictures ("DejaVu Sans").
 QString fontFamily();

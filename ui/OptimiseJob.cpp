@@ -1,5 +1,7 @@
 #include "OptimiseJob.h"
 
+#include "plan/RouteEvaluation.h"
+
 #include <QElapsedTimer>
 #include <QMetaObject>
 #include <QPointer>
@@ -29,6 +31,12 @@ OptimiseJob::OptimiseJob(QObject* parent)
 OptimiseJob::~OptimiseJob()
 {
     cancel();
+    if (evaluation_) {
+        evaluation_->disconnect(this);
+        evaluation_->waitForFinished();
+        delete evaluation_;
+        evaluation_ = nullptr;
+    }
     // Detached runs still hold the planner; let them return before we go.
     for (Watcher* w : findChildren<Watcher*>()) {
         w->disconnect(this);
@@ -92,6 +100,41 @@ bool OptimiseJob::start(const core::Voyage& voyage)
         return out;
     }));
     emit started();
+    return true;
+}
+
+bool OptimiseJob::startEvaluation(const core::Voyage& voyage, std::vector<core::LatLon> track, const QString& label,
+                                  const QString& path)
+{
+    if (evaluation_)
+        return false;
+    auto* watcher = new QFutureWatcher<EvaluationOutcome>;
+    evaluation_ = watcher;
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+        const EvaluationOutcome out = watcher->future().result();
+        evaluation_ = nullptr;
+        watcher->deleteLater();
+        emit evaluationFinished(out);
+    });
+    watcher->setFuture(QtConcurrent::run([voyage, track = std::move(track), label, path]() {
+        EvaluationOutcome out;
+        out.label = label;
+        out.path = path;
+        QElapsedTimer timer;
+        timer.start();
+        try {
+            const core::EnvironmentPtr env = core::makeEnvironment(voyage);
+            auto r = std::make_shared<core::StrategyResult>(core::evaluateRoute(voyage, track, "variable-rpm", env));
+            r->strategy = label.toStdString();
+            out.result = std::move(r);
+        } catch (const std::exception& e) {
+            out.error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what()));
+        } catch (...) {
+            out.error = QStringLiteral("%1: the evaluation failed with an unknown error").arg(path);
+        }
+        out.elapsed_s = timer.nsecsElapsed() / 1e9;
+        return out;
+    }));
     return true;
 }
 

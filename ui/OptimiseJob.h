@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <memory>
+#include <vector>
 
 namespace passage::ui {
 
@@ -21,6 +22,16 @@ struct OptimiseOutcome {
     bool cancelled = false;
     double elapsed_s = 0.0;
     bool ok() const { return plan && error.isEmpty() && !cancelled; }
+};
+
+/// What the evaluation of an imported route produced; errors as values.
+struct EvaluationOutcome {
+    std::shared_ptr<const core::StrategyResult> result;  ///< null on error
+    QString label;   ///< "imported: <file name>"
+    QString path;
+    QString error;   ///< why it failed, empty on success
+    double elapsed_s = 0.0;
+    bool ok() const { return result && error.isEmpty(); }
 };
 
 /// Runs core's Planner on a worker thread. The GUI hands over a Voyage
@@ -49,6 +60,13 @@ public:
     /// Blocks until the current run has finished (for the headless screenshot).
     void waitForFinished();
     const OptimiseOutcome& lastOutcome() const { return last_; }
+
+    /// Evaluates an imported track on a worker: least fuel along it within
+    /// the voyage's time limit (core::evaluateRoute, variable rpm). One at a
+    /// time, beside any optimisation; false (nothing started) when one runs.
+    bool startEvaluation(const core::Voyage& voyage, std::vector<core::LatLon> track, const QString& label,
+                         const QString& path);
+    bool isEvaluating() const { return evaluation_ != nullptr; }
     /// Cancel → worker returned, for the last cancelled run; seconds.
     double lastWorkerCancelLatency_s() const { return workerCancelLatency_s_; }
 
@@ -57,6 +75,7 @@ signals:
     void progress(double fraction, const QString& what);
     void finished(const passage::ui::OptimiseOutcome& outcome);
     void workerStopped(double cancelLatency_s);
+    void evaluationFinished(const passage::ui::EvaluationOutcome& outcome);
 
 private:
     struct Shared {
@@ -66,6 +85,9 @@ private:
     using Watcher = QFutureWatcher<OptimiseOutcome>;
     void onRunDone(Watcher* watcher, const std::shared_ptr<Shared>& shared);
 
+    // Not a child of the job: findChildren<Watcher*>() would match it too,
+    // as every QFutureWatcher<T> shares one meta-object.
+    QFutureWatcher<EvaluationOutcome>* evaluation_ = nullptr;
     Watcher* current_ = nullptr;
     std::shared_ptr<Shared> currentShared_;
     OptimiseOutcome last_;

@@ -143,7 +143,8 @@ std::string ResultsPanel::preferredStrategy(const core::Plan& plan)
 {
     const core::StrategyResult* best = nullptr;
     for (const core::StrategyResult& r : plan.results) {
-        if (!r.feasible || r.legs.empty() || MapStyle::isGreatCircleStrategy(r.strategy))
+        if (!r.feasible || r.legs.empty() || MapStyle::isGreatCircleStrategy(r.strategy)
+            || MapStyle::isImportedStrategy(r.strategy))
             continue;
         if (!best || r.fuel_t < best->fuel_t)
             best = &r;

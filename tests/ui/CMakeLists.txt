@@ -17,3 +17,6 @@ set_tests_properties(test_ui_headless_screenshot PROPERTIES ENVIRONMENT "QT_QPA_
 add_test(NAME test_ui_headless_bad_size
   COMMAND passage --screenshot "${CMAKE_CURRENT_BINARY_DIR}/never.png" --size 12xfoo)
 set_tests_properties(test_ui_headless_bad_size PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" WILL_FAIL TRUE)
+passage_add_test(NAME test_ui_route_import
+  SOURCES RouteImportTest.cpp QtTestMain.cpp
+  LIBS passage_ui Qt6::Test GUI)

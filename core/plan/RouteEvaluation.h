@@ -1,0 +1,25 @@
+#pragma once
+
+#include "environment/Environment.h"
+#include "geo/LatLon.h"
+#include "plan/Plan.h"
+#include "voyage/Voyage.h"
+
+#include <string>
+#include <vector>
+
+namespace passage::core {
+
+/// Sails a route planned elsewhere through the voyage's ship and sea. The
+/// track replaces the voyage's departure, arrival and grid: it becomes a
+/// one-line grid (RouteGrid(track)) whose chain graph is the only path.
+///
+/// `strategy` is "variable-rpm" (least fuel along the track within the
+/// voyage's time limit), "fixed-rpm" or "fixed-speed" (the voyage's single
+/// rpm or speed, sailed as told with no time limit). The result's
+/// `strategy` is the one asked for; callers may rename it. Throws InputError
+/// for a track with fewer than two points or an unknown strategy.
+StrategyResult evaluateRoute(const Voyage& voyage, const std::vector<LatLon>& track, const std::string& strategy,
+                             EnvironmentPtr environment);
+
+} // namespace passage::core
