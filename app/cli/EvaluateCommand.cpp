@@ -2,16 +2,13 @@
 
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
+#include "plan/RouteEvaluation.h"
 #include "routefiles/RouteReader.h"
-#include "search/RouteGraph.h"
-#include "strategy/LegModel.h"
-#include "strategy/StrategySolver.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 
 #include <cmath>
 #include <iostream>
-#include <thread>
 
 namespace passage::cli {
 
@@ -96,28 +93,11 @@ int runEvaluate(std::vector<std::string> args)
     voyage.departure = {route.waypoints.front().name.empty() ? "start" : route.waypoints.front().name, track.front()};
     voyage.arrival = {route.waypoints.back().name.empty() ? "end" : route.waypoints.back().name, track.back()};
     voyage.strategies = {strategy};
-    const double limit_h = voyage.timeLimit_h;
-    if (strategy != "variable-rpm")
-        voyage.timeLimit_h = 1e6; // sailed as told; the limit is checked below
-
     const EnvironmentPtr env = makeEnvironment(voyage);
-    const LegModel legs(voyage, env);
-    const RouteGrid grid(track);
-    const RouteGraph chain(grid, voyage.environment.samplesPerLeg);
-    StrategyContext ctx;
-    ctx.voyage = &voyage;
-    ctx.legs = &legs;
-    ctx.routeGraph = &chain;
-    ctx.greatCircleGraph = &chain;
-    ctx.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    const std::string solved = strategy == "fixed-rpm"     ? "great-circle-fixed-rpm"
-                               : strategy == "fixed-speed" ? "great-circle-fixed-speed"
-                                                           : "variable-rpm";
-    StrategyResult r = solveStrategy(solved, ctx);
-    r.strategy = strategy;
+    const StrategyResult r = evaluateRoute(voyage, track, strategy, env);
+    const double limit_h = voyage.timeLimit_h;
 
     Plan plan;
-    voyage.timeLimit_h = limit_h;
     plan.voyage = voyage;
     plan.environmentDescription = env->describe();
     plan.sources = env->sources();
