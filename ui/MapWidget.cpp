@@ -103,19 +103,21 @@ void MapWidget::resetView()
     if (path.size() < 2)
         path = {scene_.departure.position, scene_.arrival.position};
     scene_.viewport = MapViewport::fitVoyage(path, size(), scene_.viewport.projectionKind());
-    viewInitialised_ = true;
+    viewMoved_ = false;
     requestRender();
 }
 
 void MapWidget::zoomBy(double factor)
 {
     scene_.viewport.zoomAt(QPointF(width() / 2.0, height() / 2.0), factor);
+    viewMoved_ = true;
     requestRender();
 }
 
 void MapWidget::panBy(const QPointF& delta_px)
 {
     scene_.viewport.pan(delta_px);
+    viewMoved_ = true;
     requestRender();
 }
 
@@ -159,9 +161,8 @@ void MapWidget::paintEvent(QPaintEvent*)
 
 void MapWidget::resizeEvent(QResizeEvent*)
 {
-    const bool first = !viewInitialised_;
     scene_.viewport.setSize(size());
-    if (first)
+    if (!viewMoved_)
         resetView();
     else
         requestRender();
@@ -182,6 +183,7 @@ void MapWidget::mouseMoveEvent(QMouseEvent* event)
     if (dragging_) {
         scene_.viewport.pan(pos - lastPos_);
         lastPos_ = pos;
+        viewMoved_ = true;
         requestRender();
     }
     emit cursorMoved(scene_.viewport.toGeo(pos));
@@ -204,6 +206,7 @@ void MapWidget::wheelEvent(QWheelEvent* event)
     if (steps == 0.0)
         return;
     scene_.viewport.zoomAt(event->position(), std::pow(1.25, steps));
+    viewMoved_ = true;
     requestRender();
     event->accept();
 }

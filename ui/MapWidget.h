@@ -71,7 +71,10 @@ private:
     MapViewport imageViewport_;
     MapRenderJob job_;
     QTimer renderTimer_;
-    bool viewInitialised_ = false;
+    /// The user has zoomed or panned: keep the view on resize. Until then
+    /// every resize refits the whole voyage (the first sizes come before
+    /// the window's layout settles).
+    bool viewMoved_ = false;
     bool dragging_ = false;
     QPointF pressPos_;
     QPointF lastPos_;
