@@ -4,6 +4,7 @@
 
 #include "environment/GriddedEnvironment.h"
 #include "environment/UtcTime.h"
+#include "plan/PlanJson.h"
 #include "plan/Planner.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
@@ -123,17 +124,7 @@ nlohmann::json sweepJson(const std::vector<SweepRow>& rows, const std::vector<st
                    {"eta_h", r->eta_h}};
     }
     j["best"] = best;
-    nlohmann::json sources = nlohmann::json::array();
-    if (!rows.empty())
-        for (const auto& s : rows.front().plan.sources)
-            sources.push_back({{"path", s.path},
-                               {"sha256", s.sha256},
-                               {"variables", s.variables},
-                               {"reference_time", s.referenceTime},
-                               {"first_valid_time", s.firstValidTime},
-                               {"last_valid_time", s.lastValidTime}});
-    j["environment"] = {{"description", rows.empty() ? "" : rows.front().plan.environmentDescription},
-                        {"sources", sources}};
+    j["environment"] = rows.empty() ? environmentToJson(Plan{}) : environmentToJson(rows.front().plan);
     return j;
 }
 

@@ -67,10 +67,8 @@ nlohmann::json resultToJson(const StrategyResult& r)
     return j;
 }
 
-nlohmann::json planToJson(const Plan& plan)
+nlohmann::json environmentToJson(const Plan& plan)
 {
-    nlohmann::json j;
-    j["voyage"] = voyageToJson(plan.voyage);
     nlohmann::json sources = nlohmann::json::array();
     for (const auto& s : plan.sources)
         sources.push_back({{"path", s.path},
@@ -79,7 +77,14 @@ nlohmann::json planToJson(const Plan& plan)
                            {"reference_time", s.referenceTime},
                            {"first_valid_time", s.firstValidTime},
                            {"last_valid_time", s.lastValidTime}});
-    j["environment"] = {{"description", plan.environmentDescription}, {"sources", sources}};
+    return {{"description", plan.environmentDescription}, {"sources", sources}};
+}
+
+nlohmann::json planToJson(const Plan& plan)
+{
+    nlohmann::json j;
+    j["voyage"] = voyageToJson(plan.voyage);
+    j["environment"] = environmentToJson(plan);
     j["notes"] = plan.notes;
     j["results"] = nlohmann::json::array();
     for (const auto& r : plan.results)

@@ -12,6 +12,9 @@ namespace passage::core {
 /// "results": [...]} with units in the key names.
 nlohmann::json planToJson(const Plan& plan);
 nlohmann::json resultToJson(const StrategyResult& result);
+/// {"description", "sources": [{path, sha256, variables, reference_time,
+/// first_valid_time, last_valid_time}]}: where the sea of a plan came from.
+nlohmann::json environmentToJson(const Plan& plan);
 
 /// The paper-like comparison table (Table 5) as fixed-width text.
 std::string planTable(const Plan& plan);
