@@ -91,6 +91,14 @@ LayerPanel::LayerPanel(QWidget* parent)
         p.setBrush(MapStyle::arrival());
         p.drawRect(QRectF(16, 2, 10, 10));
     }));
+    shipPositions_ = add(QStringLiteral("shipPositions"), QStringLiteral("Ships at the time shown"), swatch([](QPainter& p) {
+        p.setRenderHint(QPainter::Antialiasing, true);
+        p.setPen(QPen(MapStyle::selectedRoute().darker(170), 2.0, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(QPointF(14, 7), QPointF(26, 7));
+        p.setPen(QPen(MapStyle::selectedRoute(), 2.5));
+        p.setBrush(Qt::white);
+        p.drawEllipse(QPointF(9, 7), 4.5, 4.5);
+    }));
     legend_ = add(QStringLiteral("legend"), QStringLiteral("Legend on the map"), QIcon());
     layout_->addStretch(1);
     setLayers(MapLayers{});
@@ -131,6 +139,7 @@ void LayerPanel::setLayers(const MapLayers& l)
     routes_->setChecked(l.routes);
     importedRoutes_->setChecked(l.importedRoutes);
     markers_->setChecked(l.markers);
+    shipPositions_->setChecked(l.shipPositions);
     legend_->setChecked(l.legend);
 }
 
@@ -146,6 +155,7 @@ MapLayers LayerPanel::layers() const
     l.routes = routes_->isChecked();
     l.importedRoutes = importedRoutes_->isChecked();
     l.markers = markers_->isChecked();
+    l.shipPositions = shipPositions_->isChecked();
     l.legend = legend_->isChecked();
     return l;
 }

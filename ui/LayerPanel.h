@@ -40,6 +40,7 @@ private:
     QCheckBox* greatCircle_;
     QCheckBox* routes_;
     QCheckBox* importedRoutes_;
+    QCheckBox* shipPositions_ = nullptr;
     QCheckBox* markers_;
     QCheckBox* legend_;
     QVBoxLayout* layout_;

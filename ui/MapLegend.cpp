@@ -1,6 +1,8 @@
 #include "MapLegend.h"
 
 #include "MapStyle.h"
+#include "environment/GriddedEnvironment.h"
+#include "environment/UtcTime.h"
 
 #include <QFont>
 #include <QFontMetricsF>
@@ -8,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace passage::ui {
 
@@ -98,6 +101,79 @@ void MapLegend::paintGraticuleLabels(QPainter& p, const MapScene& scene)
     }
 }
 
+std::optional<std::int64_t> MapLegend::departureUtc(const MapScene& scene)
+{
+    if (!scene.departureTime.empty())
+        if (const auto t = core::parseIsoUtc(scene.departureTime))
+            return *t;
+    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(scene.environment.get());
+    if (gridded && gridded->timeDependent())
+        return gridded->departureTime_utc();
+    return std::nullopt;
+}
+
+namespace {
+
+/// "2026-06-02T12:00:00Z" → "2026-06-02 12:00"
+QString shortTime(const std::string& iso)
+{
+    const QString t = QString::fromStdString(iso);
+    return t.left(10) + QLatin1Char(' ') + t.mid(11, 5);
+}
+
+} // namespace
+
+QStringList MapLegend::weatherLines(const MapScene& scene)
+{
+    if (!scene.environment)
+        return {};
+    const double t_h = scene.environmentTime_s / 3600.0;
+    QString when = QStringLiteral("T+%1 h").arg(t_h, 0, 'f', 1);
+    if (const auto departure = departureUtc(scene))
+        when += QStringLiteral(" · %1 UTC")
+                    .arg(shortTime(core::formatIsoUtc(*departure + std::int64_t(std::llround(t_h * 3600.0)))));
+    QStringList lines;
+    lines << (scene.environment->timeDependent() ? QStringLiteral("Weather at ") + when
+                                                 : QStringLiteral("Weather: steady field · ships at ") + when);
+    const std::vector<core::DataSource> sources = scene.environment->sources();
+    if (sources.empty()) {
+        // "paper analytic field: BN = ..." → "paper analytic field"
+        const std::string d = scene.environment->describe();
+        lines << QStringLiteral("Source: ") + QString::fromStdString(d.substr(0, d.find(':')));
+    }
+    // A line per file with what it gives; its run and valid times once when
+    // the files agree (wind u and v from one model run), else per file.
+    QStringList times;
+    for (const core::DataSource& src : sources) {
+        const QString name = QString::fromStdString(src.path.substr(src.path.find_last_of("/\\") + 1));
+        lines << QStringLiteral("Source: %1").arg(name) +
+                     (src.variables.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(src.variables)));
+        QStringList detail;
+        if (!src.referenceTime.empty())
+            detail << QStringLiteral("run %1").arg(shortTime(src.referenceTime));
+        if (!src.firstValidTime.empty()) {
+            QString valid = QStringLiteral("valid %1").arg(shortTime(src.firstValidTime));
+            if (!src.lastValidTime.empty() && src.lastValidTime != src.firstValidTime)
+                valid += QStringLiteral(" to %1").arg(shortTime(src.lastValidTime));
+            detail << valid + QStringLiteral(" UTC");
+        }
+        times << (detail.isEmpty() ? QString() : name + QStringLiteral(": ") + detail.join(QStringLiteral(" · ")));
+    }
+    QStringList distinct;
+    for (const QString& t : times) {
+        const QString what = t.section(QStringLiteral(": "), 1);
+        if (!what.isEmpty() && !distinct.contains(what))
+            distinct << what;
+    }
+    if (distinct.size() == 1)
+        lines << QStringLiteral("    ") + distinct.first();
+    else
+        for (const QString& t : times)
+            if (!t.isEmpty())
+                lines << QStringLiteral("    ") + t;
+    return lines;
+}
+
 void MapLegend::paint(QPainter& p, const MapScene& scene)
 {
     const QFont font = mapFont(11, false);
@@ -136,11 +212,19 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
 
     const bool showBeaufort = scene.layers.beaufort && scene.environment;
     const bool showCurrent = scene.layers.currents && scene.environment;
+    // Field time and source only when a field is drawn or ships are shown at a time.
+    const bool shipsAtTime = scene.layers.shipPositions && scene.plan && scene.environmentTime_s > 0.0;
+    QStringList weather = showBeaufort || showCurrent || shipsAtTime ? weatherLines(scene) : QStringList();
+    const double maxTextWidth = 420.0;
+    for (QString& w : weather)
+        w = fm.elidedText(w, Qt::ElideMiddle, maxTextWidth);
     const double swatch = 16.0;
     double width = showBeaufort ? 13 * swatch + 16 : 120.0;
     for (const Entry& e : lines)
         width = std::max(width, 42.0 + fm.horizontalAdvance(e.label) + 12.0);
-    double height = 8.0;
+    for (int i = 0; i < weather.size(); ++i)
+        width = std::max(width, (i == 0 ? QFontMetricsF(bold) : fm).horizontalAdvance(weather[i]) + 16.0);
+    double height = 8.0 + weather.size() * line + (weather.isEmpty() ? 0.0 : 4.0);
     if (showBeaufort)
         height += line + swatch + 14.0;
     if (showCurrent)
@@ -159,6 +243,16 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
     const QColor ink(0x20, 0x20, 0x20);
     double y = box.top() + 6.0;
     const double x = box.left() + 8.0;
+
+    for (int i = 0; i < weather.size(); ++i) {
+        p.setFont(i == 0 ? bold : font);
+        p.setPen(i == 0 ? ink : QColor(0x40, 0x48, 0x50));
+        p.drawText(QPointF(x, y + 11), weather[i]);
+        y += line;
+    }
+    if (!weather.isEmpty())
+        y += 4.0;
+    p.setFont(font);
 
     if (showBeaufort) {
         p.setFont(bold);

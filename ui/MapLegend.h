@@ -4,6 +4,10 @@
 
 #include <QPainter>
 #include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
 
 namespace passage::ui {
 
@@ -20,6 +24,16 @@ public:
                               int pixelSize, bool bold = false);
 
     static double textWidth(const QString& text, int pixelSize, bool bold = false);
+
+    /// The legend's account of the weather shown: the time the fields are
+    /// sampled at ("Weather at T+36.0 h · 2026-06-02 12:00 UTC", or that the
+    /// field is steady) and where they come from (the files and what each
+    /// gives, or the analytic field). Empty without an environment.
+    static QStringList weatherLines(const MapScene& scene);
+    /// The departure time of what is shown, POSIX seconds: the voyage's, or
+    /// the one a forecast that varies in time chose; nothing when neither
+    /// says (a steady field without a departure_time).
+    static std::optional<std::int64_t> departureUtc(const MapScene& scene);
 
     /// Graticule spacing that keeps lines roughly 60–150 px apart.
     static double graticuleStep_deg(const MapViewport& viewport);

@@ -3,6 +3,7 @@
 #include "MapLegend.h"
 #include "MapStyle.h"
 #include "geo/Geodesy.h"
+#include "plan/ShipPosition.h"
 
 #include <QPainterPath>
 
@@ -275,6 +276,67 @@ void paintRoutes(QPainter& p, const MapScene& scene)
     p.restore();
 }
 
+/// Each route's ship at scene.environmentTime_s, as an ECDIS draws a
+/// vessel: a ring in the route's colour with a white centre (it stands out on
+/// its own line) and a heading line along its course; once arrived, the ring
+/// alone. The selected route's ship says what the engine and ship do there.
+void paintShipPositions(QPainter& p, const MapScene& scene)
+{
+    const double t_h = scene.environmentTime_s / 3600.0;
+    if (!(t_h > 0.0))
+        return;
+    const MapViewport& vp = scene.viewport;
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    for (const MapRenderer::DrawnRoute& route : MapRenderer::drawnRoutes(scene)) {
+        const core::StrategyResult* result = scene.plan->find(route.strategy);
+        const auto ship = result ? core::shipPositionAt(*result, t_h) : std::nullopt;
+        if (!ship)
+            continue;
+        // The screen direction of the course, from a point 10 km ahead
+        // unwrapped beside the ship (right on Mercator and equirectangular,
+        // and across 180°).
+        const LatLon ahead = core::geodesicDirect(ship->position, ship->course_deg, 10000.0);
+        const double lon = vp.unwrap(ship->position.lon_deg);
+        const QPointF at = vp.toScreenRaw(ship->position.lat_deg, lon);
+        const QPointF next =
+            vp.toScreenRaw(ahead.lat_deg, lon + core::longitudeDifference(ship->position.lon_deg, ahead.lon_deg));
+        QPointF d = next - at;
+        const double len = std::hypot(d.x(), d.y());
+        d = len > 1e-9 ? d / len : QPointF(0.0, -1.0);
+        QColor colour = route.colour;
+        if (scene.stale)
+            colour.setAlpha(140);
+        const double radius = MapRenderer::kShipMarkerRadius_px;
+        MapRenderer::forEachWorldCopy(vp, lon, lon, [&](double offset) {
+            const QPointF c = at + QPointF(offset * vp.pixelsPerDegree(), 0.0);
+            if (!ship->arrived) {
+                p.setPen(QPen(QColor(255, 255, 255, 220), 4.5, Qt::SolidLine, Qt::RoundCap));
+                p.drawLine(c + d * radius, c + d * (radius + MapRenderer::kShipHeadingLine_px));
+                // Darker than the route so it reads on the route's own line.
+                p.setPen(QPen(MapRenderer::shipHeadingColour(colour), 2.4, Qt::SolidLine, Qt::RoundCap));
+                p.drawLine(c + d * radius, c + d * (radius + MapRenderer::kShipHeadingLine_px));
+            }
+            p.setPen(QPen(QColor(255, 255, 255, 230), 1.0));
+            p.setBrush(colour);
+            p.drawEllipse(c, radius + 2.5, radius + 2.5);
+            p.setPen(Qt::NoPen);
+            p.setBrush(Qt::white);
+            p.drawEllipse(c, radius - 2.0, radius - 2.0);
+        });
+        if (route.selected && !ship->arrived) {
+            QString label = QStringLiteral("%1 kn").arg(ship->sog_kn, 0, 'f', 1);
+            if (ship->rpm > 0.0)
+                label = QStringLiteral("%1 rpm, ").arg(ship->rpm, 0, 'f', 1) + label;
+            const QPointF n(-d.y(), d.x());
+            const QPointF where = at + n * (radius + 14.0) * (n.y() >= 0 ? 1.0 : -1.0);
+            MapLegend::paintHaloText(p, where + QPointF(-MapLegend::textWidth(label, 11, true) / 2.0, 8.0), label,
+                                     colour.darker(140), 11, true);
+        }
+    }
+    p.restore();
+}
+
 void paintMarker(QPainter& p, const MapViewport& vp, const core::Port& port, const QColor& colour, bool square)
 {
     const QPointF s = vp.toScreen(port.position);
@@ -434,6 +496,8 @@ bool MapRenderer::paint(QPainter& p, const MapScene& scene, const std::atomic<bo
         paintMarker(p, vp, scene.departure, MapStyle::departure(), false);
         paintMarker(p, vp, scene.arrival, MapStyle::arrival(), true);
     }
+    if (scene.layers.shipPositions && scene.plan)
+        paintShipPositions(p, scene);
     if (scene.layers.graticule)
         MapLegend::paintGraticuleLabels(p, scene);
     if (scene.layers.legend)

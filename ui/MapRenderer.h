@@ -34,6 +34,12 @@ public:
         bool selected = false;
         bool imported = false;   ///< an imported route: drawn dash-dot
     };
+    /// The ship marker of the time bar: a ring around this radius (white
+    /// inside 2 px less, the route's colour out to 2.5 px more) and a heading
+    /// line this long beyond it, in shipHeadingColour().
+    static constexpr double kShipMarkerRadius_px = 6.0;
+    static constexpr double kShipHeadingLine_px = 14.0;
+    static QColor shipHeadingColour(const QColor& route) { return route.darker(170); }
     /// How far a route is moved aside where it shares waypoints with another.
     static constexpr double kSharedRouteOffset_px = 5.0;
     /// The routes of the scene's plan in painting order (the great-circle

@@ -26,6 +26,9 @@ struct MapLayers {
     bool routes = true;
     bool importedRoutes = true;   ///< only drawn once a route is imported
     bool markers = true;
+    /// Where each route's ship is at the time on the time bar (drawn once
+    /// the time is past departure).
+    bool shipPositions = true;
     bool legend = true;
 };
 
@@ -46,8 +49,12 @@ struct MapScene {
     core::Port arrival;
     /// The voyage changed after the plan was made: routes are drawn faded.
     bool stale = false;
-    /// Time of the weather shown, seconds after departure.
+    /// The time shown, seconds after departure: the weather fields are
+    /// sampled at it and each route's ship is drawn where it is then.
     double environmentTime_s = 0.0;
+    /// The voyage's departure (ISO 8601 UTC), empty when not given; a
+    /// forecast environment knows its own (GriddedEnvironment).
+    std::string departureTime;
 };
 
 } // namespace passage::ui

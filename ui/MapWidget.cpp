@@ -48,6 +48,22 @@ void MapWidget::setEnvironment(core::EnvironmentPtr environment)
     requestRender();
 }
 
+void MapWidget::setEnvironmentTime(double time_s)
+{
+    if (time_s == scene_.environmentTime_s)
+        return;
+    scene_.environmentTime_s = time_s;
+    requestRender();
+}
+
+void MapWidget::setDepartureTime(const std::string& isoUtc)
+{
+    if (isoUtc == scene_.departureTime)
+        return;
+    scene_.departureTime = isoUtc;
+    requestRender();
+}
+
 void MapWidget::setGrid(std::shared_ptr<const core::RouteGrid> grid)
 {
     scene_.grid = std::move(grid);

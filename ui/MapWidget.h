@@ -23,6 +23,9 @@ public:
 
     void setLand(std::shared_ptr<const LandGeometry> land);
     void setEnvironment(core::EnvironmentPtr environment);
+    /// The time shown (seconds after departure): fields and ship positions.
+    void setEnvironmentTime(double time_s);
+    void setDepartureTime(const std::string& isoUtc);
     void setGrid(std::shared_ptr<const core::RouteGrid> grid);
     void setPlan(std::shared_ptr<const core::Plan> plan);
     void setGreatCircle(std::vector<core::LatLon> greatCircle);
