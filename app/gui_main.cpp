@@ -9,6 +9,7 @@
 #include <QCommandLineParser>
 
 #include <cstdio>
+#include <optional>
 #include <cstring>
 
 int main(int argc, char** argv)
@@ -41,8 +42,26 @@ int main(int argc, char** argv)
                                   QStringLiteral("WxH"), QStringLiteral("1600x1000"));
     const QCommandLineOption optimise(QStringLiteral("optimise"), QStringLiteral("Optimise before the screenshot."));
     const QCommandLineOption mapOnly(QStringLiteral("map-only"), QStringLiteral("Screenshot only the map."));
-    parser.addOptions({screenshot, voyage, size, optimise, mapOnly});
+    const QCommandLineOption time(QStringLiteral("time"),
+                                  QStringLiteral("Time shown on the map, hours after departure (weather and ships)."),
+                                  QStringLiteral("HOURS"));
+    parser.addOptions({screenshot, voyage, size, optimise, mapOnly, time});
+    parser.addPositionalArgument(QStringLiteral("files"),
+                                 QStringLiteral("Forecasts (.grib2, .nc, ...), a voyage (.json) or routes to open, "
+                                                "as if dropped on the window."),
+                                 QStringLiteral("[FILES...]"));
     parser.process(app);
+    std::optional<double> timeShown;
+    if (parser.isSet(time)) {
+        bool ok = false;
+        const double h = parser.value(time).toDouble(&ok);
+        if (!ok || !(h >= 0.0) || h > 10000.0) {
+            std::fprintf(stderr, "passage: --time %s: expected hours after departure, 0 to 10000\n",
+                         qPrintable(parser.value(time)));
+            return 2;
+        }
+        timeShown = h;
+    }
 
     if (parser.isSet(screenshot)) {
         passage::ui::ScreenshotOptions options;
@@ -51,6 +70,8 @@ int main(int argc, char** argv)
         options.size = passage::ui::parseSize(parser.value(size));
         options.optimise = parser.isSet(optimise);
         options.mapOnly = parser.isSet(mapOnly);
+        options.files = parser.positionalArguments();
+        options.time_h = timeShown;
         if (!options.size.isValid()) {
             std::fprintf(stderr, "passage: --size %s: expected WIDTHxHEIGHT, each 200 to 8000 pixels\n",
                          qPrintable(parser.value(size)));
@@ -69,6 +90,10 @@ int main(int argc, char** argv)
     passage::ui::MainWindow window;
     if (parser.isSet(voyage))
         window.openVoyageFile(parser.value(voyage));
+    if (!parser.positionalArguments().isEmpty())
+        window.openDroppedFiles(parser.positionalArguments());
+    if (timeShown)
+        window.timeBar()->setTime_h(*timeShown);
     window.show();
     return app.exec();
 }

@@ -1,15 +1,24 @@
 #include "MainWindow.h"
 
+#include "MapLegend.h"
 #include "MapStyle.h"
 #include "PositionEditor.h"
+#include "environment/GriddedEnvironment.h"
+#include "environment/UtcTime.h"
 #include "util/Error.h"
 
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QVBoxLayout>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QSettings>
 #include <QStatusBar>
 
@@ -29,9 +38,18 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     QString portError;
     ports_ = PortList::loadBundled(&portError);
 
-    map_ = new MapWidget(this);
+    // The map with the time bar under it.
+    auto* centre = new QWidget(this);
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    map_ = new MapWidget(centre);
     map_->setObjectName(QStringLiteral("map"));
-    setCentralWidget(map_);
+    timeBar_ = new TimeBar(centre);
+    centreLayout->addWidget(map_, 1);
+    centreLayout->addWidget(timeBar_);
+    setCentralWidget(centre);
+    setAcceptDrops(true);
     job_ = new OptimiseJob(this);
 
     voyagePanel_ = new VoyagePanel(ports_);
@@ -79,6 +97,21 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         setStale(plan_ != nullptr);
     });
     connect(voyagePanel_, &VoyagePanel::optimiseRequested, this, &MainWindow::startOptimisation);
+    connect(voyagePanel_, &VoyagePanel::addForecastRequested, this, [this] {
+        QSettings settings;
+        const QStringList paths = QFileDialog::getOpenFileNames(
+            this, QStringLiteral("Open forecast files"), settings.value(QStringLiteral("files/lastDir")).toString(),
+            forecastFileFilter());
+        if (!paths.isEmpty()) {
+            settings.setValue(QStringLiteral("files/lastDir"), QFileInfo(paths.first()).absolutePath());
+            openForecastFiles(paths);
+        }
+    });
+    connect(timeBar_, &TimeBar::timeChanged, this, [this](double time_h) {
+        map_->setEnvironmentTime(time_h * 3600.0);
+        if (lastCursor_)
+            onCursor(*lastCursor_);
+    });
     connect(voyagePanel_, &VoyagePanel::cancelRequested, this, &MainWindow::cancelOptimisation);
     connect(voyagePanel_, &VoyagePanel::pickRequested, this, [this](bool departure) {
         pickTarget_ = departure ? 1 : 2;
@@ -90,7 +123,10 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(layers_, &LayerPanel::projectionChanged, map_, &MapWidget::setProjection);
     connect(layers_, &LayerPanel::resetViewRequested, map_, &MapWidget::resetView);
     connect(map_, &MapWidget::cursorMoved, this, &MainWindow::onCursor);
-    connect(map_, &MapWidget::cursorLeft, this, [this] { cursorLabel_->setText(QString()); });
+    connect(map_, &MapWidget::cursorLeft, this, [this] {
+        lastCursor_.reset();
+        cursorLabel_->setText(QString());
+    });
     connect(map_, &MapWidget::clicked, this, &MainWindow::onMapClicked);
     connect(results_, &ResultsPanel::strategySelected, this,
             [this](const std::string& s) { map_->setSelectedStrategy(s); });
@@ -190,14 +226,29 @@ bool MainWindow::loadPreset(const QString& name)
     }
 }
 
-void MainWindow::updatePreview(const core::Voyage& v)
+QString MainWindow::updatePreview(const core::Voyage& v)
 {
     map_->setEndpoints(v.departure, v.arrival);
-    try {
-        previewEnvironment_ = core::makeEnvironment(v);
-        map_->setEnvironment(previewEnvironment_);
-    } catch (const std::exception& e) {
-        statusBar()->showMessage(QStringLiteral("Environment: %1").arg(QString::fromStdString(e.what())), 8000);
+    map_->setDepartureTime(v.departureTime);
+    previewTimeLimit_h_ = v.timeLimit_h;
+    QString environmentError;
+    // Forecast files are read again only when the environment's settings
+    // change, not on every keystroke elsewhere in the form.
+    const nlohmann::json settings = core::voyageToJson(v);
+    const std::string key = settings.value("environment", nlohmann::json()).dump() + "|" + v.departureTime + "|" + v.baseDirectory;
+    if (key != previewEnvironmentKey_ || !previewEnvironment_) {
+        try {
+            previewEnvironment_ = core::makeEnvironment(v);
+            previewEnvironmentKey_ = key;
+            map_->setEnvironment(previewEnvironment_);
+        } catch (const std::exception& e) {
+            environmentError = QString::fromStdString(e.what());
+            // Never show a field the voyage no longer asks for.
+            previewEnvironment_.reset();
+            previewEnvironmentKey_.clear();
+            map_->setEnvironment(nullptr);
+            statusBar()->showMessage(QStringLiteral("Environment: %1").arg(environmentError), 10000);
+        }
     }
     try {
         auto grid = std::make_shared<const core::RouteGrid>(v.departure.position, v.arrival.position, v.grid);
@@ -206,6 +257,170 @@ void MainWindow::updatePreview(const core::Voyage& v)
     } catch (const std::exception& e) {
         statusBar()->showMessage(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
     }
+    if (environmentError.isEmpty())
+        checkForecastCoverage(v);
+    updateTimeBar();
+    return environmentError;
+}
+
+void MainWindow::checkForecastCoverage(const core::Voyage& v)
+{
+    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
+    const auto& grid = map_->scene().grid;
+    if (!gridded || !grid)
+        return;
+    try {
+        // The planner's own check, on the corridor it will use.
+        std::vector<core::LatLon> corridor;
+        for (int k = 0; k <= grid->stages(); ++k)
+            for (int i = grid->minLateral(k); i <= grid->maxLateral(k); ++i)
+                if (!landMask_ || !landMask_->isLand(grid->node(k, i)))   // as the planner, sea nodes only
+                    corridor.push_back(grid->node(k, i));
+        gridded->requireCoverage(corridor, 0.0, v.timeLimit_h * 3600.0);
+    } catch (const std::exception& e) {
+        const QString why = QString::fromStdString(e.what());
+        voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1").arg(why), true);
+        statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(why), 10000);
+    }
+}
+
+void MainWindow::updateTimeBar()
+{
+    const core::EnvironmentPtr& env = map_->scene().environment;
+    double span_h = plan_ ? plan_->voyage.timeLimit_h : previewTimeLimit_h_;
+    if (shownPlan_)
+        for (const core::StrategyResult& r : shownPlan_->results)
+            if (r.feasible && std::isfinite(r.eta_h))
+                span_h = std::max(span_h, r.eta_h);
+    timeBar_->setSpan_h(span_h);
+    timeBar_->setDeparture(MapLegend::departureUtc(map_->scene()));
+    timeBar_->setTimeDependent(env && env->timeDependent());
+    map_->setEnvironmentTime(timeBar_->time_h() * 3600.0);
+}
+
+QString MainWindow::forecastFileFilter()
+{
+    return QStringLiteral("Forecasts (*.grib2 *.grb2 *.grib *.grb *.grib1 *.grb1 *.nc *.nc4);;All files (*)");
+}
+
+bool MainWindow::isForecastFile(const QString& path)
+{
+    static const QStringList suffixes = {QStringLiteral("grib2"), QStringLiteral("grb2"), QStringLiteral("grib"),
+                                         QStringLiteral("grb"),   QStringLiteral("grib1"), QStringLiteral("grb1"),
+                                         QStringLiteral("nc"),    QStringLiteral("nc4")};
+    return suffixes.contains(QFileInfo(path).suffix().toLower());
+}
+
+bool MainWindow::openForecastFiles(const QStringList& paths)
+{
+    const QString title = QStringLiteral("Open forecast files");
+    if (paths.isEmpty())
+        return false;
+    for (const QString& path : paths)
+        if (!QFileInfo(path).isFile()) {
+            showError(title, QStringLiteral("%1: no such file; expected a GRIB or NetCDF forecast").arg(path));
+            return false;
+        }
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        // The forecast is read with the voyage's other settings (departure
+        // time, BN source): they must be valid first.
+        showError(title, QStringLiteral("%1: not opened, the voyage is not valid:\n• %2")
+                             .arg(paths.join(QStringLiteral(", ")), problems.join(QStringLiteral("\n• "))));
+        return false;
+    }
+    core::Voyage candidate = *v;
+    candidate.environment.source = "files";
+    if (!candidate.environment.extra.is_object())
+        candidate.environment.extra = nlohmann::json::object();
+    nlohmann::json files = nlohmann::json::array();
+    QStringList all = voyagePanel_->forecastFiles();
+    for (const QString& path : paths)
+        if (!all.contains(QFileInfo(path).absoluteFilePath()))
+            all << QFileInfo(path).absoluteFilePath();
+    for (const QString& f : all)
+        files.push_back(f.toStdString());
+    candidate.environment.extra["files"] = files;
+    if (!candidate.environment.extra.contains("bn_from"))
+        candidate.environment.extra["bn_from"] = "auto";
+    core::EnvironmentPtr env;
+    try {
+        env = core::makeEnvironment(candidate);
+    } catch (const std::exception& e) {
+        const QString why = QString::fromStdString(e.what());
+        bool named = false;
+        for (const QString& path : paths)
+            named = named || why.contains(QFileInfo(path).fileName());
+        showError(title, named ? why : QStringLiteral("%1: %2").arg(paths.join(QStringLiteral(", ")), why));
+        return false;
+    }
+    voyagePanel_->addForecastFiles(paths);
+    const auto shown = voyagePanel_->voyage();
+    const core::Voyage& now = shown ? *shown : candidate;
+    // Keep what was just read: the preview takes it without reading again.
+    const nlohmann::json settings = core::voyageToJson(now);
+    previewEnvironmentKey_ =
+        settings.value("environment", nlohmann::json()).dump() + "|" + now.departureTime + "|" + now.baseDirectory;
+    previewEnvironment_ = env;
+    map_->setEnvironment(env);
+    voyagePanel_->showMessage(QString(), false);
+    updatePreview(now);
+    setStale(plan_ != nullptr);
+    statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
+    return true;
+}
+
+bool MainWindow::openDroppedFiles(const QStringList& paths)
+{
+    static const QStringList routeSuffixes = {QStringLiteral("rtz"), QStringLiteral("rtzp"), QStringLiteral("gpx"),
+                                              QStringLiteral("geojson"), QStringLiteral("kml"), QStringLiteral("csv")};
+    QStringList forecasts;
+    for (const QString& path : paths) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (isForecastFile(path) || suffix == QLatin1String("json") || routeSuffixes.contains(suffix))
+            continue;
+        showError(QStringLiteral("Open dropped files"),
+                  QStringLiteral("%1: not a file Passage opens; expected a forecast (.grib2, .grb2, .grib, .grb, "
+                                 ".nc, .nc4), a voyage (.json) or a route (.rtz, .gpx, .geojson, .kml, .csv)")
+                      .arg(path));
+        return false;
+    }
+    bool ok = true;
+    for (const QString& path : paths) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (isForecastFile(path))
+            forecasts << path;
+        else if (suffix == QLatin1String("json"))
+            ok = openVoyageFile(path) && ok;
+        else
+            ok = importRoute(path) && ok;
+    }
+    if (!forecasts.isEmpty())
+        ok = openForecastFiles(forecasts) && ok;
+    return ok;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    const QMimeData* mime = event->mimeData();
+    bool local = mime->hasUrls();
+    for (const QUrl& url : mime->urls())
+        local = local && url.isLocalFile();
+    if (local)
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    if (paths.isEmpty())
+        return;
+    event->acceptProposedAction();
+    openDroppedFiles(paths);
 }
 
 void MainWindow::onVoyageEdited()
@@ -283,6 +498,7 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     map_->setEnvironment(planner_->environment());
     map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
     map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
+    map_->setDepartureTime(plan_->voyage.departureTime);
     showPlan();
     setStale(false);
     voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
@@ -317,10 +533,12 @@ void MainWindow::showPlan()
     map_->setPlan(shownPlan_);
     results_->setPlan(shownPlan_);
     map_->setSelectedStrategy(results_->selectedStrategy());
+    updateTimeBar();
 }
 
 void MainWindow::onCursor(const core::LatLon& p)
 {
+    lastCursor_ = p;
     QString text = formatPosition(p, 2);
     const core::EnvironmentPtr& env = map_->scene().environment;
     if (landMask_ && landMask_->isLand(p)) {
@@ -329,6 +547,10 @@ void MainWindow::onCursor(const core::LatLon& p)
         const core::Conditions c = env->at(p, map_->scene().environmentTime_s);
         if (std::isfinite(c.beaufort))
             text += QStringLiteral("    BN %1").arg(c.beaufort, 0, 'f', std::floor(c.beaufort) == c.beaufort ? 0 : 1);
+        if (std::isfinite(c.weatherFrom_deg))
+            text += QStringLiteral(" from %1°").arg(c.weatherFrom_deg, 3, 'f', 0, QLatin1Char('0'));
+        if (std::isfinite(c.waveHeight_m))
+            text += QStringLiteral("    Hs %1 m").arg(c.waveHeight_m, 0, 'f', 1);
         const double speed = std::hypot(c.currentEast_mps, c.currentNorth_mps);
         if (std::isfinite(speed)) {
             const double towards = core::normaliseBearing(std::atan2(c.currentEast_mps, c.currentNorth_mps) * core::kRadToDeg);
@@ -376,7 +598,7 @@ void MainWindow::restoreLayout()
     const QString bits = settings.value(QStringLiteral("map/layers")).toString();
     MapLayers l = layers_->layers();
     bool* flags[] = {&l.beaufort, &l.currents, &l.land, &l.graticule, &l.gridNodes,
-                     &l.greatCircle, &l.routes, &l.markers, &l.legend};
+                     &l.greatCircle, &l.routes, &l.markers, &l.legend, &l.shipPositions};
     if (bits.size() == int(std::size(flags))) {
         for (int i = 0; i < bits.size(); ++i)
             *flags[i] = bits[i] == QLatin1Char('1');
@@ -396,7 +618,7 @@ void MainWindow::saveLayout()
     settings.setValue(QStringLiteral("window/state"), saveState());
     const MapLayers l = layers_->layers();
     QString bits;
-    for (bool b : {l.beaufort, l.currents, l.land, l.graticule, l.gridNodes, l.greatCircle, l.routes, l.markers, l.legend})
+    for (bool b : {l.beaufort, l.currents, l.land, l.graticule, l.gridNodes, l.greatCircle, l.routes, l.markers, l.legend, l.shipPositions})
         bits += b ? QLatin1Char('1') : QLatin1Char('0');
     settings.setValue(QStringLiteral("map/layers"), bits);
     settings.setValue(QStringLiteral("map/projection"), projectionName(map_->scene().viewport.projectionKind()));

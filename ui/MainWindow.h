@@ -5,6 +5,7 @@
 #include "OptimiseJob.h"
 #include "PortList.h"
 #include "ResultsPanel.h"
+#include "TimeBar.h"
 #include "VoyagePanel.h"
 
 #include <QLabel>
@@ -41,6 +42,7 @@ public:
     ResultsPanel* resultsPanel() const { return results_; }
     LayerPanel* layerPanel() const { return layers_; }
     OptimiseJob* optimiseJob() const { return job_; }
+    TimeBar* timeBar() const { return timeBar_; }
     const std::shared_ptr<const core::Plan>& plan() const { return plan_; }
     /// What the map and the results table show: the plan's results followed
     /// by those of the imported routes (null when there is neither).
@@ -56,6 +58,16 @@ public:
     /// Shows a voyage read from a file; false and an error naming the file.
     bool openVoyageFile(const QString& path);
     bool saveVoyageFile(const QString& path);
+    /// File → Open forecast files…: adds GRIB/NetCDF files to the voyage's
+    /// environment after reading them (all together, as the run will).
+    /// False, with an error naming the file and nothing changed, when a file
+    /// cannot be used. A forecast that does not cover the voyage's corridor
+    /// or time window is kept, with a warning saying what is missing.
+    bool openForecastFiles(const QStringList& paths);
+    /// Files dropped on the window, by kind: forecasts (.grib2, .grb2, .grib,
+    /// .grb, .nc, .nc4), a voyage (.json) or routes to import (.rtz, .gpx,
+    /// .geojson, .kml, .csv). False with an error naming a file of another kind.
+    bool openDroppedFiles(const QStringList& paths);
     bool exportMapPng(const QString& path);
     bool exportMapSvg(const QString& path);
     /// Writes the selected route through core's route files; the format
@@ -85,12 +97,23 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void buildMenus();
     void buildFileMenu(QMenu* menu);
     void onVoyageEdited();
-    void updatePreview(const core::Voyage& voyage);
+    /// Shows the voyage's end points, grid and environment before a run.
+    /// The environment is read again only when its settings changed. Returns
+    /// why the environment could not be made (empty when it could).
+    QString updatePreview(const core::Voyage& voyage);
+    /// Fits the time bar to what is shown: the time limit or the last ETA,
+    /// the departure time and whether the weather moves.
+    void updateTimeBar();
+    /// Warns (panel message and status bar) when the forecast does not
+    /// cover the voyage's corridor or time window.
+    void checkForecastCoverage(const core::Voyage& voyage);
     void onOptimised(const OptimiseOutcome& outcome);
     void onRouteEvaluated(const EvaluationOutcome& outcome);
     /// Composes shownPlan_ from plan_ and imported_ and hands it to the map and tables.
@@ -102,6 +125,8 @@ private:
     void restoreLayout();
     void saveLayout();
     QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
+    static QString forecastFileFilter();
+    static bool isForecastFile(const QString& path);
 
     MainWindowOptions options_;
     PortList ports_;
@@ -118,8 +143,12 @@ private:
     std::vector<std::shared_ptr<const core::StrategyResult>> imported_;
     std::optional<core::Voyage> importVoyage_;   ///< the voyage of the last import, for a plan-less view
     core::EnvironmentPtr previewEnvironment_;
+    std::string previewEnvironmentKey_;   ///< the environment settings previewEnvironment_ was made from
+    TimeBar* timeBar_;
+    double previewTimeLimit_h_ = 240.0;
     std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out
     bool stale_ = false;
+    std::optional<core::LatLon> lastCursor_;   ///< for the read-out when the time moves
     int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
     QString lastError_;
 };

@@ -40,6 +40,9 @@ void MainWindow::buildFileMenu(QMenu* file)
         if (!path.isEmpty())
             saveVoyageFile(path);
     });
+    file->addAction(QStringLiteral("Open &forecast files…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
+        emit voyagePanel_->addForecastRequested();
+    });
     file->addSeparator();
     file->addAction(QStringLiteral("&Import route…"), QKeySequence(Qt::CTRL | Qt::Key_I), this, [this] {
         const QString path = askPath(false, QStringLiteral("Import route"),
@@ -87,12 +90,20 @@ bool MainWindow::openVoyageFile(const QString& path)
 {
     try {
         const nlohmann::json doc = core::readVoyageFile(path.toStdString());
-        const core::Voyage v = core::voyageFromJson(doc, path.toStdString());
+        core::Voyage v = core::voyageFromJson(doc, path.toStdString());
+        // Data files named relative to the voyage file are found beside it, as the CLI does.
+        v.baseDirectory = QFileInfo(path).absolutePath().toStdString();
         voyagePanel_->setVoyage(v);
         voyagePath_ = path;
-        updatePreview(v);
+        const QString environmentError = updatePreview(v);
         map_->resetView();
         setStale(plan_ != nullptr);
+        if (!environmentError.isEmpty()) {
+            // The voyage is open and can be mended on the panel, but its weather cannot be read.
+            showError(QStringLiteral("Open voyage"),
+                      QStringLiteral("%1: opened, but its environment cannot be used: %2").arg(path, environmentError));
+            return false;
+        }
         statusBar()->showMessage(QStringLiteral("Opened %1").arg(path), 5000);
         return true;
     } catch (const std::exception& e) {

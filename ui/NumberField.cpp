@@ -27,9 +27,21 @@ void NumberField::setValue(double value)
     setError(QString());
 }
 
+void NumberField::setOptionalValue(std::optional<double> value)
+{
+    if (value)
+        setValue(*value);
+    else {
+        clear();
+        setError(QString());
+    }
+}
+
 QString NumberField::problem() const
 {
     const QString t = text().trimmed();
+    if (t.isEmpty() && optional_)
+        return {};
     bool ok = false;
     const double v = QLocale::c().toDouble(t, &ok);
     const QString range = QStringLiteral("%1 to %2%3").arg(min_).arg(max_).arg(unit_.isEmpty() ? QString()
@@ -47,7 +59,7 @@ QString NumberField::problem() const
 
 std::optional<double> NumberField::value() const
 {
-    if (!problem().isEmpty())
+    if (!problem().isEmpty() || text().trimmed().isEmpty())
         return std::nullopt;
     return QLocale::c().toDouble(text().trimmed());
 }

@@ -16,6 +16,11 @@ public:
     NumberField(QString what, QString unit, double min, double max, int decimals, QWidget* parent = nullptr);
 
     void setValue(double value);
+    /// An optional field may be left empty: then value() is nothing and
+    /// there is no problem (a limit that is not set).
+    void setOptional(bool optional) { optional_ = optional; }
+    /// Sets the value, or empties the field for nothing.
+    void setOptionalValue(std::optional<double> value);
     /// The number, or nothing when the text is not a number in range.
     std::optional<double> value() const;
     /// Why the current text is not acceptable; empty when it is.
@@ -36,6 +41,7 @@ private:
     double max_;
     int decimals_;
     QString error_;
+    bool optional_ = false;
 };
 
 } // namespace passage::ui

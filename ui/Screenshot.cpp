@@ -42,6 +42,10 @@ int takeScreenshot(const ScreenshotOptions& options, QString* message)
         *message = window.lastError();
         return 2;
     }
+    if (!options.files.isEmpty() && !window.openDroppedFiles(options.files)) {
+        *message = window.lastError();
+        return 2;
+    }
     if (!options.mapOnly) {
         window.resize(options.size);
         window.show();
@@ -60,6 +64,13 @@ int takeScreenshot(const ScreenshotOptions& options, QString* message)
         }
         settle();
     }
+    if (!options.files.isEmpty()) {
+        // Imported routes are evaluated on the worker: wait for them.
+        window.optimiseJob()->waitForFinished();
+        settle();
+    }
+    if (options.time_h)
+        window.timeBar()->setTime_h(*options.time_h);
     QImage image;
     if (options.mapOnly) {
         window.map()->resize(options.size);

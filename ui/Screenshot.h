@@ -2,6 +2,9 @@
 
 #include <QSize>
 #include <QString>
+#include <QStringList>
+
+#include <optional>
 
 namespace passage::ui {
 
@@ -11,6 +14,10 @@ struct ScreenshotOptions {
     QSize size{1600, 1000};
     bool optimise = false;
     bool mapOnly = false;
+    /// Files opened as if dropped on the window (forecasts, routes), after the voyage.
+    QStringList files;
+    /// The time shown on the time bar, hours after departure.
+    std::optional<double> time_h;
 };
 
 /// `passage --screenshot`: builds the real window (or only its map) off

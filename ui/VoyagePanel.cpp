@@ -2,8 +2,11 @@
 
 #include "MapStyle.h"
 #include "geo/Geodesy.h"
+#include "environment/UtcTime.h"
 #include "util/Error.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -57,6 +60,7 @@ VoyagePanel::VoyagePanel(const PortList& ports, QWidget* parent)
     auto* column = new QVBoxLayout(content);
     column->setContentsMargins(0, 0, 0, 0);
     column->addWidget(buildVoyageBox());
+    column->addWidget(buildWeatherBox());
     column->addWidget(buildRangesBox());
     column->addWidget(buildShipBox());
     column->addWidget(buildGridBox());
@@ -249,9 +253,6 @@ QWidget* VoyagePanel::buildModelBox()
 {
     auto* box = new QGroupBox(QStringLiteral("Model (model.md)"));
     auto* form = new QFormLayout(box);
-    environmentSource_ = addCombo(form, QStringLiteral("Environment"), {});
-    environmentSource_->addItem(QStringLiteral("Paper's analytic field"), QStringLiteral("paper"));
-    environmentSource_->addItem(QStringLiteral("Calm sea"), QStringLiteral("calm"));
     angleUnit_ = addCombo(form, QStringLiteral("BN angle unit"), {});
     addItems(angleUnit_, {{"radians (as printed)", int(core::AngleUnit::Radians)},
                           {"degrees (smooth)", int(core::AngleUnit::Degrees)}});
@@ -284,6 +285,134 @@ QWidget* VoyagePanel::buildModelBox()
                        {"Dijkstra", int(core::SearchKind::Dijkstra)},
                        {"paper's A*", int(core::SearchKind::PaperAStar)}});
     return box;
+}
+
+QWidget* VoyagePanel::buildWeatherBox()
+{
+    auto* box = new QGroupBox(QStringLiteral("Weather and limits"));
+    auto* form = new QFormLayout(box);
+    environmentSource_ = addCombo(form, QStringLiteral("Environment"), {});
+    environmentSource_->addItem(QStringLiteral("Paper's analytic field"), QStringLiteral("paper"));
+    environmentSource_->addItem(QStringLiteral("Calm sea"), QStringLiteral("calm"));
+    environmentSource_->addItem(QStringLiteral("Forecast files"), QStringLiteral("files"));
+    environmentSource_->setObjectName(QStringLiteral("environmentSource"));
+    connect(environmentSource_, &QComboBox::currentIndexChanged, this, &VoyagePanel::updateEnvironmentControls);
+
+    forecastFiles_ = new QListWidget;
+    forecastFiles_->setObjectName(QStringLiteral("forecastFiles"));
+    forecastFiles_->setAccessibleName(QStringLiteral("Forecast files"));
+    forecastFiles_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    forecastFiles_->setTextElideMode(Qt::ElideMiddle);
+    forecastFiles_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    forecastFiles_->setMaximumHeight(4 * forecastFiles_->fontMetrics().height() + 10);
+    forecastFiles_->setToolTip(QStringLiteral("GRIB1, GRIB2 or NetCDF files: wind, waves and currents may each come "
+                                              "from a different file. Drop files on the window to add them."));
+    auto* filesRow = new QWidget;
+    auto* filesLayout = new QVBoxLayout(filesRow);
+    filesLayout->setContentsMargins(0, 0, 0, 0);
+    filesLayout->addWidget(forecastFiles_);
+    auto* buttons = new QHBoxLayout;
+    auto* add = new QPushButton(QStringLiteral("Add…"));
+    add->setObjectName(QStringLiteral("addForecast"));
+    add->setToolTip(QStringLiteral("Open GRIB or NetCDF forecast files (File → Open forecast files…)"));
+    removeForecast_ = new QPushButton(QStringLiteral("Remove"));
+    removeForecast_->setObjectName(QStringLiteral("removeForecast"));
+    buttons->addWidget(add);
+    buttons->addWidget(removeForecast_);
+    buttons->addStretch(1);
+    filesLayout->addLayout(buttons);
+    form->addRow(QStringLiteral("Files"), filesRow);
+    connect(add, &QPushButton::clicked, this, &VoyagePanel::addForecastRequested);
+    connect(removeForecast_, &QPushButton::clicked, this, [this] {
+        const auto selected = forecastFiles_->selectedItems();
+        if (selected.isEmpty())
+            return;
+        for (QListWidgetItem* item : selected)
+            delete item;
+        updateEnvironmentControls();
+        emit edited();
+    });
+    connect(forecastFiles_, &QListWidget::itemSelectionChanged, this, &VoyagePanel::updateEnvironmentControls);
+
+    bnFrom_ = addCombo(form, QStringLiteral("BN from"), {});
+    bnFrom_->addItem(QStringLiteral("wind if given, else waves"), QStringLiteral("auto"));
+    bnFrom_->addItem(QStringLiteral("10 m wind"), QStringLiteral("wind"));
+    bnFrom_->addItem(QStringLiteral("significant wave height"), QStringLiteral("waves"));
+    bnFrom_->setToolTip(QStringLiteral("model.md §9: the Beaufort number from the wind speed or from the wave height"));
+
+    auto* departureRow = new QWidget;
+    auto* h = new QHBoxLayout(departureRow);
+    h->setContentsMargins(0, 0, 0, 0);
+    departureTimeSet_ = new QCheckBox;
+    departureTimeSet_->setObjectName(QStringLiteral("departureTimeSet"));
+    departureTimeSet_->setToolTip(QStringLiteral("Unticked: depart at the first time every forecast file holds"));
+    departureTime_ = new QDateTimeEdit;
+    departureTime_->setObjectName(QStringLiteral("departureTime"));
+    departureTime_->setTimeSpec(Qt::UTC);
+    departureTime_->setDisplayFormat(QStringLiteral("yyyy-MM-dd HH:mm"));
+    departureTime_->setCalendarPopup(true);
+    departureTime_->setAccessibleName(QStringLiteral("Departure time (UTC)"));
+    h->addWidget(departureTimeSet_);
+    h->addWidget(departureTime_, 1);
+    h->addWidget(new QLabel(QStringLiteral("UTC")));
+    form->addRow(QStringLiteral("Departure"), departureRow);
+    connect(departureTimeSet_, &QCheckBox::toggled, this, [this] {
+        updateEnvironmentControls();
+        if (!loading_)
+            emit edited();
+    });
+    connect(departureTime_, &QDateTimeEdit::dateTimeChanged, this, [this] {
+        if (!loading_)
+            emit edited();
+    });
+
+    NumberField* maxBn = addField(form, QStringLiteral("Max Beaufort"), QStringLiteral("BN"), 0.0, 12.0, 1);
+    NumberField* maxHs = addField(form, QStringLiteral("Max wave height"), QStringLiteral("m"), 0.0, 30.0, 1);
+    for (NumberField* f : {maxBn, maxHs}) {
+        f->setOptional(true);
+        f->setPlaceholderText(QStringLiteral("no limit"));
+    }
+    maxBn->setToolTip(QStringLiteral("Legs where the Beaufort number is above this are not sailed; empty = no limit"));
+    maxHs->setToolTip(QStringLiteral("Legs where the significant wave height is above this are not sailed; empty = no limit"));
+    return box;
+}
+
+void VoyagePanel::updateEnvironmentControls()
+{
+    const QString source = environmentSource_->currentData().toString();
+    const bool files = source == QLatin1String("files");
+    const bool paper = source == QLatin1String("paper");
+    forecastFiles_->setEnabled(files);
+    removeForecast_->setEnabled(files && !forecastFiles_->selectedItems().isEmpty());
+    bnFrom_->setEnabled(files);
+    departureTime_->setEnabled(departureTimeSet_->isChecked());
+    angleUnit_->setEnabled(paper);
+    for (const char* name : {"Current speed", "Gyre semi-axis lon", "Gyre semi-axis lat"})
+        field(QString::fromUtf8(name))->setEnabled(paper);
+}
+
+QStringList VoyagePanel::forecastFiles() const
+{
+    QStringList paths;
+    for (int i = 0; i < forecastFiles_->count(); ++i)
+        paths << forecastFiles_->item(i)->data(Qt::UserRole).toString();
+    return paths;
+}
+
+void VoyagePanel::addForecastFiles(const QStringList& paths)
+{
+    const QStringList have = forecastFiles();
+    for (const QString& path : paths) {
+        const QString absolute = QFileInfo(path).absoluteFilePath();
+        if (have.contains(absolute))
+            continue;
+        auto* item = new QListWidgetItem(QFileInfo(absolute).fileName(), forecastFiles_);
+        item->setData(Qt::UserRole, absolute);
+        item->setToolTip(QDir::toNativeSeparators(absolute));
+    }
+    const QSignalBlocker block(environmentSource_);
+    environmentSource_->setCurrentIndex(environmentSource_->findData(QStringLiteral("files")));
+    updateEnvironmentControls();
 }
 
 void VoyagePanel::setVoyage(const core::Voyage& v)
@@ -322,6 +451,30 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     field(QStringLiteral("Max lateral step"))->setValue(v.grid.maxLateralStep);
     const int source = environmentSource_->findData(QString::fromStdString(v.environment.source));
     environmentSource_->setCurrentIndex(std::max(0, source));
+    // Files as absolute paths (relative ones are relative to the voyage
+    // file's folder), so that saving the voyage elsewhere keeps them.
+    forecastFiles_->clear();
+    QStringList files;
+    const nlohmann::json& extra = v.environment.extra;
+    if (extra.is_object() && extra.contains("files") && extra["files"].is_array())
+        for (const auto& f : extra["files"])
+            if (f.is_string())
+                files << QDir(QString::fromStdString(v.baseDirectory)).absoluteFilePath(QString::fromStdString(f.get<std::string>()));
+    for (const QString& path : files) {
+        auto* item = new QListWidgetItem(QFileInfo(path).fileName(), forecastFiles_);
+        item->setData(Qt::UserRole, QDir::cleanPath(path));
+        item->setToolTip(QDir::toNativeSeparators(QDir::cleanPath(path)));
+    }
+    const std::string bnFrom = extra.is_object() && extra.contains("bn_from") && extra["bn_from"].is_string()
+        ? extra["bn_from"].get<std::string>()
+        : "auto";
+    bnFrom_->setCurrentIndex(std::max(0, bnFrom_->findData(QString::fromStdString(bnFrom))));
+    const auto departure = core::parseIsoUtc(v.departureTime);
+    departureTimeSet_->setChecked(departure.has_value());
+    departureTime_->setDateTime(departure ? QDateTime::fromSecsSinceEpoch(*departure, Qt::UTC)
+                                          : QDateTime(QDate(2026, 1, 1), QTime(0, 0), Qt::UTC));
+    field(QStringLiteral("Max Beaufort"))->setOptionalValue(v.limits.maxBeaufort);
+    field(QStringLiteral("Max wave height"))->setOptionalValue(v.limits.maxWaveHeight_m);
     selectData(angleUnit_, v.environment.bnAngleUnit);
     field(QStringLiteral("C_form K"))->setValue(v.speedLoss.cformK);
     selectData(weatherDirection_, v.speedLoss.weatherDirection);
@@ -333,6 +486,7 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     selectData(currentModel_, v.currentModel);
     selectData(powerModel_, v.powerModel);
     selectData(search_, v.search);
+    updateEnvironmentControls();
     showMessage(QString(), false);
     loading_ = false;
 }
@@ -411,6 +565,28 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.grid.lateralSpacing_nm = num("Lateral spacing");
     v.grid.maxLateralStep = int(num("Max lateral step"));
     v.environment.source = environmentSource_->currentData().toString().toStdString();
+    if (v.environment.source == "files") {
+        const QStringList files = forecastFiles();
+        if (files.isEmpty()) {
+            if (problemsOut)
+                *problemsOut = QStringList{QStringLiteral(
+                    "Forecast files: none listed; add GRIB or NetCDF files (File → Open forecast files…) or choose "
+                    "another environment")};
+            return std::nullopt;
+        }
+        if (!v.environment.extra.is_object())
+            v.environment.extra = nlohmann::json::object();
+        nlohmann::json list = nlohmann::json::array();
+        for (const QString& f : files)
+            list.push_back(f.toStdString());
+        v.environment.extra["files"] = list;
+        v.environment.extra["bn_from"] = bnFrom_->currentData().toString().toStdString();
+    }
+    v.departureTime = departureTimeSet_->isChecked()
+        ? core::formatIsoUtc(departureTime_->dateTime().toSecsSinceEpoch())
+        : std::string();
+    v.limits.maxBeaufort = field(QStringLiteral("Max Beaufort"))->value();
+    v.limits.maxWaveHeight_m = field(QStringLiteral("Max wave height"))->value();
     v.environment.bnAngleUnit = dataOf<core::AngleUnit>(angleUnit_);
     v.speedLoss.cformK = num("C_form K");
     v.speedLoss.weatherDirection = dataOf<core::WeatherDirection>(weatherDirection_);
@@ -424,7 +600,9 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.search = dataOf<core::SearchKind>(search_);
     // Core has the last word: the same validation the CLI applies to a file.
     try {
-        return core::voyageFromJson(core::voyageToJson(v), "voyage panel");
+        core::Voyage checked = core::voyageFromJson(core::voyageToJson(v), "voyage panel");
+        checked.baseDirectory = v.baseDirectory;   // not part of the file; relative data paths need it
+        return checked;
     } catch (const std::exception& e) {
         if (problemsOut)
             *problemsOut = QStringList{QString::fromStdString(e.what())};

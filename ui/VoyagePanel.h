@@ -6,6 +6,8 @@
 #include "voyage/Voyage.h"
 
 #include <QCheckBox>
+#include <QDateTimeEdit>
+#include <QListWidget>
 #include <QFormLayout>
 #include <QComboBox>
 #include <QLabel>
@@ -49,6 +51,17 @@ public:
     QPushButton* cancelButton() const { return cancel_; }
     QProgressBar* progressBar() const { return progress_; }
     QLabel* messageLabel() const { return message_; }
+    QComboBox* environmentSource() const { return environmentSource_; }
+    QListWidget* forecastList() const { return forecastFiles_; }
+    QDateTimeEdit* departureTimeEdit() const { return departureTime_; }
+    QCheckBox* departureTimeSet() const { return departureTimeSet_; }
+
+    /// The forecast files on the form, absolute paths in order.
+    QStringList forecastFiles() const;
+    /// Puts files on the form after those already there (a file already
+    /// listed is not added twice) and switches the environment to them.
+    /// Emits nothing; the window checks the files before it calls this.
+    void addForecastFiles(const QStringList& paths);
     /// The number field for a setting, by its label (e.g. "Time limit"); for tests.
     NumberField* field(const QString& what) const;
 
@@ -59,6 +72,8 @@ signals:
     void pickRequested(bool departure);
     void optimiseRequested();
     void cancelRequested();
+    /// The Add… button under the forecast files: the window asks for files.
+    void addForecastRequested();
 
 private:
     QWidget* buildVoyageBox();
@@ -66,6 +81,9 @@ private:
     QWidget* buildRangesBox();
     QWidget* buildGridBox();
     QWidget* buildModelBox();
+    QWidget* buildWeatherBox();
+    /// Paper-field settings only apply to the paper's field, file settings to files.
+    void updateEnvironmentControls();
     NumberField* addField(QFormLayout* form, const QString& label, const QString& unit, double min, double max,
                           int decimals);
     QComboBox* addCombo(QFormLayout* form, const QString& label, const QStringList& items);
@@ -80,6 +98,11 @@ private:
     std::map<QString, NumberField*> fields_;
     std::map<std::string, QCheckBox*> strategies_;
     QComboBox* environmentSource_ = nullptr;
+    QListWidget* forecastFiles_ = nullptr;
+    QPushButton* removeForecast_ = nullptr;
+    QComboBox* bnFrom_ = nullptr;
+    QCheckBox* departureTimeSet_ = nullptr;
+    QDateTimeEdit* departureTime_ = nullptr;
     QComboBox* angleUnit_ = nullptr;
     QComboBox* weatherDirection_ = nullptr;
     QComboBox* currentModel_ = nullptr;

@@ -20,3 +20,7 @@ set_tests_properties(test_ui_headless_bad_size PROPERTIES ENVIRONMENT "QT_QPA_PL
 passage_add_test(NAME test_ui_route_import
   SOURCES RouteImportTest.cpp QtTestMain.cpp
   LIBS passage_ui Qt6::Test GUI)
+passage_add_test(NAME test_ui_forecast
+  SOURCES ForecastWindowTest.cpp QtTestMain.cpp ${CMAKE_SOURCE_DIR}/tests/environment_data/SyntheticForecast.cpp
+  LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
+target_include_directories(test_ui_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)

@@ -1,0 +1,311 @@
+// Forecast files in the window: opened from the menu's code path, dropped
+// on the window and named by a voyage file; the time bar moving the fields
+// and the ships; the legend's field time and source; bad files refused.
+//
+// The forecast is written here through GDAL (SyntheticForecast) with a
+// field whose Beaufort number is known by hand: 10 m wind from the west at
+// 3 m/s until 21 h after 2026-06-01T00Z and 20 m/s from 24 h on. WMO bands:
+// 3 m/s is BN 2 (1.6–3.3 m/s), 20 m/s is BN 8 (17.2–20.7 m/s).
+
+#include "SyntheticForecast.h"
+#include "environment/GriddedEnvironment.h"
+#include "geo/Geodesy.h"
+#include "plan/ShipPosition.h"
+#include "ui/MainWindow.h"
+#include "ui/MapLegend.h"
+#include "ui/MapRenderer.h"
+#include "ui/MapStyle.h"
+
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QSignalSpy>
+#include <QUrl>
+#include <QtTest/QTest>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+using namespace passage;
+using namespace passage::ui;
+using passage::test::SyntheticGrid;
+
+namespace {
+
+MainWindowOptions testOptions()
+{
+    MainWindowOptions o;
+    o.rememberLayout = false;
+    o.messageBoxes = false;
+    return o;
+}
+
+double windSpeed_mps(double t_h) { return t_h < 22.5 ? 3.0 : 20.0; }
+
+/// u10.nc and v10.nc over 20N..40N, 170W..140W every 1°, every 3 h for 48 h.
+std::string writeStormForecast(const std::string& test)
+{
+    const std::string dir = passage::test::scratchDirectory("ui_" + test);
+    const SyntheticGrid grid{-170.0, 1.0, 31, 40.0, -1.0, 21};
+    std::vector<double> hours;
+    for (double h = 0.0; h <= 48.0 + 1e-9; h += 3.0)
+        hours.push_back(h);
+    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                               {"u10", "eastward_wind", "m s-1",
+                                [&](double, double, int step) { return windSpeed_mps(hours[std::size_t(step)]); }});
+    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
+    return dir;
+}
+
+/// 30N 160W to 30N 150W (about 520 nm), forecast files named relative to the voyage file.
+std::string writeStormVoyage(const std::string& dir)
+{
+    const nlohmann::json v = {
+        {"departure", {{"name", "west"}, {"lat", 30.0}, {"lon", -160.0}}},
+        {"arrival", {{"name", "east"}, {"lat", 30.0}, {"lon", -150.0}}},
+        {"time_limit_h", 36.0},
+        {"strategies", {"variable-rpm"}},
+        {"rpm", {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}}},
+        {"grid", {{"stages", 10}, {"lateral_nodes", 2}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}}},
+        {"environment", {{"source", "files"}, {"files", {"u10.nc", "v10.nc"}}, {"bn_from", "wind"}}},
+        {"departure_time", "2026-06-01T00:00:00Z"}};
+    const std::string path = dir + "/storm.json";
+    std::ofstream(path) << v.dump(2);
+    return path;
+}
+
+int channelDistance(QRgb a, const QColor& b)
+{
+    return std::max({std::abs(qRed(a) - b.red()), std::abs(qGreen(a) - b.green()), std::abs(qBlue(a) - b.blue())});
+}
+
+/// True when a pixel within 3 px of the position shows the sea under `bn`.
+bool seaUnderBeaufortNear(const QImage& image, const MapViewport& v, const core::LatLon& p, int bn)
+{
+    const QPointF s = v.toScreen(p);
+    for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx) {
+            const QPoint q(int(s.x()) + dx, int(s.y()) + dy);
+            if (image.valid(q) && channelDistance(image.pixel(q), MapStyle::seaUnderBeaufort(bn)) <= 3)
+                return true;
+        }
+    return false;
+}
+
+bool sendDrop(MainWindow& w, const QStringList& paths)
+{
+    QMimeData mime;
+    QList<QUrl> urls;
+    for (const QString& p : paths)
+        urls << QUrl::fromLocalFile(p);
+    mime.setUrls(urls);
+    const QPoint at(w.width() / 2, w.height() / 2);
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &enter);
+    if (!enter.isAccepted())
+        return false;
+    QDropEvent drop(QPointF(at), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &drop);
+    return drop.isAccepted();
+}
+
+} // namespace
+
+TEST(ForecastWindow, OpenedFilesBecomeTheVoyagesEnvironment)
+{
+    const std::string dir = writeStormForecast("open");
+    MainWindow w(testOptions());
+    w.show();
+    const QStringList files = {QString::fromStdString(dir + "/u10.nc"), QString::fromStdString(dir + "/v10.nc")};
+    ASSERT_TRUE(w.openForecastFiles(files)) << w.lastError().toStdString();
+
+    VoyagePanel* panel = w.voyagePanel();
+    EXPECT_EQ(panel->environmentSource()->currentData().toString(), QStringLiteral("files"));
+    ASSERT_EQ(panel->forecastList()->count(), 2);
+    EXPECT_EQ(panel->forecastList()->item(0)->text(), QStringLiteral("u10.nc"));
+    const auto v = panel->voyage();
+    ASSERT_TRUE(v.has_value());
+    EXPECT_EQ(v->environment.source, "files");
+    EXPECT_EQ(v->environment.extra["files"].size(), 2u);
+
+    // The map now samples the files: BN 2 at departure time in the file's box.
+    const auto* env = dynamic_cast<const core::GriddedEnvironment*>(w.map()->scene().environment.get());
+    ASSERT_NE(env, nullptr);
+    EXPECT_DOUBLE_EQ(env->at({30.0, -155.0}, 0.0).beaufort, 2.0);
+    // The paper case's corridor (Tokyo to San Francisco) lies outside the
+    // files: the window says so at once instead of at Optimise.
+    EXPECT_TRUE(panel->messageLabel()->text().contains(QStringLiteral("does not cover"))) << panel->messageLabel()->text().toStdString();
+
+    // Opening the same file again does not list it twice.
+    ASSERT_TRUE(w.openForecastFiles({files[0]}));
+    EXPECT_EQ(panel->forecastList()->count(), 2);
+}
+
+TEST(ForecastWindow, TimeBarMovesTheFieldAndTheLegendSaysWhen)
+{
+    const std::string dir = writeStormForecast("time");
+    MainWindow w(testOptions());
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(w.openVoyageFile(QString::fromStdString(writeStormVoyage(dir)))) << w.lastError().toStdString();
+    // Relative names were found beside the voyage file.
+    ASSERT_EQ(w.voyagePanel()->forecastList()->count(), 2);
+    EXPECT_EQ(w.voyagePanel()->forecastList()->item(1)->data(Qt::UserRole).toString(),
+              QString::fromStdString(dir + "/v10.nc"));
+
+    const core::LatLon probe{32.0, -152.5};   // in the files' box and the view, off the route and the legend
+    QImage before = w.map()->renderNow();
+    if (qEnvironmentVariableIsSet("PASSAGE_TEST_SAVE_IMAGES"))
+        before.save(QStringLiteral("/tmp/forecast_before.png"));
+    EXPECT_TRUE(seaUnderBeaufortNear(before, w.map()->scene().viewport, probe, 2));
+    QStringList lines = MapLegend::weatherLines(w.map()->scene());
+    ASSERT_GE(lines.size(), 2);
+    EXPECT_EQ(lines[0], QStringLiteral("Weather at T+0.0 h · 2026-06-01 00:00 UTC"));
+    EXPECT_EQ(lines[1], QStringLiteral("Source: u10.nc (u10)"));
+    EXPECT_EQ(lines[2], QStringLiteral("Source: v10.nc (v10)"));
+    ASSERT_EQ(lines.size(), 4) << "one line of times for files that agree";
+    EXPECT_TRUE(lines.join(QLatin1Char('\n')).contains(QStringLiteral("valid 2026-06-01 00:00 to 2026-06-03 00:00 UTC")))
+        << lines.join(QLatin1Char('\n')).toStdString();
+
+    // 36 h later the wind is 20 m/s: BN 8 on the map, the legend and the bar say when.
+    w.timeBar()->setTime_h(36.0);
+    EXPECT_DOUBLE_EQ(w.map()->scene().environmentTime_s, 36.0 * 3600.0);
+    QImage after = w.map()->renderNow();
+    EXPECT_TRUE(seaUnderBeaufortNear(after, w.map()->scene().viewport, probe, 8));
+    EXPECT_FALSE(seaUnderBeaufortNear(after, w.map()->scene().viewport, probe, 2));
+    lines = MapLegend::weatherLines(w.map()->scene());
+    EXPECT_EQ(lines[0], QStringLiteral("Weather at T+36.0 h · 2026-06-02 12:00 UTC"));
+    EXPECT_EQ(w.timeBar()->label()->text(), QStringLiteral("T+36.0 h · 2026-06-02 12:00 UTC"));
+
+    // Before the run the bar spans the time limit (36 h): it cannot go beyond.
+    w.timeBar()->setTime_h(100.0);
+    EXPECT_DOUBLE_EQ(w.timeBar()->time_h(), 36.0);
+}
+
+TEST(ForecastWindow, ShipMarkerSitsWhereTheRouteHasTheShipAtThatTime)
+{
+    const std::string dir = writeStormForecast("ships");
+    MainWindow w(testOptions());
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(w.openVoyageFile(QString::fromStdString(writeStormVoyage(dir)))) << w.lastError().toStdString();
+    QSignalSpy done(&w, &MainWindow::optimisationFinished);
+    ASSERT_TRUE(w.startOptimisation()) << w.lastError().toStdString();
+    ASSERT_TRUE(done.wait(60000));
+    ASSERT_TRUE(done.first().first().toBool()) << w.lastError().toStdString();
+
+    const core::StrategyResult* route = w.plan()->find("variable-rpm");
+    ASSERT_NE(route, nullptr);
+    ASSERT_TRUE(route->feasible) << route->infeasibleReason;
+    // The bar now reaches the later of the limit and the last ETA.
+    EXPECT_GE(w.timeBar()->span_h(), route->eta_h - 1e-9);
+
+    w.map()->setSelectedStrategy("variable-rpm");
+    w.timeBar()->setTime_h(12.0);
+    const auto ship = core::shipPositionAt(*route, 12.0);
+    ASSERT_TRUE(ship && !ship->arrived);
+    QImage image = w.map()->renderNow();
+    if (qEnvironmentVariableIsSet("PASSAGE_TEST_SAVE_IMAGES"))
+        image.save(QStringLiteral("/tmp/forecast_ships.png"));
+    const MapViewport& vp = w.map()->scene().viewport;
+    // At the ship: the marker's white centre on the (blue) route line, and
+    // its ring 6 px to the side, out on the sea beyond the line's casing.
+    const QPointF at = vp.toScreen(ship->position);
+    const core::LatLon ahead = core::geodesicDirect(ship->position, ship->course_deg, 10000.0);
+    QPointF d = vp.toScreen(ahead) - at;
+    d /= std::hypot(d.x(), d.y());
+    const QPoint centre = at.toPoint();
+    const QPoint ring = (at + QPointF(-d.y(), d.x()) * MapRenderer::kShipMarkerRadius_px).toPoint();
+    const QPoint heading = (at + d * (MapRenderer::kShipMarkerRadius_px + 8.0)).toPoint();
+    EXPECT_LE(channelDistance(image.pixel(centre), QColor(Qt::white)), 30)
+        << "no ship marker at " << ship->position.lat_deg << ", " << ship->position.lon_deg;
+    EXPECT_LE(channelDistance(image.pixel(ring), MapStyle::selectedRoute()), 40);
+    const QColor headingColour = MapRenderer::shipHeadingColour(MapStyle::selectedRoute());
+    ASSERT_GT(channelDistance(headingColour.rgb(), MapStyle::selectedRoute()), 60) << "heading must differ from its line";
+    EXPECT_LE(channelDistance(image.pixel(heading), headingColour), 40);
+
+    // Without the layer the same pixels are the route line and the sea.
+    MapLayers layers = w.map()->layers();
+    layers.shipPositions = false;
+    w.map()->setLayers(layers);
+    image = w.map()->renderNow();
+    EXPECT_GT(channelDistance(image.pixel(centre), QColor(Qt::white)), 80);
+    EXPECT_GT(channelDistance(image.pixel(ring), MapStyle::selectedRoute()), 80);
+    EXPECT_GT(channelDistance(image.pixel(heading), headingColour), 60);
+
+    // After the ETA the ship waits at the arrival: a ring there.
+    layers.shipPositions = true;
+    w.map()->setLayers(layers);
+    w.timeBar()->setTime_h(w.timeBar()->span_h());
+    const auto arrived = core::shipPositionAt(*route, w.timeBar()->time_h());
+    ASSERT_TRUE(arrived && arrived->arrived);
+    image = w.map()->renderNow();
+    EXPECT_LE(channelDistance(image.pixel(vp.toScreen(arrived->position).toPoint()), QColor(Qt::white)), 30);
+}
+
+TEST(ForecastWindow, DroppedFilesOpenByTheirKind)
+{
+    const std::string dir = writeStormForecast("drop");
+    MainWindow w(testOptions());
+    w.show();
+    ASSERT_TRUE(sendDrop(w, {QString::fromStdString(dir + "/u10.nc"), QString::fromStdString(dir + "/v10.nc")}));
+    EXPECT_EQ(w.voyagePanel()->forecastList()->count(), 2);
+    EXPECT_NE(dynamic_cast<const core::GriddedEnvironment*>(w.map()->scene().environment.get()), nullptr);
+
+    // A voyage file dropped opens as a voyage.
+    ASSERT_TRUE(sendDrop(w, {QString::fromStdString(writeStormVoyage(dir))}));
+    EXPECT_EQ(w.voyagePanel()->departureEditor()->port()->name, "west");
+
+    // Something else is refused, naming the file and what was expected.
+    const QString odd = QString::fromStdString(dir + "/notes.xyz");
+    std::ofstream(odd.toStdString()) << "hello";
+    EXPECT_FALSE(w.openDroppedFiles({odd}));
+    EXPECT_TRUE(w.lastError().contains(odd)) << w.lastError().toStdString();
+    EXPECT_TRUE(w.lastError().contains(QStringLiteral("expected a forecast"))) << w.lastError().toStdString();
+}
+
+TEST(ForecastWindow, UnreadableOrMissingFilesAreRefusedAndChangeNothing)
+{
+    const std::string dir = passage::test::scratchDirectory("ui_bad_forecast");
+    const QString bad = QString::fromStdString(dir + "/broken.grib2");
+    std::ofstream(bad.toStdString()) << "this is not a GRIB message\n";
+    MainWindow w(testOptions());
+    w.show();
+    const auto before = w.map()->scene().environment;
+
+    EXPECT_FALSE(w.openForecastFiles({bad}));
+    EXPECT_TRUE(w.lastError().contains(QStringLiteral("broken.grib2"))) << w.lastError().toStdString();
+    EXPECT_EQ(w.voyagePanel()->forecastList()->count(), 0);
+    EXPECT_EQ(w.voyagePanel()->environmentSource()->currentData().toString(), QStringLiteral("paper"));
+    EXPECT_EQ(w.map()->scene().environment, before);
+
+    const QString missing = QString::fromStdString(dir + "/nowhere.nc");
+    EXPECT_FALSE(w.openForecastFiles({missing}));
+    EXPECT_TRUE(w.lastError().contains(missing)) << w.lastError().toStdString();
+    EXPECT_TRUE(w.lastError().contains(QStringLiteral("no such file")));
+    EXPECT_EQ(w.voyagePanel()->forecastList()->count(), 0);
+
+    // "Forecast files" chosen with none listed: the run is refused with why.
+    w.voyagePanel()->environmentSource()->setCurrentIndex(
+        w.voyagePanel()->environmentSource()->findData(QStringLiteral("files")));
+    EXPECT_FALSE(w.startOptimisation());
+    EXPECT_TRUE(w.lastError().contains(QStringLiteral("Forecast files: none listed"))) << w.lastError().toStdString();
+}
+
+TEST(ForecastWindow, PaperFieldLegendSaysItIsSteady)
+{
+    MainWindow w(testOptions());
+    w.show();
+    const QStringList lines = MapLegend::weatherLines(w.map()->scene());
+    ASSERT_EQ(lines.size(), 2);
+    EXPECT_EQ(lines[0], QStringLiteral("Weather: steady field · ships at T+0.0 h"));
+    EXPECT_EQ(lines[1], QStringLiteral("Source: paper analytic field"));
+    EXPECT_TRUE(w.timeBar()->label()->text().endsWith(QStringLiteral("steady field")));
+    EXPECT_DOUBLE_EQ(w.timeBar()->span_h(), 240.0);
+}
