@@ -309,3 +309,43 @@ TEST(ForecastWindow, PaperFieldLegendSaysItIsSteady)
     EXPECT_TRUE(w.timeBar()->label()->text().endsWith(QStringLiteral("steady field")));
     EXPECT_DOUBLE_EQ(w.timeBar()->span_h(), 240.0);
 }
+
+TEST(ForecastWindow, LimitsAndDepartureTimeFromThePanel)
+{
+    MainWindow w(testOptions());
+    w.show();
+    VoyagePanel* panel = w.voyagePanel();
+    NumberField* maxBn = panel->field(QStringLiteral("Max Beaufort"));
+    NumberField* maxHs = panel->field(QStringLiteral("Max wave height"));
+    ASSERT_NE(maxBn, nullptr);
+    ASSERT_NE(maxHs, nullptr);
+    // Empty: no limit (the paper case has none).
+    auto v = panel->voyage();
+    ASSERT_TRUE(v);
+    EXPECT_FALSE(v->limits.maxBeaufort.has_value());
+    EXPECT_FALSE(v->limits.maxWaveHeight_m.has_value());
+
+    maxBn->setText(QStringLiteral("7"));
+    maxHs->setText(QStringLiteral("4.5"));
+    panel->departureTimeSet()->setChecked(true);
+    panel->departureTimeEdit()->setDateTime(QDateTime(QDate(2026, 6, 1), QTime(6, 30), Qt::UTC));
+    v = panel->voyage();
+    ASSERT_TRUE(v);
+    EXPECT_DOUBLE_EQ(*v->limits.maxBeaufort, 7.0);
+    EXPECT_DOUBLE_EQ(*v->limits.maxWaveHeight_m, 4.5);
+    EXPECT_EQ(v->departureTime, "2026-06-01T06:30:00Z");
+    // The paper field is steady; the time bar and legend count from that departure
+    // (2026-06-01T06:30Z is 1 780 295 400 s after 1970, `date -u -d ... +%s`).
+    EXPECT_EQ(MapLegend::departureUtc(w.map()->scene()), std::optional<std::int64_t>(1780295400));
+    w.timeBar()->setTime_h(30.0);
+    EXPECT_EQ(MapLegend::weatherLines(w.map()->scene()).first(),
+              QStringLiteral("Weather: steady field · ships at T+30.0 h · 2026-06-02 12:30 UTC"));
+
+    // Out of range: the run is refused naming the field and its range.
+    maxBn->setText(QStringLiteral("13"));
+    QStringList problems;
+    EXPECT_FALSE(panel->voyage(&problems));
+    ASSERT_FALSE(problems.isEmpty());
+    EXPECT_TRUE(problems.first().contains(QStringLiteral("Max Beaufort"))) << problems.first().toStdString();
+    EXPECT_TRUE(problems.first().contains(QStringLiteral("0 to 12 BN"))) << problems.first().toStdString();
+}
