@@ -226,6 +226,14 @@ bool MainWindow::loadPreset(const QString& name)
     }
 }
 
+std::string MainWindow::environmentKey(const core::Voyage& v)
+{
+    // Everything makeEnvironment() reads: the environment object, the
+    // departure time and the folder relative file names start from.
+    return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.departureTime + "|" +
+           v.baseDirectory;
+}
+
 QString MainWindow::updatePreview(const core::Voyage& v)
 {
     map_->setEndpoints(v.departure, v.arrival);
@@ -234,8 +242,7 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     QString environmentError;
     // Forecast files are read again only when the environment's settings
     // change, not on every keystroke elsewhere in the form.
-    const nlohmann::json settings = core::voyageToJson(v);
-    const std::string key = settings.value("environment", nlohmann::json()).dump() + "|" + v.departureTime + "|" + v.baseDirectory;
+    const std::string key = environmentKey(v);
     if (key != previewEnvironmentKey_ || !previewEnvironment_) {
         try {
             previewEnvironment_ = core::makeEnvironment(v);
@@ -359,9 +366,7 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
     const auto shown = voyagePanel_->voyage();
     const core::Voyage& now = shown ? *shown : candidate;
     // Keep what was just read: the preview takes it without reading again.
-    const nlohmann::json settings = core::voyageToJson(now);
-    previewEnvironmentKey_ =
-        settings.value("environment", nlohmann::json()).dump() + "|" + now.departureTime + "|" + now.baseDirectory;
+    previewEnvironmentKey_ = environmentKey(now);
     previewEnvironment_ = env;
     map_->setEnvironment(env);
     voyagePanel_->showMessage(QString(), false);

@@ -25,6 +25,16 @@ struct MainWindowOptions {
     /// Show errors in message boxes; off for the headless screenshot, which
     /// reports them on stderr instead.
     bool messageBoxes = true;
+
+    /// Neither: for the headless screenshot and the tests, which must not
+    /// depend on the user's layout nor wait on a modal box.
+    static MainWindowOptions headless()
+    {
+        MainWindowOptions o;
+        o.rememberLayout = false;
+        o.messageBoxes = false;
+        return o;
+    }
 };
 
 /// The planner's window: the map in the middle, the voyage panel on the
@@ -126,6 +136,8 @@ private:
     void saveLayout();
     QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
     static QString forecastFileFilter();
+    /// What previewEnvironment_ depends on, to read files again only when it changes.
+    static std::string environmentKey(const core::Voyage& voyage);
     static bool isForecastFile(const QString& path);
 
     MainWindowOptions options_;

@@ -34,10 +34,7 @@ QSize parseSize(const QString& text)
 
 int takeScreenshot(const ScreenshotOptions& options, QString* message)
 {
-    MainWindowOptions windowOptions;
-    windowOptions.rememberLayout = false;
-    windowOptions.messageBoxes = false;
-    MainWindow window(windowOptions);
+    MainWindow window(MainWindowOptions::headless());
     if (!options.voyagePath.isEmpty() && !window.openVoyageFile(options.voyagePath)) {
         *message = window.lastError();
         return 2;

@@ -35,14 +35,6 @@ using passage::test::SyntheticGrid;
 
 namespace {
 
-MainWindowOptions testOptions()
-{
-    MainWindowOptions o;
-    o.rememberLayout = false;
-    o.messageBoxes = false;
-    return o;
-}
-
 double windSpeed_mps(double t_h) { return t_h < 22.5 ? 3.0 : 20.0; }
 
 /// u10.nc and v10.nc over 20N..40N, 170W..140W every 1°, every 3 h for 48 h.
@@ -118,7 +110,7 @@ bool sendDrop(MainWindow& w, const QStringList& paths)
 TEST(ForecastWindow, OpenedFilesBecomeTheVoyagesEnvironment)
 {
     const std::string dir = writeStormForecast("open");
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     const QStringList files = {QString::fromStdString(dir + "/u10.nc"), QString::fromStdString(dir + "/v10.nc")};
     ASSERT_TRUE(w.openForecastFiles(files)) << w.lastError().toStdString();
@@ -148,7 +140,7 @@ TEST(ForecastWindow, OpenedFilesBecomeTheVoyagesEnvironment)
 TEST(ForecastWindow, TimeBarMovesTheFieldAndTheLegendSaysWhen)
 {
     const std::string dir = writeStormForecast("time");
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.resize(1200, 800);
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
@@ -190,7 +182,7 @@ TEST(ForecastWindow, TimeBarMovesTheFieldAndTheLegendSaysWhen)
 TEST(ForecastWindow, ShipMarkerSitsWhereTheRouteHasTheShipAtThatTime)
 {
     const std::string dir = writeStormForecast("ships");
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.resize(1200, 800);
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
@@ -252,7 +244,7 @@ TEST(ForecastWindow, ShipMarkerSitsWhereTheRouteHasTheShipAtThatTime)
 TEST(ForecastWindow, DroppedFilesOpenByTheirKind)
 {
     const std::string dir = writeStormForecast("drop");
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     ASSERT_TRUE(sendDrop(w, {QString::fromStdString(dir + "/u10.nc"), QString::fromStdString(dir + "/v10.nc")}));
     EXPECT_EQ(w.voyagePanel()->forecastList()->count(), 2);
@@ -275,7 +267,7 @@ TEST(ForecastWindow, UnreadableOrMissingFilesAreRefusedAndChangeNothing)
     const std::string dir = passage::test::scratchDirectory("ui_bad_forecast");
     const QString bad = QString::fromStdString(dir + "/broken.grib2");
     std::ofstream(bad.toStdString()) << "this is not a GRIB message\n";
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     const auto before = w.map()->scene().environment;
 
@@ -300,7 +292,7 @@ TEST(ForecastWindow, UnreadableOrMissingFilesAreRefusedAndChangeNothing)
 
 TEST(ForecastWindow, PaperFieldLegendSaysItIsSteady)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     const QStringList lines = MapLegend::weatherLines(w.map()->scene());
     ASSERT_EQ(lines.size(), 2);
@@ -312,7 +304,7 @@ TEST(ForecastWindow, PaperFieldLegendSaysItIsSteady)
 
 TEST(ForecastWindow, LimitsAndDepartureTimeFromThePanel)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     VoyagePanel* panel = w.voyagePanel();
     NumberField* maxBn = panel->field(QStringLiteral("Max Beaufort"));

@@ -21,14 +21,6 @@ using namespace passage::ui;
 
 namespace {
 
-MainWindowOptions testOptions()
-{
-    MainWindowOptions o;
-    o.rememberLayout = false;
-    o.messageBoxes = false;
-    return o;
-}
-
 void typeInto(QLineEdit* field, const QString& text)
 {
     ASSERT_NE(field, nullptr);
@@ -52,7 +44,7 @@ bool optimiseAndWait(MainWindow& w, int timeout_ms = 30000)
 
 TEST(MainWindow, OpensOnThePaperCaseReadyToRun)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     EXPECT_EQ(w.voyagePanel()->departureEditor()->port()->name, "Tokyo");
@@ -66,7 +58,7 @@ TEST(MainWindow, OpensOnThePaperCaseReadyToRun)
 
 TEST(MainWindow, OptimiseFillsTablesWithTheCoresResults)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     // Set the voyage through the panel: a 250 h limit instead of 240 h.
     typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("250"));
@@ -115,7 +107,7 @@ TEST(MainWindow, OptimiseFillsTablesWithTheCoresResults)
 
 TEST(MainWindow, CancelStopsASlowRunWithin200ms)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     typeInto(w.voyagePanel()->field(QStringLiteral("Stages")), QStringLiteral("160"));
     typeInto(w.voyagePanel()->field(QStringLiteral("Lateral nodes")), QStringLiteral("30"));
@@ -162,7 +154,7 @@ TEST(MainWindow, CancelStopsASlowRunWithin200ms)
 
 TEST(MainWindow, InvalidValueIsMarkedAndBlocksTheRun)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     NumberField* lat = w.voyagePanel()->departureEditor()->latitudeField();
     typeInto(lat, QStringLiteral("95"));
@@ -183,7 +175,7 @@ TEST(MainWindow, InvalidValueIsMarkedAndBlocksTheRun)
 
 TEST(MainWindow, HoverShowsPositionBeaufortAndCurrent)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     MapWidget* map = w.map();
@@ -198,7 +190,7 @@ TEST(MainWindow, HoverShowsPositionBeaufortAndCurrent)
 
 TEST(MainWindow, HoverOverLandSaysLand)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     QTest::mouseMove(w.map(), w.map()->scene().viewport.toScreen({36.3, 138.6}).toPoint());
@@ -212,7 +204,7 @@ TEST(MainWindow, RemembersLayoutLayersAndProjection)
     QSettings settings;
     settings.clear();
     {
-        MainWindowOptions o = testOptions();
+        MainWindowOptions o = MainWindowOptions::headless();
         o.rememberLayout = true;
         MainWindow w(o);
         w.show();
@@ -222,7 +214,7 @@ TEST(MainWindow, RemembersLayoutLayersAndProjection)
         w.resize(1234, 876);
         w.close();
     }
-    MainWindowOptions o = testOptions();
+    MainWindowOptions o = MainWindowOptions::headless();
     o.rememberLayout = true;
     MainWindow again(o);
     EXPECT_TRUE(again.map()->layers().gridNodes);
@@ -233,7 +225,7 @@ TEST(MainWindow, RemembersLayoutLayersAndProjection)
 
 TEST(MainWindow, PickDepartureOnTheMap)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     PositionEditor* dep = w.voyagePanel()->departureEditor();
@@ -251,13 +243,13 @@ TEST(MainWindow, SaveOpenAndExportFiles)
 {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("245"));
     const QString voyagePath = dir.filePath(QStringLiteral("v.json"));
     ASSERT_TRUE(w.saveVoyageFile(voyagePath)) << w.lastError().toStdString();
 
-    MainWindow other(testOptions());
+    MainWindow other(MainWindowOptions::headless());
     ASSERT_TRUE(other.openVoyageFile(voyagePath)) << other.lastError().toStdString();
     EXPECT_DOUBLE_EQ(other.voyagePanel()->voyage()->timeLimit_h, 245.0);
 

@@ -23,14 +23,6 @@ using namespace passage::ui;
 
 namespace {
 
-MainWindowOptions testOptions()
-{
-    MainWindowOptions o;
-    o.rememberLayout = false;
-    o.messageBoxes = false;   // errors land in lastError(), no modal box
-    return o;
-}
-
 bool optimiseAndWait(MainWindow& w)
 {
     QSignalSpy done(&w, &MainWindow::optimisationFinished);
@@ -89,7 +81,7 @@ int orangePixels(const QImage& image)
 
 TEST(RouteImport, PlansOwnFixedRpmRouteComesBackAsARowAndALayer)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
@@ -165,7 +157,7 @@ TEST(RouteImport, PlansOwnFixedRpmRouteComesBackAsARowAndALayer)
 
 TEST(RouteImport, HandWrittenGpxWithoutAPlanAcross180)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     const auto voyage = w.voyagePanel()->voyage();
     ASSERT_TRUE(voyage.has_value());
     QTemporaryDir dir;
@@ -195,7 +187,7 @@ TEST(RouteImport, HandWrittenGpxWithoutAPlanAcross180)
 
 TEST(RouteImport, BadFilesEndInAnErrorNamingThem)
 {
-    MainWindow w(testOptions());
+    MainWindow w(MainWindowOptions::headless());
     QTemporaryDir dir;
     auto write = [&](const QString& name, const QByteArray& text) {
         const QString path = dir.filePath(name);
