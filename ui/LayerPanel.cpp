@@ -91,6 +91,8 @@ LayerPanel::LayerPanel(QWidget* parent)
         p.setBrush(MapStyle::arrival());
         p.drawRect(QRectF(16, 2, 10, 10));
     }));
+    closedLegs_ = add(QStringLiteral("closedLegs"), QStringLiteral("Legs closed by limits"),
+                      lineSwatch(MapStyle::closedLeg(), false, 1.8));
     shipPositions_ = add(QStringLiteral("shipPositions"), QStringLiteral("Ships at the time shown"), swatch([](QPainter& p) {
         p.setRenderHint(QPainter::Antialiasing, true);
         p.setPen(QPen(MapStyle::selectedRoute().darker(170), 2.0, Qt::SolidLine, Qt::RoundCap));
@@ -140,6 +142,7 @@ void LayerPanel::setLayers(const MapLayers& l)
     importedRoutes_->setChecked(l.importedRoutes);
     markers_->setChecked(l.markers);
     shipPositions_->setChecked(l.shipPositions);
+    closedLegs_->setChecked(l.closedLegs);
     legend_->setChecked(l.legend);
 }
 
@@ -156,6 +159,7 @@ MapLayers LayerPanel::layers() const
     l.importedRoutes = importedRoutes_->isChecked();
     l.markers = markers_->isChecked();
     l.shipPositions = shipPositions_->isChecked();
+    l.closedLegs = closedLegs_->isChecked();
     l.legend = legend_->isChecked();
     return l;
 }

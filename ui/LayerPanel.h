@@ -41,6 +41,7 @@ private:
     QCheckBox* routes_;
     QCheckBox* importedRoutes_;
     QCheckBox* shipPositions_ = nullptr;
+    QCheckBox* closedLegs_ = nullptr;
     QCheckBox* markers_;
     QCheckBox* legend_;
     QVBoxLayout* layout_;

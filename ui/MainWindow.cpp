@@ -238,6 +238,7 @@ QString MainWindow::updatePreview(const core::Voyage& v)
 {
     map_->setEndpoints(v.departure, v.arrival);
     map_->setDepartureTime(v.departureTime);
+    map_->setLimits(v.limits, v.environment.samplesPerLeg);
     previewTimeLimit_h_ = v.timeLimit_h;
     QString environmentError;
     // Forecast files are read again only when the environment's settings
@@ -504,6 +505,7 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
     map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
     map_->setDepartureTime(plan_->voyage.departureTime);
+    map_->setLimits(plan_->voyage.limits, plan_->voyage.environment.samplesPerLeg);
     showPlan();
     setStale(false);
     voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
@@ -603,7 +605,7 @@ void MainWindow::restoreLayout()
     const QString bits = settings.value(QStringLiteral("map/layers")).toString();
     MapLayers l = layers_->layers();
     bool* flags[] = {&l.beaufort, &l.currents, &l.land, &l.graticule, &l.gridNodes,
-                     &l.greatCircle, &l.routes, &l.markers, &l.legend, &l.shipPositions};
+                     &l.greatCircle, &l.routes, &l.markers, &l.legend, &l.shipPositions, &l.closedLegs};
     if (bits.size() == int(std::size(flags))) {
         for (int i = 0; i < bits.size(); ++i)
             *flags[i] = bits[i] == QLatin1Char('1');
@@ -623,7 +625,7 @@ void MainWindow::saveLayout()
     settings.setValue(QStringLiteral("window/state"), saveState());
     const MapLayers l = layers_->layers();
     QString bits;
-    for (bool b : {l.beaufort, l.currents, l.land, l.graticule, l.gridNodes, l.greatCircle, l.routes, l.markers, l.legend, l.shipPositions})
+    for (bool b : {l.beaufort, l.currents, l.land, l.graticule, l.gridNodes, l.greatCircle, l.routes, l.markers, l.legend, l.shipPositions, l.closedLegs})
         bits += b ? QLatin1Char('1') : QLatin1Char('0');
     settings.setValue(QStringLiteral("map/layers"), bits);
     settings.setValue(QStringLiteral("map/projection"), projectionName(map_->scene().viewport.projectionKind()));

@@ -1,5 +1,6 @@
 #include "MapLegend.h"
 
+#include "MapRenderer.h"
 #include "MapStyle.h"
 #include "environment/GriddedEnvironment.h"
 #include "environment/UtcTime.h"
@@ -208,6 +209,17 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
             lines.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false,
                              imported});
         }
+    }
+
+    if (scene.layers.closedLegs && scene.limits.any()) {
+        const std::size_t closed = MapRenderer::closedLegs(scene).size();
+        QStringList what;
+        if (scene.limits.maxBeaufort)
+            what << QStringLiteral("BN > %1").arg(*scene.limits.maxBeaufort, 0, 'f', 1);
+        if (scene.limits.maxWaveHeight_m)
+            what << QStringLiteral("Hs > %1 m").arg(*scene.limits.maxWaveHeight_m, 0, 'f', 1);
+        lines.push_back({QStringLiteral("Closed now (%1): %2 legs").arg(what.join(QStringLiteral(", "))).arg(closed),
+                         MapStyle::closedLeg(), false});
     }
 
     const bool showBeaufort = scene.layers.beaufort && scene.environment;

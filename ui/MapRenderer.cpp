@@ -4,6 +4,7 @@
 #include "MapStyle.h"
 #include "geo/Geodesy.h"
 #include "plan/ShipPosition.h"
+#include "search/RouteGraph.h"
 
 #include <QPainterPath>
 
@@ -337,6 +338,28 @@ void paintShipPositions(QPainter& p, const MapScene& scene)
     p.restore();
 }
 
+void paintClosedLegs(QPainter& p, const MapScene& scene)
+{
+    const std::vector<MapRenderer::ClosedLeg> closed = MapRenderer::closedLegs(scene);
+    if (closed.empty())
+        return;
+    const MapViewport& vp = scene.viewport;
+    QColor colour = MapStyle::closedLeg();
+    colour.setAlpha(200);
+    p.save();
+    p.setPen(QPen(colour, 1.8, Qt::SolidLine, Qt::RoundCap));
+    for (const MapRenderer::ClosedLeg& leg : closed) {
+        const double lon = vp.unwrap(leg.from.lon_deg);
+        const QPointF a = vp.toScreenRaw(leg.from.lat_deg, lon);
+        const QPointF b = vp.toScreenRaw(leg.to.lat_deg, lon + core::longitudeDifference(leg.from.lon_deg, leg.to.lon_deg));
+        MapRenderer::forEachWorldCopy(vp, lon, lon, [&](double offset) {
+            const QPointF shift(offset * vp.pixelsPerDegree(), 0.0);
+            p.drawLine(a + shift, b + shift);
+        });
+    }
+    p.restore();
+}
+
 void paintMarker(QPainter& p, const MapViewport& vp, const core::Port& port, const QColor& colour, bool square)
 {
     const QPointF s = vp.toScreen(port.position);
@@ -442,6 +465,23 @@ std::vector<MapRenderer::DrawnRoute> MapRenderer::drawnRoutes(const MapScene& sc
     return routes;
 }
 
+std::vector<MapRenderer::ClosedLeg> MapRenderer::closedLegs(const MapScene& scene)
+{
+    std::vector<ClosedLeg> closed;
+    if (!scene.limits.any() || !scene.grid || !scene.environment)
+        return closed;
+    const core::RouteGraph graph(*scene.grid, std::max(1, scene.samplesPerLeg));
+    for (int e = 0; e < graph.edgeCount(); ++e) {
+        const core::LegGeometry& leg = graph.geometry(e);
+        int broken = 0;
+        for (const core::LegSample& s : leg.samples)
+            broken |= scene.limits.broken(scene.environment->at(s.midpoint, scene.environmentTime_s));
+        if (broken)
+            closed.push_back({leg.from, leg.to, broken});
+    }
+    return closed;
+}
+
 std::vector<LatLon> MapRenderer::routePoints(const core::StrategyResult& result, double centralMeridian_deg)
 {
     std::vector<LatLon> points;
@@ -488,6 +528,8 @@ bool MapRenderer::paint(QPainter& p, const MapScene& scene, const std::atomic<bo
     }
     if (scene.layers.gridNodes && scene.grid)
         paintGridNodes(p, scene);
+    if (scene.layers.closedLegs)
+        paintClosedLegs(p, scene);
     if (scene.layers.greatCircle)
         paintGreatCircle(p, scene);
     if ((scene.layers.routes || scene.layers.importedRoutes) && scene.plan)

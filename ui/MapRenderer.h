@@ -46,6 +46,16 @@ public:
     /// baselines are left out unless selected; the selected route comes last).
     static std::vector<DrawnRoute> drawnRoutes(const MapScene& scene);
 
+    /// The legs of the scene's grid that its limits close at the time shown
+    /// (any sample point of the leg beyond a limit, as the planner judges
+    /// them), with the limits each breaks (SeaLimits::broken bits).
+    struct ClosedLeg {
+        core::LatLon from;
+        core::LatLon to;
+        int broken = 0;
+    };
+    static std::vector<ClosedLeg> closedLegs(const MapScene& scene);
+
     /// The route of a result as drawn: leg end points with longitudes
     /// unwrapped around the central meridian.
     static std::vector<core::LatLon> routePoints(const core::StrategyResult& result, double centralMeridian_deg);

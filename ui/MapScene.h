@@ -29,6 +29,8 @@ struct MapLayers {
     /// Where each route's ship is at the time on the time bar (drawn once
     /// the time is past departure).
     bool shipPositions = true;
+    /// Legs of the grid that the voyage's hard limits close at the time shown.
+    bool closedLegs = true;
     bool legend = true;
 };
 
@@ -55,6 +57,10 @@ struct MapScene {
     /// The voyage's departure (ISO 8601 UTC), empty when not given; a
     /// forecast environment knows its own (GriddedEnvironment).
     std::string departureTime;
+    /// The voyage's hard limits and samples per leg, to show where the
+    /// limits close legs of the grid (nothing without limits).
+    core::SeaLimits limits;
+    int samplesPerLeg = 1;
 };
 
 } // namespace passage::ui

@@ -39,6 +39,8 @@ bool isGreatCircleStrategy(const std::string& strategy);
 bool isImportedStrategy(const std::string& strategy);
 /// Imported routes: orange, drawn dash-dot.
 QColor importedRoute();
+/// Legs closed by the hard limits (max BN, max wave height).
+QColor closedLeg();
 
 /// Bundled font family for deterministic pictures ("DejaVu Sans").
 QString fontFamily();

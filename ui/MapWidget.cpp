@@ -64,6 +64,13 @@ void MapWidget::setDepartureTime(const std::string& isoUtc)
     requestRender();
 }
 
+void MapWidget::setLimits(const core::SeaLimits& limits, int samplesPerLeg)
+{
+    scene_.limits = limits;
+    scene_.samplesPerLeg = samplesPerLeg;
+    requestRender();
+}
+
 void MapWidget::setGrid(std::shared_ptr<const core::RouteGrid> grid)
 {
     scene_.grid = std::move(grid);

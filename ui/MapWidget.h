@@ -26,6 +26,8 @@ public:
     /// The time shown (seconds after departure): fields and ship positions.
     void setEnvironmentTime(double time_s);
     void setDepartureTime(const std::string& isoUtc);
+    /// The voyage's hard limits, to show the legs they close.
+    void setLimits(const core::SeaLimits& limits, int samplesPerLeg);
     void setGrid(std::shared_ptr<const core::RouteGrid> grid);
     void setPlan(std::shared_ptr<const core::Plan> plan);
     void setGreatCircle(std::vector<core::LatLon> greatCircle);

@@ -94,12 +94,7 @@ LegModel::LegModel(const Voyage& v, EnvironmentPtr environment)
 
 int LegModel::limitsBroken(const Conditions& c) const
 {
-    int broken = 0;
-    if (limits_.maxBeaufort && c.beaufort > *limits_.maxBeaufort + 1e-9)
-        broken |= 1;
-    if (limits_.maxWaveHeight_m && c.waveHeight_m > *limits_.maxWaveHeight_m)
-        broken |= 2;
-    return broken;
+    return limits_.broken(c);
 }
 
 double LegModel::weatherAngle(double course_deg, const Conditions& c) const

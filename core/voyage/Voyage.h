@@ -1,5 +1,6 @@
 #pragma once
 
+#include "environment/Environment.h"
 #include "geo/LatLon.h"
 #include "ship/ShipModel.h"
 
@@ -64,6 +65,17 @@ struct SeaLimits {
     std::optional<double> maxBeaufort;
     std::optional<double> maxWaveHeight_m;
     bool any() const { return maxBeaufort.has_value() || maxWaveHeight_m.has_value(); }
+    /// Which limits the conditions break: bit 0 max BN, bit 1 max wave
+    /// height; 0 when none. Unknown values (NaN) break nothing.
+    int broken(const Conditions& c) const
+    {
+        int bits = 0;
+        if (maxBeaufort && c.beaufort > *maxBeaufort + 1e-9)
+            bits |= 1;
+        if (maxWaveHeight_m && c.waveHeight_m > *maxWaveHeight_m)
+            bits |= 2;
+        return bits;
+    }
 };
 
 /// A validated voyage: every field in range. Units as named.

@@ -11,6 +11,7 @@
 #include "environment/GriddedEnvironment.h"
 #include "geo/Geodesy.h"
 #include "plan/ShipPosition.h"
+#include "search/RouteGraph.h"
 #include "ui/MainWindow.h"
 #include "ui/MapLegend.h"
 #include "ui/MapRenderer.h"
@@ -340,4 +341,40 @@ TEST(ForecastWindow, LimitsAndDepartureTimeFromThePanel)
     ASSERT_FALSE(problems.isEmpty());
     EXPECT_TRUE(problems.first().contains(QStringLiteral("Max Beaufort"))) << problems.first().toStdString();
     EXPECT_TRUE(problems.first().contains(QStringLiteral("0 to 12 BN"))) << problems.first().toStdString();
+}
+
+TEST(ForecastWindow, LimitsShowTheLegsTheyCloseAtTheTimeShown)
+{
+    const std::string dir = writeStormForecast("closed");
+    MainWindow w(MainWindowOptions::headless());
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(w.openVoyageFile(QString::fromStdString(writeStormVoyage(dir)))) << w.lastError().toStdString();
+    NumberField* maxBn = w.voyagePanel()->field(QStringLiteral("Max Beaufort"));
+    maxBn->setText(QStringLiteral("5"));
+    emit maxBn->textEdited(maxBn->text());   // as typing does: the map takes the limit
+    ASSERT_TRUE(w.map()->scene().limits.maxBeaufort.has_value());
+
+    // BN 2 everywhere at departure: nothing closed.
+    EXPECT_TRUE(MapRenderer::closedLegs(w.map()->scene()).empty());
+    // BN 8 everywhere from 24 h: every leg of the grid is closed by BN > 5.
+    w.timeBar()->setTime_h(36.0);
+    const MapScene& scene = w.map()->scene();
+    const core::RouteGraph graph(*scene.grid, scene.samplesPerLeg);
+    const auto closed = MapRenderer::closedLegs(scene);
+    EXPECT_EQ(int(closed.size()), graph.edgeCount());
+    for (const auto& leg : closed)
+        EXPECT_EQ(leg.broken, 1) << "only the BN limit is set";
+
+    // Drawn: the outermost leg north of the track at the middle stage.
+    const int k = scene.grid->stages() / 2;
+    const int i = scene.grid->maxLateral(k);
+    const QPointF mid = scene.viewport.toScreen(core::geodesicInterpolate(scene.grid->node(k, i), scene.grid->node(k + 1, i), 0.5));
+    const QRgb with = w.map()->renderNow().pixel(mid.toPoint());
+    MapLayers layers = w.map()->layers();
+    layers.closedLegs = false;
+    w.map()->setLayers(layers);
+    const QRgb without = w.map()->renderNow().pixel(mid.toPoint());
+    EXPECT_LT(channelDistance(with, MapStyle::closedLeg()), channelDistance(without, MapStyle::closedLeg()) - 40);
 }
