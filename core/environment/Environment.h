@@ -22,6 +22,9 @@ struct Conditions {
     double weatherFrom_deg = kNaN;
     /// Significant wave height, metres; NaN where unknown.
     double waveHeight_m = kNaN;
+    /// Wave period (a mean period where the data give one), seconds; NaN
+    /// where unknown. Reported, not used: Kwon's speed loss takes BN.
+    double wavePeriod_s = kNaN;
     /// Surface current, the direction it flows TOWARDS, east and north parts.
     double currentEast_mps = 0.0;
     double currentNorth_mps = 0.0;

@@ -74,7 +74,7 @@ std::vector<std::string> braceList(const std::string& text)
     return items;
 }
 
-/// Factor to SI (m/s, m, degrees); 0 when the units are not recognised.
+/// Factor to SI (m/s, m, s, degrees); 0 when the units are not recognised.
 double unitFactor(const std::string& units, GriddedField::Kind kind)
 {
     std::string u = lower(units);
@@ -92,7 +92,7 @@ double unitFactor(const std::string& units, GriddedField::Kind kind)
         {"m/s", 1.0},   {"m s-1", 1.0},  {"m s**-1", 1.0},  {"m.s-1", 1.0},          {"meter second-1", 1.0},
         {"m", 1.0},     {"meters", 1.0}, {"metres", 1.0},   {"meter", 1.0},          {"cm/s", 0.01},
         {"cm s-1", 0.01}, {"cm", 0.01},  {"knots", 1852.0 / 3600.0}, {"kt", 1852.0 / 3600.0},
-        {"kn", 1852.0 / 3600.0}};
+        {"kn", 1852.0 / 3600.0}, {"s", 1.0},      {"sec", 1.0},      {"second", 1.0},        {"seconds", 1.0}};
     const auto it = factors.find(u);
     return it == factors.end() ? 0.0 : it->second;
 }
@@ -445,7 +445,7 @@ GriddedField ForecastFile::read(const ForecastVariable& variable, GriddedField::
     if (factor == 0.0) {
         if (unitNote)
             *unitNote = path_ + ": units '" + variable.units + "' of " + variable.name + " not recognised; taken as " +
-                        (kind == GriddedField::Kind::DirectionDeg ? "degrees" : "SI (m/s or m)");
+                        (kind == GriddedField::Kind::DirectionDeg ? "degrees" : "SI (m/s, m or s)");
         factor = 1.0;
     }
 

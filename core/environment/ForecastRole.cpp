@@ -58,6 +58,7 @@ std::string_view roleKey(ForecastRole role)
     case ForecastRole::WaveDirection: return "wave_direction";
     case ForecastRole::CurrentU: return "current_u";
     case ForecastRole::CurrentV: return "current_v";
+    case ForecastRole::WavePeriod: return "wave_period";
     }
     return "";
 }
@@ -114,6 +115,23 @@ int roleMatch(const ForecastVariable& v, ForecastRole role)
         return currentMatch(v, "utotal", "uo", "UOGRD", "eastward_sea_water_velocity");
     case ForecastRole::CurrentV:
         return currentMatch(v, "vtotal", "vo", "VOGRD", "northward_sea_water_velocity");
+    case ForecastRole::WavePeriod:
+        // Only reported, never used for speed loss (Kwon's method takes BN),
+        // so the ranking is about what a reader expects "the period" to
+        // mean: the mean period of the whole sea before its peak or a part.
+        if (isOneOf(v.element, {"PERPW", "MWP", "mwp", "VTM10"}) ||
+            isOneOf(v.standardName, {"sea_surface_wave_mean_period",
+                                     "sea_surface_wave_mean_period_from_variance_spectral_density_inverse_frequency_moment"}))
+            return 1;
+        if (isOneOf(v.element, {"MWSPER", "VTM02"}) ||
+            v.standardName == "sea_surface_wave_mean_period_from_variance_spectral_density_second_frequency_moment")
+            return 2;
+        if (isOneOf(v.element, {"PWPER", "VTPK", "pp1d", "PP1D"}) ||
+            v.standardName == "sea_surface_wave_period_at_variance_spectral_density_maximum")
+            return 3;
+        if (v.element == "WVPER")
+            return 4;
+        return 0;
     }
     return 0;
 }

@@ -51,6 +51,7 @@ std::string roleGroup(ForecastRole role)
     case ForecastRole::WindV: return "wind";
     case ForecastRole::WaveHeight: return "wave height";
     case ForecastRole::WaveDirection: return "wave direction";
+    case ForecastRole::WavePeriod: return "wave period";
     default: return "current";
     }
 }
@@ -141,7 +142,7 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
     for (const std::string& path : options.files)
         files.push_back(ForecastFile::open(path));
 
-    Choice chosen[6];
+    Choice chosen[kForecastRoleCount];
     for (const auto& [role, name] : options.variables) {
         for (int f = 0; f < static_cast<int>(files.size()) && !chosen[roleIndex(role)].variable; ++f) {
             if (const ForecastVariable* v = files[static_cast<std::size_t>(f)].find(name))
@@ -186,9 +187,11 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
     }
     if (!isNamed(ForecastRole::WaveHeight))
         chosen[roleIndex(ForecastRole::WaveHeight)] = bestAnywhere(files, ForecastRole::WaveHeight);
-    if (!isNamed(ForecastRole::WaveDirection))
-        chosen[roleIndex(ForecastRole::WaveDirection)] =
-            bestAnywhere(files, ForecastRole::WaveDirection, chosen[roleIndex(ForecastRole::WaveHeight)].file);
+    // Direction and period from the wave-height file when it has them: one
+    // wave model's sea, not a mix.
+    for (ForecastRole role : {ForecastRole::WaveDirection, ForecastRole::WavePeriod})
+        if (!isNamed(role))
+            chosen[roleIndex(role)] = bestAnywhere(files, role, chosen[roleIndex(ForecastRole::WaveHeight)].file);
 
     // A file that contributes nothing is most likely a mistake in the list.
     std::set<int> usedFiles;
@@ -341,6 +344,8 @@ Conditions GriddedEnvironment::at(const LatLon& position, double time_s) const
     }
     if (byRole_[2])
         c.waveHeight_m = byRole_[2]->field.valueAt(position, t);
+    if (const Loaded* period = byRole_[roleIndex(ForecastRole::WavePeriod)])
+        c.wavePeriod_s = period->field.valueAt(position, t);
     if (byRole_[4] && byRole_[5]) {
         c.currentEast_mps = byRole_[4]->field.valueAt(position, t);
         c.currentNorth_mps = byRole_[5]->field.valueAt(position, t);
@@ -374,8 +379,11 @@ std::string GriddedEnvironment::describe() const
     const char* bn = bnSource_ == BeaufortSource::Wind    ? "wind"
                      : bnSource_ == BeaufortSource::Waves ? "waves"
                                                           : "none (calm)";
+    std::string period;
+    if (const Loaded* p = byRole_[roleIndex(ForecastRole::WavePeriod)])
+        period = ", period " + p->variable.name + " from " + fileName(p->file);
     return "gridded forecast: " + part(ForecastRole::WindU, ForecastRole::WindV, "wind") + "; " +
-           part(ForecastRole::WaveHeight, ForecastRole::WaveDirection, "waves") + "; " +
+           part(ForecastRole::WaveHeight, ForecastRole::WaveDirection, "waves") + period + "; " +
            part(ForecastRole::CurrentU, ForecastRole::CurrentV, "currents") + "; BN from " + bn + " (" +
            (scale_ == BeaufortScale::Band ? "WMO bands" : "continuous") + ")";
 }

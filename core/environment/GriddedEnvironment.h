@@ -42,7 +42,7 @@ enum class BeaufortScale {
 ///
 /// Only "files" is required. "bn_from" is "wind", "waves" or "auto" (the
 /// default: wind when present, else waves). "variables" maps a role (wind_u, wind_v,
-/// wave_height, wave_direction, current_u, current_v) to a variable name
+/// wave_height, wave_direction, wave_period, current_u, current_v) to a variable name
 /// where the automatic recognition (ForecastRole.h) does not find it; a name
 /// is looked up in the files in their order and the first file holding it
 /// provides it. A name may be a GRIB element ("UGRD"), element@level
@@ -81,6 +81,9 @@ struct BeaufortDetail {
 ///   the mean direction the waves come from; NaN when BN comes from waves and
 ///   no direction variable exists (the voyage's weather_direction decides).
 /// - waveHeight_m: from the wave-height field; NaN without one.
+/// - wavePeriod_s: from the wave-period field (ForecastRole.h says which
+///   periods are recognised), taken from the wave-height file when it has
+///   one; NaN without one. Reported only: the speed loss uses BN.
 /// - current: from the current fields, the direction it flows towards.
 /// A component no file provides is calm (BN 0, no direction) or still water
 /// (0 m/s), and notes() says so. Where a field exists but has no value
@@ -140,7 +143,7 @@ private:
 
     struct Loaded;
     std::vector<std::shared_ptr<const Loaded>> loaded_;
-    const Loaded* byRole_[6] = {};
+    const Loaded* byRole_[kForecastRoleCount] = {};
     BeaufortSource bnSource_ = BeaufortSource::None;
     BeaufortScale scale_ = BeaufortScale::Band;
     UtcSeconds departure_utc_ = 0;

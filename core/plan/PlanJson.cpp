@@ -59,6 +59,7 @@ nlohmann::json resultToJson(const StrategyResult& r)
                         {"power_kw", l.power_kw},
                         {"fuel_t", l.fuel_t},
                         {"bn", l.beaufort},
+                        {"wave_period_s", numberOrNull(l.wavePeriod_s)},
                         {"weather_angle_deg", l.weatherAngle_deg},
                         {"current_mps", l.current_mps},
                         {"outside_method_range", l.outsideMethodRange}});
@@ -145,13 +146,17 @@ std::string legsCsv(const StrategyResult& r)
     std::ostringstream s;
     s.precision(10);
     s << "leg,from_lat_deg,from_lon_deg,to_lat_deg,to_lon_deg,start_h,duration_h,distance_nm,course_deg,rpm,stw_kn,"
-         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps\n";
+         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps,wave_period_s\n";
     int i = 0;
     for (const Leg& l : r.legs) {
         s << ++i << ',' << l.from.lat_deg << ',' << l.from.lon_deg << ',' << l.to.lat_deg << ',' << l.to.lon_deg << ','
           << l.start_h << ',' << l.duration_h << ',' << l.distance_nm << ',' << l.course_deg << ',' << l.rpm << ','
           << l.stw_kn << ',' << l.sog_kn << ',' << l.power_kw << ',' << l.fuel_t << ',' << l.beaufort << ','
-          << l.weatherAngle_deg << ',' << l.current_mps << '\n';
+          << l.weatherAngle_deg << ',' << l.current_mps << ',';
+        // An empty cell, not "nan": spreadsheets and CSV readers take it as missing.
+        if (!std::isnan(l.wavePeriod_s))
+            s << l.wavePeriod_s;
+        s << '\n';
     }
     return s.str();
 }

@@ -10,16 +10,22 @@ namespace {
 
 /// Sums the sampled pieces of a leg into its outcome: energy and time in
 /// total, rpm, speed through water, weather angle and along-track current
-/// as time-weighted means, the worst Beaufort number and current met.
+/// as time-weighted means, the worst Beaufort number and current met. The
+/// wave period is a mean over the pieces that know it: a missing period
+/// (no period field, or land in it) says nothing about the rest of the leg.
 class LegSum {
 public:
     explicit LegSum(double departure_s) : start_s_(departure_s), now_s_(departure_s) {}
 
     double now_s() const { return now_s_; }
 
-    void add(double dt_s, double rps, double power_W, double stw_mps, double angle_deg, double bn, double current_mps,
-             double currentAlong_mps)
+    void add(double dt_s, double rps, double power_W, double stw_mps, double angle_deg, double bn, double wavePeriod_s,
+             double current_mps, double currentAlong_mps)
     {
+        if (!std::isnan(wavePeriod_s)) {
+            periodTime_ += wavePeriod_s * dt_s;
+            periodKnown_s_ += dt_s;
+        }
         out_.energy_J += power_W * dt_s;
         rpsTime_ += rps * dt_s;
         stwDistance_ += stw_mps * dt_s;
@@ -40,6 +46,7 @@ public:
         o.speedOverGround_mps = distance_m / o.time_s;
         o.weatherAngle_deg = angleTime_ / o.time_s;
         o.currentAlong_mps /= o.time_s;
+        o.wavePeriod_s = periodKnown_s_ > 0.0 ? periodTime_ / periodKnown_s_ : kNaN;
         o.feasible = true;
         return o;
     }
@@ -51,6 +58,8 @@ private:
     double rpsTime_ = 0.0;
     double stwDistance_ = 0.0;
     double angleTime_ = 0.0;
+    double periodTime_ = 0.0;
+    double periodKnown_s_ = 0.0;
 };
 
 } // namespace
@@ -146,6 +155,7 @@ LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, do
     if (!(calm > 0.0) || std::isnan(c.beaufort) || limitsBroken(c) != 0)
         return p;
     p.bn = c.beaufort;
+    p.wavePeriod_s = c.wavePeriod_s;
     p.angle_deg = weatherAngle(s.course_deg, c);
     const double pct = loss_.lossPercent(ship_, calm, c.beaufort, p.angle_deg);
     p.stw_mps = calm * (1.0 - pct / 100.0);
@@ -189,7 +199,8 @@ LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double depar
         const Piece p = pieceAtRps(s, c, rps);
         if (!p.feasible)
             return LegOutcome{};
-        sum.add(s.distance_m / p.sog_mps, rps, p.power_W, p.stw_mps, p.angle_deg, p.bn, p.current_mps, p.currentAlong_mps);
+        sum.add(s.distance_m / p.sog_mps, rps, p.power_W, p.stw_mps, p.angle_deg, p.bn, p.wavePeriod_s, p.current_mps,
+                p.currentAlong_mps);
     }
     LegOutcome out = sum.finish(leg.distance_m);
     out.fuel_kg = fuelForEnergy_kg(out.energy_J);
@@ -250,7 +261,7 @@ LegOutcome LegModel::atSpeedOverGround(const LegGeometry& leg, double target_mps
         const double power = powerModel_ == PowerModel::Paper ? ship_.paperPower_W(ship_.calmSpeed_mps(n)) : pm.power_W;
         if (!(power > 0.0))
             return LegOutcome{};
-        sum.add(dt, n, power, pm.stw_mps, pm.angle_deg, pm.bn, pm.current_mps, pm.currentAlong_mps);
+        sum.add(dt, n, power, pm.stw_mps, pm.angle_deg, pm.bn, pm.wavePeriod_s, pm.current_mps, pm.currentAlong_mps);
     }
     LegOutcome out = sum.finish(leg.distance_m);
     out.fuel_kg = fuelForEnergy_kg(out.energy_J);

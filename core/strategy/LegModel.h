@@ -40,6 +40,8 @@ struct LegOutcome {
     double speedThroughWater_mps = 0.0;
     double speedOverGround_mps = 0.0; ///< distance / time
     double beaufort = 0.0;          ///< the highest met on the leg
+    /// Time-weighted mean over the samples whose data give one; NaN when none does.
+    double wavePeriod_s = kNaN;
     double weatherAngle_deg = 0.0;
     double current_mps = 0.0;
     double currentAlong_mps = 0.0;
@@ -92,6 +94,7 @@ private:
         double stw_mps = 0.0;
         double power_W = 0.0;
         double bn = 0.0;
+        double wavePeriod_s = kNaN;
         double angle_deg = 0.0;
         double current_mps = 0.0;
         double currentAlong_mps = 0.0;

@@ -100,7 +100,11 @@ void writeGrib2(const std::string& path, const SyntheticGrid& grid, int discipli
     std::vector<std::string> options = {
         "DISCIPLINE=" + std::to_string(discipline),
         "IDS=CENTER=7 SUBCENTER=0 MASTER_TABLE=2 SIGNF_REF_TIME=1 REF_TIME=" + refTime + " PROD_STATUS=0 TYPE=1",
-        "PDS_PDTN=0", "DATA_ENCODING=IEEE_FLOATING_POINT"};
+        "PDS_PDTN=0", "DATA_ENCODING=IEEE_FLOATING_POINT",
+        // GDAL 3.6 takes parameter 3 of category 0 for a temperature whatever
+        // the discipline, so HTSGW (discipline 10) came back 273.15 m higher:
+        // the values are already in the GRIB unit, convert nothing.
+        "INPUT_UNIT=K"};
     for (std::size_t i = 0; i < fields.size(); ++i) {
         const GribField& f = fields[i];
         fillBand(*ds->GetRasterBand(static_cast<int>(i) + 1), grid, static_cast<int>(i), value, 1.0, 0.0, false);

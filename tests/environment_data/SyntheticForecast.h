@@ -35,7 +35,8 @@ void writeNetcdf(const std::string& path, const SyntheticGrid& grid, const std::
                  const std::string& timeEpoch, const NetcdfVariable& variable);
 
 /// One GRIB2 field (product template 4.0) per band, written through GDAL's
-/// GRIB driver with IEEE float packing so the values read back exactly.
+/// GRIB driver with IEEE float packing so the values read back exactly;
+/// values are in the GRIB unit of the parameter (no °C → K conversion).
 struct GribField {
     int category;      ///< e.g. 2 (momentum) for UGRD
     int parameter;     ///< e.g. 2 UGRD, 3 VGRD

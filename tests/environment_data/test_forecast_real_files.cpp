@@ -6,6 +6,7 @@
 #include "util/Error.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -289,6 +290,61 @@ TEST(RealForecast, GfsWaveGrib2MaskedLandIsMissing)
     const GriddedEnvironment byWaves(o);
     // ... -b 7 ... -70 30 → DIRPW 117.790000915527
     EXPECT_NEAR(byWaves.at({30.0, -70.0}, 0.0).weatherFrom_deg, 117.790000915527, 1e-3);
+}
+
+TEST(RealForecast, GfsWavePrimaryMeanPeriodIsTheWavePeriod)
+{
+    // The file holds PERPW (primary wave mean period, band 6), WVPER (wind
+    // sea, band 12) and three SWPER swell partitions: the primary mean
+    // period is taken, without configuration.
+    const GriddedEnvironment env(optionsFor({kGfsWave}));
+    ASSERT_NE(env.field(ForecastRole::WavePeriod), nullptr);
+    EXPECT_EQ(env.field(ForecastRole::WavePeriod)->name(), kGfsWave + ":PERPW@1-SFC");
+    EXPECT_NE(env.describe().find("period PERPW"), std::string::npos) << env.describe();
+    // gdallocationinfo -wgs84 -valonly gfswave.t18z.atlocn.0p16.f001.grib2 -b 6 -70 30 → 8.97999954223633
+    EXPECT_NEAR(env.at({30.0, -70.0}, 0.0).wavePeriod_s, 8.97999954223633, kTol);
+    // ... -b 6 -75 38 → 6.33999967575073
+    EXPECT_NEAR(env.at({38.0, -75.0}, 0.0).wavePeriod_s, 6.33999967575073, kTol);
+    // ... -b 6 -60 20 → 10.5
+    EXPECT_NEAR(env.at({20.0, -60.0}, 0.0).wavePeriod_s, 10.5, kTol);
+    // ... -b 6 -90 40 → 9999 (NoData, land) → NaN
+    EXPECT_TRUE(std::isnan(env.at({40.0, -90.0}, 0.0).wavePeriod_s));
+    // The period is reported only: BN and the wave height are as without it.
+    EXPECT_EQ(env.at({30.0, -70.0}, 0.0).beaufort, 2.0);
+    EXPECT_NEAR(env.at({30.0, -70.0}, 0.0).waveHeight_m, 0.949999988079071, kTol);
+
+    // Named, the wind-sea period is used instead, from the voyage's key.
+    const nlohmann::json named = {{"files", {kGfsWave}}, {"variables", {{"wave_period", "WVPER"}}}};
+    const GriddedEnvironment windSea(GriddedEnvironmentOptions::fromJson(named));
+    EXPECT_EQ(windSea.field(ForecastRole::WavePeriod)->name(), kGfsWave + ":WVPER@1-SFC");
+    // ... -b 12 -60 20 → 10.5299997329712; -b 12 -70 30 → 9999 (no wind sea there)
+    EXPECT_NEAR(windSea.at({20.0, -60.0}, 0.0).wavePeriod_s, 10.5299997329712, kTol);
+    EXPECT_TRUE(std::isnan(windSea.at({30.0, -70.0}, 0.0).wavePeriod_s));
+
+    // A file without any period: NaN everywhere, and the roles still work.
+    GriddedEnvironmentOptions gfs = optionsFor({kGfs});
+    gfs.departureTime_utc = 1295092800;
+    const GriddedEnvironment wind(gfs);
+    EXPECT_EQ(wind.field(ForecastRole::WavePeriod), nullptr);
+    EXPECT_TRUE(std::isnan(wind.at({40.0, -150.0}, 0.0).wavePeriod_s));
+    EXPECT_EQ(wind.at({40.0, -150.0}, 0.0).beaufort, 7.0);
+}
+
+TEST(RealForecast, CopernicusPeakPeriodWhenItIsTheOnlyOne)
+{
+    // The Baltic file's only period is VTPK (CF ..._at_variance_spectral_density_maximum).
+    const GriddedEnvironment env(optionsFor({kBaltic}));
+    ASSERT_NE(env.field(ForecastRole::WavePeriod), nullptr);
+    EXPECT_EQ(env.field(ForecastRole::WavePeriod)->name(), kBaltic + ":VTPK");
+    // gdallocationinfo -valonly -b 1 NETCDF:reduced_testdata_weather.nc:VTPK 0 0 → 3.67431319323479
+    // (pixel 0,0: 13.079E, 54.992N); -b 2 (3 h later) → 3.84414327745058
+    EXPECT_NEAR(env.at({54.992, 13.079}, 0.0).wavePeriod_s, 3.67431319323479, kTol);
+    EXPECT_NEAR(env.at({54.992, 13.079}, 1.5 * 3600.0).wavePeriod_s, (3.67431319323479 + 3.84414327745058) / 2.0,
+                kTol);
+    // ... -b 1 ... VTPK 3 2 → 3.78272580034383 (13.328E, 54.826N)
+    EXPECT_NEAR(env.at({55.0335 - 2.5 * 0.083, 13.0375 + 3.5 * 0.083}, 0.0).wavePeriod_s, 3.78272580034383, kTol);
+    // ... -b 1 ... VTPK 5 4 → nan
+    EXPECT_TRUE(std::isnan(env.at({55.0335 - 4.5 * 0.083, 13.0375 + 5.5 * 0.083}, 0.0).wavePeriod_s));
 }
 
 TEST(RealForecast, WindFromTheAtmosphericModelBeatsWaveModelWind)

@@ -4,7 +4,11 @@
 
 #include "environment/ForecastFile.h"
 #include "environment/GriddedEnvironment.h"
+#include "geo/Geodesy.h"
+#include "plan/PlanJson.h"
+#include "plan/Planner.h"
 #include "util/Error.h"
+#include "voyage/Voyage.h"
 
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
@@ -12,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 using namespace passage::core;
 using passage::test::GribField;
@@ -256,4 +261,128 @@ TEST(SyntheticForecast, BnFromWavesWithoutWavesIsCalmAndSaysSo)
     const auto notes = env.notes();
     EXPECT_TRUE(std::any_of(notes.begin(), notes.end(),
                             [](const std::string& n) { return n.find("bn_from is \"waves\"") != std::string::npos; }));
+}
+
+TEST(SyntheticForecast, Grib2WavePeriodIsBilinearBetweenNodes)
+{
+    const std::string dir = passage::test::scratchDirectory("grib2_wave_period");
+    const std::string path = dir + "/waves.grib2";
+    // GRIB2 waves (discipline 10, category 0): HTSGW (3) and PERPW (11) at
+    // the surface, cell centres 160W..156W, 30N..27N every 0.5°. The period
+    // is quadratic in longitude, so a bilinear value differs from the
+    // function between the nodes and the check below can tell them apart.
+    const SyntheticGrid grid{-160.0, 0.5, 9, 30.0, -0.5, 7};
+    auto period = [](double lon, double lat) { return 6.0 + 0.8 * (lon + 160.0) * (lon + 160.0) + 0.3 * (30.0 - lat); };
+    writeGrib2(path, grid, 10, "2026-06-01T00:00:00Z", {{0, 3, 0, 1, 0}, {0, 11, 0, 1, 0}},
+               [&](double lon, double lat, int band) { return band == 0 ? 1.5 : period(lon, lat); });
+    GriddedEnvironmentOptions o;
+    o.files = {path};
+    const GriddedEnvironment env(o);
+    ASSERT_NE(env.field(ForecastRole::WavePeriod), nullptr);
+    EXPECT_EQ(env.field(ForecastRole::WavePeriod)->name(), path + ":PERPW@0-SFC");
+    // GRIB's "s" is a known unit: no note about it.
+    for (const auto& n : env.notes())
+        EXPECT_EQ(n.find("not recognised"), std::string::npos) << n;
+
+    // At a node: the node's value.
+    EXPECT_NEAR(env.at({29.0, -159.0}, 0.0).wavePeriod_s, period(-159.0, 29.0), kTol);
+    // 29.3N 158.8W lies in the cell 159.0W..158.5W, 29.5N..29.0N at
+    // fractions 0.4 east and 0.4 south of its north-west corner.
+    const double fx = 0.4, fy = 0.4;
+    const double bilinear = (1 - fx) * (1 - fy) * period(-159.0, 29.5) + fx * (1 - fy) * period(-158.5, 29.5) +
+                            (1 - fx) * fy * period(-159.0, 29.0) + fx * fy * period(-158.5, 29.0);
+    const double between = env.at({29.3, -158.8}, 0.0).wavePeriod_s;
+    EXPECT_NEAR(between, bilinear, kTol);
+    // 0.8 (0.6·1² + 0.4·1.5² − 1.2²) = 0.048 s: the interpolation, not the function.
+    EXPECT_GT(std::fabs(between - period(-158.8, 29.3)), 0.04);
+    EXPECT_NEAR(env.at({29.3, -158.8}, 0.0).waveHeight_m, 1.5, kTol);
+}
+
+TEST(SyntheticForecast, NetcdfCfMeanPeriodByStandardNameWithMissingValues)
+{
+    const std::string dir = passage::test::scratchDirectory("netcdf_wave_period");
+    const SyntheticGrid grid{-10.0, 1.0, 4, 50.0, -1.0, 3};
+    // A name nothing recognises, the CF standard name that says what it is;
+    // packed as Int16 (0.01 s) with one cell missing (column 1, row 1).
+    writeNetcdf(dir + "/period.nc", grid, {0.0}, "2026-06-01T00:00:00",
+                {"tm", "sea_surface_wave_mean_period", "s",
+                 [](double lon, double lat, int) {
+                     if (lon == -9.0 && lat == 49.0)
+                         return std::numeric_limits<double>::quiet_NaN();
+                     return 7.0 + 0.5 * (lon + 10.0) + 0.25 * (50.0 - lat);
+                 },
+                 0.01, 0.0});
+    writeNetcdf(dir + "/hs.nc", grid, {0.0}, "2026-06-01T00:00:00",
+                {"VHM0", "sea_surface_wave_significant_height", "m", [](double, double, int) { return 2.0; }});
+
+    GriddedEnvironmentOptions o;
+    o.files = {dir + "/hs.nc", dir + "/period.nc"};
+    const GriddedEnvironment env(o);
+    ASSERT_NE(env.field(ForecastRole::WavePeriod), nullptr);
+    EXPECT_EQ(env.field(ForecastRole::WavePeriod)->name(), dir + "/period.nc:tm");
+    EXPECT_NEAR(env.at({48.0, -7.0}, 0.0).wavePeriod_s, 7.0 + 1.5 + 0.5, kTol);
+    // Linear in both axes: between nodes bilinear gives the function itself.
+    EXPECT_NEAR(env.at({48.4, -7.7}, 0.0).wavePeriod_s, 7.0 + 0.5 * 2.3 + 0.25 * 1.6, kTol);
+    // Missing stays missing, and a mean of the present corners where they
+    // carry at least half the weight: (-10,50) 7.00, (-9,50) 7.50, (-10,49) 7.25.
+    EXPECT_TRUE(std::isnan(env.at({49.0, -9.0}, 0.0).wavePeriod_s));
+    EXPECT_NEAR(env.at({49.5, -9.5}, 0.0).wavePeriod_s, (7.00 + 7.50 + 7.25) / 3.0, kTol);
+    EXPECT_NEAR(env.at({49.0, -9.0}, 0.0).waveHeight_m, 2.0, kTol);
+
+    // The wave-height file alone has no period: NaN, not 0.
+    o.files = {dir + "/hs.nc"};
+    const GriddedEnvironment noPeriod(o);
+    EXPECT_EQ(noPeriod.field(ForecastRole::WavePeriod), nullptr);
+    EXPECT_TRUE(std::isnan(noPeriod.at({48.0, -7.0}, 0.0).wavePeriod_s));
+    EXPECT_NEAR(noPeriod.at({48.0, -7.0}, 0.0).waveHeight_m, 2.0, kTol);
+}
+
+TEST(SyntheticForecast, WavePeriodIsReportedWithEveryLegInJsonAndCsv)
+{
+    const std::string dir = passage::test::scratchDirectory("wave_period_legs");
+    const std::string path = dir + "/waves.grib2";
+    const SyntheticGrid grid{-160.0, 0.5, 9, 30.0, -0.5, 7};
+    // Linear, so the value at a leg's midpoint is the function there.
+    auto period = [](double lon, double lat) { return 8.0 + 0.5 * (lon + 160.0) + 0.2 * (30.0 - lat); };
+    writeGrib2(path, grid, 10, "2026-06-01T00:00:00Z", {{0, 3, 0, 1, 0}, {0, 11, 0, 1, 0}},
+               [&](double lon, double lat, int band) { return band == 0 ? 1.5 : period(lon, lat); });
+    nlohmann::json j = {{"departure", {{"name", "A"}, {"lat", 28.5}, {"lon", -159.5}}},
+                        {"arrival", {{"name", "B"}, {"lat", 28.0}, {"lon", -156.5}}},
+                        {"time_limit_h", 24.0},
+                        {"strategies", {"fixed-rpm"}},
+                        {"land", "none"},
+                        {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
+                        {"environment", {{"source", "files"}, {"files", {path}}}}};
+    const Plan plan = Planner(voyageFromJson(j, "wave period")).run();
+    const StrategyResult* r = plan.find("fixed-rpm");
+    ASSERT_NE(r, nullptr);
+    ASSERT_TRUE(r->feasible) << r->infeasibleReason;
+    ASSERT_EQ(r->legs.size(), 3u);
+    const nlohmann::json legs = resultToJson(*r).at("legs");
+    std::istringstream rows(legsCsv(*r));
+    std::string row;
+    std::getline(rows, row);
+    EXPECT_EQ(row.substr(row.rfind(',') + 1), "wave_period_s") << row;
+    for (size_t i = 0; i < r->legs.size(); ++i) {
+        const Leg& leg = r->legs[i];
+        const LatLon mid = geodesicInterpolate(leg.from, leg.to, 0.5);
+        EXPECT_NEAR(leg.wavePeriod_s, period(mid.lon_deg, mid.lat_deg), 1e-4) << "leg " << i;
+        EXPECT_DOUBLE_EQ(legs.at(i).at("wave_period_s").get<double>(), leg.wavePeriod_s);
+        ASSERT_TRUE(std::getline(rows, row));
+        EXPECT_NEAR(std::stod(row.substr(row.rfind(',') + 1)), leg.wavePeriod_s, 1e-6) << row;
+    }
+
+    // No period in the sea: null in the JSON, an empty last cell in the CSV.
+    j["environment"] = {{"source", "calm"}};
+    const Plan calm = Planner(voyageFromJson(j, "calm")).run();
+    const StrategyResult* c = calm.find("fixed-rpm");
+    ASSERT_NE(c, nullptr);
+    ASSERT_TRUE(c->feasible) << c->infeasibleReason;
+    for (const Leg& leg : c->legs)
+        EXPECT_TRUE(std::isnan(leg.wavePeriod_s));
+    EXPECT_TRUE(resultToJson(*c).at("legs").at(0).at("wave_period_s").is_null());
+    std::istringstream calmRows(legsCsv(*c));
+    std::getline(calmRows, row);
+    ASSERT_TRUE(std::getline(calmRows, row));
+    EXPECT_EQ(row.back(), ',') << row;
 }
