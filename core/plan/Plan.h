@@ -29,6 +29,40 @@ struct Leg {
     bool outsideMethodRange = false; ///< BN > 6: Kwon's method extrapolated
 };
 
+/// Where one of the voyage's hard limits (SeaLimits) closes legs of the
+/// grid: for the plan's notes, its JSON and the map. The spans are of the
+/// closed legs only; NaN (stages -1) when no leg is closed.
+struct LimitReport {
+    std::string limit;              ///< the voyage key: "max_beaufort", "max_wave_height_m"
+    double value = kNaN;            ///< the limit, in `unit`
+    std::string unit;               ///< "BN", "m"
+    /// False when the sea gives nothing to hold against the limit (no wave
+    /// height in the data): it then closes nothing.
+    bool dataPresent = true;
+    int legs = 0;                   ///< legs of the grid
+    int legsClosed = 0;             ///< at some time checked (static sea: at all times)
+    int legsClosedAlways = 0;       ///< at every time checked
+    int stages = 0;                 ///< of the grid: stage 0 is the departure, `stages` the arrival
+    /// The closed legs lie between these stages, and as far from the
+    /// departure along the great circle (the stages cut it in equal parts).
+    int stageFrom = -1;
+    int stageTo = -1;
+    double distanceFrom_nm = kNaN;
+    double distanceTo_nm = kNaN;
+    /// The span of the closed legs' midpoints. Longitudes are in [-180, 180)
+    /// and the span runs eastwards from west to east, so west > east means
+    /// it crosses 180° (as a GeoJSON bbox does); it is the narrowest such span.
+    double southLat_deg = kNaN;
+    double northLat_deg = kNaN;
+    double westLon_deg = kNaN;
+    double eastLon_deg = kNaN;
+    /// Time-dependent seas only: the first and the last of the times checked
+    /// (hours after departure, every `checkStep_h`) at which a leg is closed.
+    double fromHours = kNaN;
+    double toHours = kNaN;
+    double checkStep_h = kNaN;      ///< NaN for a static sea (checked once)
+};
+
 /// One strategy's answer.
 struct StrategyResult {
     std::string strategy;            ///< "fixed-speed", "fixed-rpm", ...

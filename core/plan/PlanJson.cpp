@@ -22,7 +22,31 @@ std::string cell(double v, int decimals, int width)
     return buf;
 }
 
+/// [a, b], or null when a is not a number (nothing to report).
+nlohmann::json pairOrNull(double a, double b)
+{
+    return std::isfinite(a) ? nlohmann::json::array({a, b}) : nlohmann::json(nullptr);
+}
+
 } // namespace
+
+nlohmann::json limitToJson(const LimitReport& r)
+{
+    return {{"limit", r.limit},
+            {"value", r.value},
+            {"unit", r.unit},
+            {"data_present", r.dataPresent},
+            {"legs", r.legs},
+            {"legs_closed", r.legsClosed},
+            {"legs_closed_always", r.legsClosedAlways},
+            {"stages_of_grid", r.stages},
+            {"stages", r.stageFrom >= 0 ? nlohmann::json::array({r.stageFrom, r.stageTo}) : nlohmann::json(nullptr)},
+            {"distance_nm", pairOrNull(r.distanceFrom_nm, r.distanceTo_nm)},
+            {"latitude_deg", pairOrNull(r.southLat_deg, r.northLat_deg)},
+            {"longitude_deg", pairOrNull(r.westLon_deg, r.eastLon_deg)},
+            {"hours_after_departure", pairOrNull(r.fromHours, r.toHours)},
+            {"check_step_h", numberOrNull(r.checkStep_h)}};
+}
 
 nlohmann::json resultToJson(const StrategyResult& r)
 {
@@ -87,6 +111,9 @@ nlohmann::json planToJson(const Plan& plan)
     j["voyage"] = voyageToJson(plan.voyage);
     j["environment"] = environmentToJson(plan);
     j["notes"] = plan.notes;
+    j["limits"] = nlohmann::json::array();
+    for (const auto& l : plan.limits)
+        j["limits"].push_back(limitToJson(l));
     j["results"] = nlohmann::json::array();
     for (const auto& r : plan.results)
         j["results"].push_back(resultToJson(r));

@@ -8,9 +8,17 @@
 
 namespace passage::core {
 
-/// The plan as the CLI's JSON document: {"voyage", "environment",
-/// "results": [...]} with units in the key names.
+/// The plan as the CLI's JSON document: {"voyage", "environment", "notes",
+/// "limits": [...], "results": [...]} with units in the key names.
 nlohmann::json planToJson(const Plan& plan);
+/// One limit's report: {"limit", "value", "unit", "data_present", "legs",
+/// "legs_closed", "legs_closed_always", "stages_of_grid", "stages": [from,
+/// to], "distance_nm": [from, to] along the great circle, "latitude_deg":
+/// [south, north], "longitude_deg": [west, east] (eastwards; west > east
+/// across 180°), "hours_after_departure": [first, last], "check_step_h"};
+/// the spans are null when no leg is closed, the hours and step for a
+/// static sea.
+nlohmann::json limitToJson(const LimitReport& report);
 nlohmann::json resultToJson(const StrategyResult& result);
 /// {"description", "sources": [{path, sha256, variables, reference_time,
 /// first_valid_time, last_valid_time}]}: where the sea of a plan came from.

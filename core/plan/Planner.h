@@ -26,6 +26,7 @@ struct Plan {
     std::string environmentDescription;
     std::vector<DataSource> sources;
     std::vector<std::string> notes;
+    std::vector<LimitReport> limits; ///< one per limit the voyage sets, in the order of SeaLimits
     bool cancelled = false;
 
     const StrategyResult* find(const std::string& strategy) const;

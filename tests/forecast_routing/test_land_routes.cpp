@@ -1,12 +1,18 @@
 // Land on by default: routes keep to the sea, checked against the polygons
 // themselves; the paper's corridor stays open; hard sea limits bind.
+#include "geo/Geodesy.h"
 #include "land/LandMask.h"
+#include "plan/PlanJson.h"
 #include "plan/Planner.h"
 #include "util/Error.h"
 #include "voyage/Voyage.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
 
 using namespace passage::core;
 
@@ -37,6 +43,17 @@ void expectAtSea(const StrategyResult& r)
             << r.strategy << ": leg " << leg.from.lat_deg << "," << leg.from.lon_deg << " -> " << leg.to.lat_deg << ","
             << leg.to.lon_deg << " touches land";
 }
+
+/// The paper's BN (model.md §5, radians as printed), from the formula: the
+/// degree numbers, east positive, fed to cos and sin as they stand.
+double paperBeaufortByHand(const LatLon& p)
+{
+    const double lon = p.lon_deg >= 180.0 ? p.lon_deg - 360.0 : p.lon_deg;
+    return std::clamp(3.0 + std::round(3.3 * std::cos(p.lat_deg) * std::sin(lon)), 0.0, 12.0);
+}
+
+/// Degrees east of `west`, in [0, 360).
+double eastOf(double west_deg, double lon_deg) { return std::fmod(lon_deg - west_deg + 720.0, 360.0); }
 
 } // namespace
 
@@ -157,4 +174,115 @@ TEST(ForecastRouting, BeaufortLimitClosesLegsAndSaysHowMany)
         for (const Leg& leg : r.legs)
             highest = std::max(highest, leg.beaufort);
     EXPECT_GE(highest, 6.0);
+}
+
+TEST(ForecastRouting, BeaufortLimitSaysWhereItBindsAcross180)
+{
+    nlohmann::json j = voyagePresetJson("paper");
+    j["strategies"] = {"fixed-rpm"};
+    j["limits"] = {{"max_beaufort", 5}};
+    const Planner planner(voyageFromJson(j, "limits"));
+    const Plan plan = planner.run();
+    ASSERT_EQ(plan.limits.size(), 1u);
+    const LimitReport& r = plan.limits[0];
+    EXPECT_EQ(r.limit, "max_beaufort");
+    EXPECT_EQ(r.value, 5.0);
+    EXPECT_EQ(r.unit, "BN");
+    EXPECT_EQ(r.stages, 40);
+    EXPECT_EQ(r.legsClosedAlways, r.legsClosed); // the paper's sea holds still
+    EXPECT_TRUE(std::isnan(r.fromHours));
+
+    // The legs of the grid, worked out here: between usable nodes of
+    // neighbouring stages at most max_lateral_step apart, off the land, and
+    // closed where the formula gives BN 6 or more at the midpoint (the one
+    // sample point of a paper leg). The corridor runs from 140.2E to
+    // 237.3E (122.7W) in 0..360 longitudes, so there min and max are the span.
+    const RouteGrid& grid = planner.grid();
+    int legs = 0, closed = 0, stageFrom = 99, stageTo = -1;
+    double south = 90.0, north = -90.0, west360 = 360.0, east360 = 0.0;
+    bool eastOf180 = false, westOf180 = false;
+    for (int k = 0; k < grid.stages(); ++k)
+        for (int a = grid.minLateral(k); a <= grid.maxLateral(k); ++a)
+            for (int b = grid.minLateral(k + 1); b <= grid.maxLateral(k + 1); ++b) {
+                if (std::abs(a - b) > grid.maxLateralStep() || !grid.usable(k, a) || !grid.usable(k + 1, b) ||
+                    naturalEarth().segmentCrossesLand(grid.node(k, a), grid.node(k + 1, b), 0.0))
+                    continue;
+                ++legs;
+                const LatLon mid = geodesicInterpolate(grid.node(k, a), grid.node(k + 1, b), 0.5);
+                if (paperBeaufortByHand(mid) <= 5.0)
+                    continue;
+                ++closed;
+                stageFrom = std::min(stageFrom, k);
+                stageTo = std::max(stageTo, k + 1);
+                south = std::min(south, mid.lat_deg);
+                north = std::max(north, mid.lat_deg);
+                const double lon360 = mid.lon_deg < 0.0 ? mid.lon_deg + 360.0 : mid.lon_deg;
+                west360 = std::min(west360, lon360);
+                east360 = std::max(east360, lon360);
+                (mid.lon_deg < 0.0 ? westOf180 : eastOf180) = true;
+            }
+    // Today: 289 of 3630 legs, stages 3 to 40, 34.5N-53.0N, 149.3E-123.7W.
+    ASSERT_GT(closed, 0);
+    EXPECT_EQ(r.legs, legs);
+    EXPECT_EQ(r.legsClosed, closed);
+    EXPECT_EQ(r.stageFrom, stageFrom);
+    EXPECT_EQ(r.stageTo, stageTo);
+    EXPECT_NEAR(r.southLat_deg, south, 1e-9);
+    EXPECT_NEAR(r.northLat_deg, north, 1e-9);
+    EXPECT_NEAR(r.westLon_deg, west360, 1e-9);
+    EXPECT_NEAR(r.eastLon_deg, east360 - 360.0, 1e-9);
+    // Closed legs lie both sides of 180°, so the span crosses it: it starts
+    // in the east, ends in the west, and is narrower than half the globe (the
+    // other way round it would hold Asia, Europe and America).
+    ASSERT_TRUE(eastOf180 && westOf180);
+    EXPECT_GT(r.westLon_deg, 0.0);
+    EXPECT_LT(r.eastLon_deg, 0.0);
+    EXPECT_LT(eastOf(r.westLon_deg, r.eastLon_deg), 180.0);
+    // One point by hand: the great circle's leg from stage 27 to 28 has its
+    // midpoint at 46.832N 151.885W, where 3.3 cos(46.832) sin(-151.885) =
+    // 2.80 rounds to 3: BN 6. It lies inside every span reported.
+    const LatLon leg27 = geodesicInterpolate(plan.greatCircle[27], plan.greatCircle[28], 0.5);
+    ASSERT_NEAR(leg27.lat_deg, 46.832, 1e-3);
+    ASSERT_NEAR(leg27.lon_deg, -151.885, 1e-3);
+    ASSERT_EQ(paperBeaufortByHand(leg27), 6.0);
+    EXPECT_LE(r.stageFrom, 27);
+    EXPECT_GE(r.stageTo, 28);
+    EXPECT_GE(leg27.lat_deg, r.southLat_deg);
+    EXPECT_LE(leg27.lat_deg, r.northLat_deg);
+    EXPECT_LE(eastOf(r.westLon_deg, leg27.lon_deg), eastOf(r.westLon_deg, r.eastLon_deg));
+    // Distances follow the stages: 40 equal parts of the great circle.
+    const double gc_nm = geodesicInverse(plan.greatCircle.front(), plan.greatCircle.back()).distance_m / kMetresPerNauticalMile;
+    EXPECT_NEAR(r.distanceFrom_nm, gc_nm * r.stageFrom / 40.0, 0.5);
+    EXPECT_NEAR(r.distanceTo_nm, gc_nm * r.stageTo / 40.0, 0.5);
+
+    // The note says the same in words, e.g. "… 149.3°E–123.7°W".
+    std::string note;
+    for (const auto& n : plan.notes)
+        if (n.rfind("limit max_beaufort 5.0", 0) == 0)
+            note = n;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(note, m,
+                                  std::regex("between stages (\\d+) and (\\d+) of 40 \\((\\d+)–(\\d+) nm from departure "
+                                             "along the great circle\\); leg midpoints ([\\d.]+)°N–([\\d.]+)°N, "
+                                             "([\\d.]+)°E–([\\d.]+)°W")))
+        << note;
+    EXPECT_EQ(std::stoi(m[1].str()), r.stageFrom);
+    EXPECT_EQ(std::stoi(m[2].str()), r.stageTo);
+    EXPECT_NEAR(std::stod(m[5].str()), r.southLat_deg, 0.05);
+    EXPECT_NEAR(std::stod(m[6].str()), r.northLat_deg, 0.05);
+    EXPECT_NEAR(std::stod(m[7].str()), r.westLon_deg, 0.05);
+    EXPECT_NEAR(-std::stod(m[8].str()), r.eastLon_deg, 0.05);
+
+    // And the plan's JSON in numbers.
+    const nlohmann::json limits = planToJson(plan).at("limits");
+    ASSERT_EQ(limits.size(), 1u);
+    const nlohmann::json& l = limits[0];
+    EXPECT_EQ(l.at("limit"), "max_beaufort");
+    EXPECT_EQ(l.at("unit"), "BN");
+    EXPECT_EQ(l.at("legs_closed").get<int>(), r.legsClosed);
+    EXPECT_EQ(l.at("stages"), nlohmann::json::array({r.stageFrom, r.stageTo}));
+    EXPECT_DOUBLE_EQ(l.at("longitude_deg")[0].get<double>(), r.westLon_deg);
+    EXPECT_DOUBLE_EQ(l.at("longitude_deg")[1].get<double>(), r.eastLon_deg);
+    EXPECT_DOUBLE_EQ(l.at("latitude_deg")[0].get<double>(), r.southLat_deg);
+    EXPECT_TRUE(l.at("hours_after_departure").is_null());
 }

@@ -5,6 +5,7 @@
 #include "SyntheticForecast.h"
 
 #include "geo/Geodesy.h"
+#include "plan/PlanJson.h"
 #include "plan/Planner.h"
 #include "strategy/LegModel.h"
 #include "voyage/Voyage.h"
@@ -104,6 +105,56 @@ std::string noteContaining(const Plan& plan, const std::string& text)
     return "";
 }
 
+/// Where the 5 m limit binds. A sample above 5 m has a grid node of the
+/// patch as a corner, so it lies within 30 nm + one cell's diagonal (15 by
+/// 13 nm: 20 nm) of the centre; a leg's midpoint is at most a third of the
+/// leg (54 nm at most: 18 nm) from its samples. So every closed leg's
+/// midpoint lies within 68 nm of the centre, which at 52 nm a stage leaves
+/// only the legs of stages 4-5 and 5-6 (the midpoints of 3-4 and 6-7 are
+/// 78 nm along the track from it); the great circle's own legs there are
+/// closed (8 m at their samples next to the centre).
+void expectReportAroundThePatch(const Plan& plan)
+{
+    ASSERT_EQ(plan.limits.size(), 1u);
+    const LimitReport& r = plan.limits[0];
+    EXPECT_EQ(r.limit, "max_wave_height_m");
+    EXPECT_EQ(r.value, 5.0);
+    EXPECT_EQ(r.unit, "m");
+    EXPECT_TRUE(r.dataPresent);
+    EXPECT_GT(r.legsClosed, 0);
+    EXPECT_LT(r.legsClosed, r.legs);
+    EXPECT_EQ(r.legsClosedAlways, r.legsClosed); // one time step: the patch is always there
+    EXPECT_EQ(r.stageFrom, 4);
+    EXPECT_EQ(r.stageTo, 6);
+    const double stage_nm = distance_nm(kDeparture, kArrival) / 10.0;
+    EXPECT_NEAR(r.distanceFrom_nm, 4 * stage_nm, 0.01);
+    EXPECT_NEAR(r.distanceTo_nm, 6 * stage_nm, 0.01);
+    // The span covers the patch's centre and lies within 68 nm of it.
+    const LatLon c = patchCentre();
+    const double dLat = 68.0 / 60.0, dLon = 68.0 / (60.0 * std::cos(c.lat_deg * kDegToRad));
+    EXPECT_LE(r.southLat_deg, c.lat_deg);
+    EXPECT_GE(r.northLat_deg, c.lat_deg);
+    EXPECT_GE(r.southLat_deg, c.lat_deg - dLat);
+    EXPECT_LE(r.northLat_deg, c.lat_deg + dLat);
+    EXPECT_LE(r.westLon_deg, c.lon_deg);
+    EXPECT_GE(r.eastLon_deg, c.lon_deg);
+    EXPECT_GE(r.westLon_deg, c.lon_deg - dLon);
+    EXPECT_LE(r.eastLon_deg, c.lon_deg + dLon);
+    EXPECT_TRUE(std::isnan(r.fromHours));
+
+    const std::string note = noteContaining(plan, "limit max_wave_height_m 5.0");
+    EXPECT_NE(note.find("between stages 4 and 6 of 10"), std::string::npos) << note;
+    EXPECT_NE(note.find("°W–"), std::string::npos) << note;
+    EXPECT_EQ(note.find("after departure"), std::string::npos) << note;
+    const nlohmann::json l = planToJson(plan).at("limits").at(0);
+    EXPECT_EQ(l.at("limit"), "max_wave_height_m");
+    EXPECT_EQ(l.at("stages"), nlohmann::json::array({4, 6}));
+    EXPECT_DOUBLE_EQ(l.at("longitude_deg")[0].get<double>(), r.westLon_deg);
+    EXPECT_DOUBLE_EQ(l.at("longitude_deg")[1].get<double>(), r.eastLon_deg);
+    EXPECT_DOUBLE_EQ(l.at("latitude_deg")[1].get<double>(), r.northLat_deg);
+    EXPECT_TRUE(l.at("hours_after_departure").is_null());
+}
+
 } // namespace
 
 TEST(ForecastRouting, WaveHeightLimitSendsTheRouteRoundHigherSeas)
@@ -130,12 +181,15 @@ TEST(ForecastRouting, WaveHeightLimitSendsTheRouteRoundHigherSeas)
         EXPECT_LT(largestOffset_nm(*r, before), 1e-3) << name;
     }
 
+    EXPECT_TRUE(before.limits.empty());
+
     nlohmann::json j = voyageOver(files);
     j["limits"] = {{"max_wave_height_m", 5.0}};
     const Planner limited(voyageFromJson(j, "limit 5 m"));
     const Plan after = limited.run();
     EXPECT_FALSE(noteContaining(after, "limit max_wave_height_m 5.0").empty());
     EXPECT_TRUE(noteContaining(after, "limit max_wave_height_m 5.0: excludes 0 ").empty());
+    expectReportAroundThePatch(after);
     for (const auto& r : after.results) {
         SCOPED_TRACE(r.strategy);
         if (r.strategy.rfind("great-circle", 0) == 0) {
@@ -173,6 +227,10 @@ TEST(ForecastRouting, WaveHeightLimitBelowTheCalmSeaClosesEveryLeg)
     ASSERT_TRUE(std::regex_search(note, m, std::regex("excludes (\\d+) of (\\d+) legs"))) << note;
     EXPECT_EQ(m[1].str(), m[2].str()) << note;
     EXPECT_GT(std::stoi(m[1].str()), 0) << note;
+    ASSERT_EQ(plan.limits.size(), 1u);
+    EXPECT_EQ(plan.limits[0].legsClosed, plan.limits[0].legs);
+    EXPECT_EQ(plan.limits[0].stageFrom, 0);
+    EXPECT_EQ(plan.limits[0].stageTo, 10);
 }
 
 TEST(ForecastRouting, WaveHeightLimitWithoutWaveDataExcludesNothingAndSaysSo)
@@ -188,4 +246,53 @@ TEST(ForecastRouting, WaveHeightLimitWithoutWaveDataExcludesNothingAndSaysSo)
     ASSERT_TRUE(r->feasible) << r->infeasibleReason;
     // Calm and nothing closed: the great circle.
     EXPECT_LT(largestOffset_nm(*r, plan), 1e-3);
+    ASSERT_EQ(plan.limits.size(), 1u);
+    EXPECT_FALSE(plan.limits[0].dataPresent);
+    EXPECT_EQ(plan.limits[0].legsClosed, 0);
+    EXPECT_EQ(plan.limits[0].stageFrom, -1);
+    const nlohmann::json l = planToJson(plan).at("limits").at(0);
+    EXPECT_EQ(l.at("data_present"), false);
+    EXPECT_EQ(l.at("legs_closed"), 0);
+    for (const char* key : {"stages", "distance_nm", "latitude_deg", "longitude_deg", "hours_after_departure"})
+        EXPECT_TRUE(l.at(key).is_null()) << key;
+}
+
+TEST(ForecastRouting, WaveHeightLimitSaysWhenAPassingStormClosesLegs)
+{
+    // The patch builds up and dies away: 1 m at departure and 48 h later,
+    // 8 m at +24 h, linear in between, so it is above 5 m while
+    // 1 + 7 (1 - |t - 24| / 24) > 5, from 13.7 h to 34.3 h. Checked every
+    // 3 h, the legs are closed from 15 h to 33 h after departure.
+    const std::string dir = passage::test::scratchDirectory("wave_limits_storm");
+    const SyntheticGrid grid{-175.0, 0.25, 81, 36.0, -0.25, 49};
+    const LatLon centre = patchCentre();
+    passage::test::writeNetcdf(dir + "/hs.nc", grid, {0.0, 24.0, 48.0}, "2026-06-01T00:00:00",
+                               {"VHM0", "sea_surface_wave_significant_height", "m", [=](double lon, double lat, int step) {
+                                    return step == 1 && distance_nm({lat, lon}, centre) <= kPatchRadius_nm ? kPatch_m : kCalm_m;
+                                }});
+    std::vector<std::string> files = writeSea("storm_wind", false);
+    files.push_back(dir + "/hs.nc");
+    nlohmann::json j = voyageOver(files);
+    j["limits"] = {{"max_wave_height_m", 5.0}};
+    j["strategies"] = {"fixed-rpm"};
+    const Planner planner(voyageFromJson(j, "storm"));
+    ASSERT_TRUE(planner.environment()->timeDependent());
+    ASSERT_NEAR(planner.environment()->at(centre, 24 * 3600.0).waveHeight_m, kPatch_m, 1e-6);
+    ASSERT_NEAR(planner.environment()->at(centre, 12 * 3600.0).waveHeight_m, 4.5, 1e-6);
+    const Plan plan = planner.run();
+    ASSERT_EQ(plan.limits.size(), 1u);
+    const LimitReport& r = plan.limits[0];
+    EXPECT_GT(r.legsClosed, 0);
+    EXPECT_EQ(r.legsClosedAlways, 0); // at departure nothing is closed
+    EXPECT_EQ(r.checkStep_h, 3.0);
+    EXPECT_EQ(r.fromHours, 15.0);
+    EXPECT_EQ(r.toHours, 33.0);
+    EXPECT_EQ(r.stageFrom, 4);
+    EXPECT_EQ(r.stageTo, 6);
+    const std::string note = noteContaining(plan, "limit max_wave_height_m 5.0");
+    EXPECT_NE(note.find("(0 at every time)"), std::string::npos) << note;
+    EXPECT_NE(note.find("closed from 15 h to 33 h after departure (checked every 3 h)"), std::string::npos) << note;
+    const nlohmann::json l = planToJson(plan).at("limits").at(0);
+    EXPECT_EQ(l.at("hours_after_departure"), nlohmann::json::array({15.0, 33.0}));
+    EXPECT_EQ(l.at("check_step_h"), 3.0);
 }
