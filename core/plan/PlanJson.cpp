@@ -22,7 +22,31 @@ std::string cell(double v, int decimals, int width)
     return buf;
 }
 
+/// [a, b], or null when a is not a number (nothing to report).
+nlohmann::json pairOrNull(double a, double b)
+{
+    return std::isfinite(a) ? nlohmann::json::array({a, b}) : nlohmann::json(nullptr);
+}
+
 } // namespace
+
+nlohmann::json limitToJson(const LimitReport& r)
+{
+    return {{"limit", r.limit},
+            {"value", r.value},
+            {"unit", r.unit},
+            {"data_present", r.dataPresent},
+            {"legs", r.legs},
+            {"legs_closed", r.legsClosed},
+            {"legs_closed_always", r.legsClosedAlways},
+            {"stages_of_grid", r.stages},
+            {"stages", r.stageFrom >= 0 ? nlohmann::json::array({r.stageFrom, r.stageTo}) : nlohmann::json(nullptr)},
+            {"distance_nm", pairOrNull(r.distanceFrom_nm, r.distanceTo_nm)},
+            {"latitude_deg", pairOrNull(r.southLat_deg, r.northLat_deg)},
+            {"longitude_deg", pairOrNull(r.westLon_deg, r.eastLon_deg)},
+            {"hours_after_departure", pairOrNull(r.fromHours, r.toHours)},
+            {"check_step_h", numberOrNull(r.checkStep_h)}};
+}
 
 nlohmann::json resultToJson(const StrategyResult& r)
 {
@@ -59,6 +83,7 @@ nlohmann::json resultToJson(const StrategyResult& r)
                         {"power_kw", l.power_kw},
                         {"fuel_t", l.fuel_t},
                         {"bn", l.beaufort},
+                        {"wave_period_s", numberOrNull(l.wavePeriod_s)},
                         {"weather_angle_deg", l.weatherAngle_deg},
                         {"current_mps", l.current_mps},
                         {"outside_method_range", l.outsideMethodRange}});
@@ -86,6 +111,9 @@ nlohmann::json planToJson(const Plan& plan)
     j["voyage"] = voyageToJson(plan.voyage);
     j["environment"] = environmentToJson(plan);
     j["notes"] = plan.notes;
+    j["limits"] = nlohmann::json::array();
+    for (const auto& l : plan.limits)
+        j["limits"].push_back(limitToJson(l));
     j["results"] = nlohmann::json::array();
     for (const auto& r : plan.results)
         j["results"].push_back(resultToJson(r));
@@ -145,13 +173,17 @@ std::string legsCsv(const StrategyResult& r)
     std::ostringstream s;
     s.precision(10);
     s << "leg,from_lat_deg,from_lon_deg,to_lat_deg,to_lon_deg,start_h,duration_h,distance_nm,course_deg,rpm,stw_kn,"
-         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps\n";
+         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps,wave_period_s\n";
     int i = 0;
     for (const Leg& l : r.legs) {
         s << ++i << ',' << l.from.lat_deg << ',' << l.from.lon_deg << ',' << l.to.lat_deg << ',' << l.to.lon_deg << ','
           << l.start_h << ',' << l.duration_h << ',' << l.distance_nm << ',' << l.course_deg << ',' << l.rpm << ','
           << l.stw_kn << ',' << l.sog_kn << ',' << l.power_kw << ',' << l.fuel_t << ',' << l.beaufort << ','
-          << l.weatherAngle_deg << ',' << l.current_mps << '\n';
+          << l.weatherAngle_deg << ',' << l.current_mps << ',';
+        // An empty cell, not "nan": spreadsheets and CSV readers take it as missing.
+        if (!std::isnan(l.wavePeriod_s))
+            s << l.wavePeriod_s;
+        s << '\n';
     }
     return s.str();
 }
