@@ -558,6 +558,8 @@ void MainWindow::onCursor(const core::LatLon& p)
             text += QStringLiteral(" from %1°").arg(c.weatherFrom_deg, 3, 'f', 0, QLatin1Char('0'));
         if (std::isfinite(c.waveHeight_m))
             text += QStringLiteral("    Hs %1 m").arg(c.waveHeight_m, 0, 'f', 1);
+        if (std::isfinite(c.wavePeriod_s))
+            text += QStringLiteral(", period %1 s").arg(c.wavePeriod_s, 0, 'f', 1);
         const double speed = std::hypot(c.currentEast_mps, c.currentNorth_mps);
         if (std::isfinite(speed)) {
             const double towards = core::normaliseBearing(std::atan2(c.currentEast_mps, c.currentNorth_mps) * core::kRadToDeg);
