@@ -404,8 +404,17 @@ private:
         ArcCosts c(graph, 1, evaluatorFor(held, top), timeDependent_, boundTimes_, ctx_.threads);
         const LagrangianBound b = computeLagrangianBound(c, T_s_, 0);
         const std::string unit = held == Held::Speed ? " kn" : " rpm";
-        if (b.leastTime_s == kInfinity)
-            return "no route can be sailed at " + formatNumber(top, 1) + unit + " with the sea met on the way";
+        if (b.leastTime_s == kInfinity) {
+            std::string limits;
+            if (v_.limits.maxBeaufort)
+                limits += "max_beaufort " + formatNumber(*v_.limits.maxBeaufort, 1);
+            if (v_.limits.maxWaveHeight_m)
+                limits += (limits.empty() ? "" : ", ") + std::string("max_wave_height_m ") +
+                          formatNumber(*v_.limits.maxWaveHeight_m, 1);
+            // Say so when the hard limits are set: they are the usual reason.
+            return "no route can be sailed at " + formatNumber(top, 1) + unit + " with the sea met on the way" +
+                   (limits.empty() ? "" : " within the limits (" + limits + ")");
+        }
         return "time limit " + formatNumber(v_.timeLimit_h, 1) + " h cannot be met: the least time reachable at " +
                formatNumber(top, 1) + unit + " is " + formatNumber(b.leastTime_s / 3600.0, 1) + " h";
     }

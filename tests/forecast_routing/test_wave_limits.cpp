@@ -220,6 +220,9 @@ TEST(ForecastRouting, WaveHeightLimitBelowTheCalmSeaClosesEveryLeg)
         EXPECT_FALSE(r.feasible) << r.strategy;
         EXPECT_NE(r.infeasibleReason.find("no route can be sailed"), std::string::npos)
             << r.strategy << ": " << r.infeasibleReason;
+        // The reason names the limit that is set, the likely culprit.
+        EXPECT_NE(r.infeasibleReason.find("within the limits (max_wave_height_m 0.5)"), std::string::npos)
+            << r.strategy << ": " << r.infeasibleReason;
     }
     // Every leg of the grid is closed: "excludes N of N legs".
     const std::string note = noteContaining(plan, "limit max_wave_height_m 0.5");
