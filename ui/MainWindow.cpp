@@ -109,6 +109,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     });
     connect(timeBar_, &TimeBar::timeChanged, this, [this](double time_h) {
         map_->setEnvironmentTime(time_h * 3600.0);
+        results_->setTime_h(time_h);
         if (lastCursor_)
             onCursor(*lastCursor_);
     });
@@ -128,6 +129,10 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         cursorLabel_->setText(QString());
     });
     connect(map_, &MapWidget::clicked, this, &MainWindow::onMapClicked);
+    connect(results_, &ResultsPanel::legActivated, this, [this](double start_h) {
+        // The first step of the bar on the leg, not the nearest (which may fall on the leg before).
+        timeBar_->setTime_h(std::ceil(start_h * TimeBar::kStepsPerHour - 1e-9) / TimeBar::kStepsPerHour);
+    });
     connect(results_, &ResultsPanel::strategySelected, this,
             [this](const std::string& s) { map_->setSelectedStrategy(s); });
     connect(job_, &OptimiseJob::progress, voyagePanel_, &VoyagePanel::setProgress);

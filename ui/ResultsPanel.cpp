@@ -2,6 +2,7 @@
 
 #include "MapStyle.h"
 #include "PositionEditor.h"
+#include "plan/ShipPosition.h"
 
 #include <QHeaderView>
 #include <QSignalBlocker>
@@ -107,6 +108,26 @@ ResultsPanel::ResultsPanel(QWidget* parent)
         fillLegs();
         emit strategySelected(selected_);
     });
+    connect(legs_, &QTableWidget::cellClicked, this, [this](int row, int) {
+        const core::StrategyResult* r = plan_ ? plan_->find(selected_) : nullptr;
+        if (r && row >= 0 && row < int(r->legs.size()))
+            emit legActivated(r->legs[std::size_t(row)].start_h);
+    });
+}
+
+void ResultsPanel::setTime_h(double time_h)
+{
+    time_h_ = time_h;
+    chart_->setTime_h(time_h);
+    const core::StrategyResult* r = plan_ ? plan_->find(selected_) : nullptr;
+    const auto ship = r ? core::shipPositionAt(*r, time_h) : std::nullopt;
+    if (!ship || !(time_h > 0.0)) {
+        legs_->clearSelection();
+        return;
+    }
+    const QSignalBlocker block(legs_);
+    legs_->selectRow(ship->leg);
+    legs_->scrollToItem(legs_->item(ship->leg, 0));
 }
 
 QString ResultsPanel::cellText(const core::StrategyResult& r, Column column)
@@ -233,6 +254,7 @@ void ResultsPanel::fillLegs()
         }
     }
     chart_->setResult(r);
+    setTime_h(time_h_);
 }
 
 void ResultsPanel::setStale(bool stale)

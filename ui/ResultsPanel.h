@@ -23,6 +23,9 @@ public:
     void setStale(bool stale);
     /// Selects a strategy's row (and shows its legs and chart).
     void selectStrategy(const std::string& strategy);
+    /// The time bar moved: mark the leg the selected route's ship is on
+    /// (its row selected and scrolled to) and the time on the chart.
+    void setTime_h(double time_h);
     const std::string& selectedStrategy() const { return selected_; }
 
     QTableWidget* comparisonTable() const { return comparison_; }
@@ -39,9 +42,12 @@ public:
 
 signals:
     void strategySelected(const std::string& strategy);
+    /// The user clicked a leg: hours after departure at which it starts.
+    void legActivated(double start_h);
 
 private:
     void fillLegs();
+    double time_h_ = 0.0;
 
     std::shared_ptr<const core::Plan> plan_;
     std::string selected_;

@@ -3,6 +3,7 @@
 #include "MapStyle.h"
 
 #include <QtCharts/QChart>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
@@ -25,8 +26,12 @@ RouteChart::RouteChart(QWidget* parent)
     speed_ = new QLineSeries(chart);
     speed_->setName(QStringLiteral("Speed over ground (kn)"));
     speed_->setPen(QPen(QColor(0xd0, 0x60, 0x00), 2.0));
+    timeLine_ = new QLineSeries(chart);
+    timeLine_->setName(QStringLiteral("Time shown"));
+    timeLine_->setPen(QPen(QColor(0x40, 0x40, 0x40), 1.2, Qt::DashLine));
     chart->addSeries(rpm_);
     chart->addSeries(speed_);
+    chart->addSeries(timeLine_);
     time_ = new QValueAxis(chart);
     time_->setTitleText(QStringLiteral("Time since departure (h)"));
     time_->setLabelFormat(QStringLiteral("%.0f"));
@@ -45,7 +50,11 @@ RouteChart::RouteChart(QWidget* parent)
     rpm_->attachAxis(rpmAxis_);
     speed_->attachAxis(time_);
     speed_->attachAxis(speedAxis_);
+    timeLine_->attachAxis(time_);
+    timeLine_->attachAxis(rpmAxis_);
     setChart(chart);
+    for (QLegendMarker* marker : chart->legend()->markers(timeLine_))
+        marker->setVisible(false);
     setRenderHint(QPainter::Antialiasing, true);
     setMinimumSize(400, 160);
     setResult(nullptr);
@@ -92,6 +101,28 @@ void RouteChart::setResult(const core::StrategyResult* result)
     time_->setTickCount(std::min(ticks, 12) + 1);
     rpmAxis_->setRange(rMin, rMax);
     speedAxis_->setRange(sMin, sMax);
+    placeTimeLine();
+}
+
+void RouteChart::setTime_h(double time_h)
+{
+    time_h_ = time_h;
+    placeTimeLine();
+}
+
+void RouteChart::placeTimeLine()
+{
+    if (!(time_h_ > 0.0) || rpm_->count() == 0) {
+        timeLine_->clear();
+        return;
+    }
+    const double t = std::min(time_h_, time_->max());
+    timeLine_->replace(QList<QPointF>{QPointF(t, rpmAxis_->min()), QPointF(t, rpmAxis_->max())});
+}
+
+double RouteChart::timeLine_h() const
+{
+    return timeLine_->count() == 2 ? timeLine_->at(0).x() : std::nan("");
 }
 
 int RouteChart::rpmPointCount() const

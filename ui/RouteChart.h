@@ -16,12 +16,20 @@ class RouteChart : public QChartView {
 public:
     explicit RouteChart(QWidget* parent = nullptr);
     void setResult(const core::StrategyResult* result);
+    /// The time shown on the map (the time bar): a vertical line at it,
+    /// none at departure (0 h).
+    void setTime_h(double time_h);
+    /// The time line's x, hours; NaN when not drawn (for tests).
+    double timeLine_h() const;
     /// Number of points in the rpm series (for tests).
     int rpmPointCount() const;
 
 private:
     QLineSeries* rpm_;
     QLineSeries* speed_;
+    QLineSeries* timeLine_;
+    double time_h_ = 0.0;
+    void placeTimeLine();
     QValueAxis* time_;
     QValueAxis* rpmAxis_;
     QValueAxis* speedAxis_;

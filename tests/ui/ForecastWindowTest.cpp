@@ -223,6 +223,25 @@ TEST(ForecastWindow, ShipMarkerSitsWhereTheRouteHasTheShipAtThatTime)
     ASSERT_GT(channelDistance(headingColour.rgb(), MapStyle::selectedRoute()), 60) << "heading must differ from its line";
     EXPECT_LE(channelDistance(image.pixel(heading), headingColour), 40);
 
+    // The results follow the time: the ship's leg is selected in the legs
+    // table and the chart has its time line at 12 h.
+    w.resultsPanel()->selectStrategy("variable-rpm");
+    ResultsPanel* results = w.resultsPanel();
+    ASSERT_EQ(results->legTable()->selectionModel()->selectedRows().size(), 1);
+    EXPECT_EQ(results->legTable()->selectionModel()->selectedRows().front().row(), ship->leg);
+    EXPECT_DOUBLE_EQ(results->chart()->timeLine_h(), 12.0);
+    // Clicking a leg moves the time to its start (the bar's first quarter hour on it).
+    const int pick = int(route->legs.size()) - 2;
+    results->legTable()->scrollToItem(results->legTable()->item(pick, 0));
+    QTest::mouseClick(results->legTable()->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      results->legTable()->visualItemRect(results->legTable()->item(pick, 0)).center());
+    const double start = route->legs[std::size_t(pick)].start_h;
+    EXPECT_GE(w.timeBar()->time_h(), start - 1e-9);
+    EXPECT_LT(w.timeBar()->time_h(), start + 0.25 + 1e-9);
+    EXPECT_EQ(core::shipPositionAt(*route, w.timeBar()->time_h())->leg, pick);
+    EXPECT_EQ(results->legTable()->selectionModel()->selectedRows().front().row(), pick);
+    w.timeBar()->setTime_h(12.0);
+
     // Without the layer the same pixels are the route line and the sea.
     MapLayers layers = w.map()->layers();
     layers.shipPositions = false;
