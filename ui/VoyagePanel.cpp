@@ -296,7 +296,11 @@ QWidget* VoyagePanel::buildWeatherBox()
     environmentSource_->addItem(QStringLiteral("Calm sea"), QStringLiteral("calm"));
     environmentSource_->addItem(QStringLiteral("Forecast files"), QStringLiteral("files"));
     environmentSource_->setObjectName(QStringLiteral("environmentSource"));
-    connect(environmentSource_, &QComboBox::currentIndexChanged, this, &VoyagePanel::updateEnvironmentControls);
+    connect(environmentSource_, &QComboBox::currentIndexChanged, this, [this] {
+        if (!loading_)
+            followSourceWithDirection();
+        updateEnvironmentControls();
+    });
 
     forecastFiles_ = new QListWidget;
     forecastFiles_->setObjectName(QStringLiteral("forecastFiles"));
@@ -412,7 +416,21 @@ void VoyagePanel::addForecastFiles(const QStringList& paths)
     }
     const QSignalBlocker block(environmentSource_);
     environmentSource_->setCurrentIndex(environmentSource_->findData(QStringLiteral("files")));
+    followSourceWithDirection();
     updateEnvironmentControls();
+}
+
+void VoyagePanel::followSourceWithDirection()
+{
+    // model.md §3: real data give the direction the weather comes from; the
+    // analytic fields have none, and the presets sail them in head seas.
+    const bool files = environmentSource_->currentData().toString() == QLatin1String("files");
+    const auto direction = dataOf<core::WeatherDirection>(weatherDirection_);
+    const QSignalBlocker block(weatherDirection_);
+    if (files && direction == core::WeatherDirection::Head)
+        selectData(weatherDirection_, core::WeatherDirection::Data);
+    else if (!files && direction == core::WeatherDirection::Data)
+        selectData(weatherDirection_, core::WeatherDirection::Head);
 }
 
 void VoyagePanel::setVoyage(const core::Voyage& v)

@@ -84,6 +84,10 @@ private:
     QWidget* buildWeatherBox();
     /// Paper-field settings only apply to the paper's field, file settings to files.
     void updateEnvironmentControls();
+    /// Forecast files come with their weather direction ("from the data"),
+    /// the analytic fields with head seas: the direction follows the source
+    /// where it still has the other one's default.
+    void followSourceWithDirection();
     NumberField* addField(QFormLayout* form, const QString& label, const QString& unit, double min, double max,
                           int decimals);
     QComboBox* addCombo(QFormLayout* form, const QString& label, const QStringList& items);

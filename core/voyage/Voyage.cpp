@@ -280,6 +280,10 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
             e.fail("files", "missing; expected a list of forecast files for source \"files\"");
         e.finish();
     }
+    // model.md §3: with real data the direction comes from the data; the
+    // presets' head sea is only the default of the analytic fields.
+    if (v.environment.source == "files")
+        v.speedLoss.weatherDirection = WeatherDirection::Data;
     if (r.has("speed_loss")) {
         Reader s = r.object("speed_loss");
         v.speedLoss.cformK = s.number("cform_k", v.speedLoss.cformK, 1e-3, 1e6);

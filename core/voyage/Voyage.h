@@ -41,6 +41,8 @@ enum class AngleUnit { Degrees, Radians };
 
 struct SpeedLossSettings {
     double cformK = 2.7;
+    /// Head seas (the presets) unless the voyage says otherwise; "data"
+    /// when the environment is forecast files and the voyage does not say.
     WeatherDirection weatherDirection = WeatherDirection::Head;
     bool clipGain = false;
 };

@@ -100,3 +100,19 @@ TEST(Voyage, MalformedFileNamesLineAndColumn)
     EXPECT_NE(e.find("line 3"), std::string::npos) << e;
     EXPECT_NE(errorOf([] { readVoyageFile("/nonexistent/v.json"); }).find("cannot be opened"), std::string::npos);
 }
+
+TEST(Voyage, ForecastFilesTakeTheWeatherDirectionFromTheData)
+{
+    // model.md §3: the presets sail head seas; with real data the direction
+    // comes from the data, unless the voyage names one.
+    nlohmann::json j = voyagePresetJson("paper");
+    EXPECT_EQ(voyageFromJson(j, "paper").speedLoss.weatherDirection, WeatherDirection::Head);
+    j["environment"] = {{"source", "files"}, {"files", {"gfs.grib2"}}};
+    j["speed_loss"].erase("weather_direction");
+    EXPECT_EQ(voyageFromJson(j, "files").speedLoss.weatherDirection, WeatherDirection::Data);
+    j["speed_loss"]["weather_direction"] = "head";
+    EXPECT_EQ(voyageFromJson(j, "files, head").speedLoss.weatherDirection, WeatherDirection::Head);
+    // The effective voyage says which, so a saved file keeps it.
+    j["speed_loss"].erase("weather_direction");
+    EXPECT_EQ(voyageToJson(voyageFromJson(j, "files"))["speed_loss"]["weather_direction"], "data");
+}

@@ -133,6 +133,14 @@ TEST(ForecastWindow, OpenedFilesBecomeTheVoyagesEnvironment)
     // files: the window says so at once instead of at Optimise.
     EXPECT_TRUE(panel->messageLabel()->text().contains(QStringLiteral("does not cover"))) << panel->messageLabel()->text().toStdString();
 
+    // Forecasts give the weather direction (model.md §3): the panel follows,
+    // and goes back to the presets' head seas for the paper field.
+    EXPECT_EQ(v->speedLoss.weatherDirection, core::WeatherDirection::Data);
+    panel->environmentSource()->setCurrentIndex(panel->environmentSource()->findData(QStringLiteral("paper")));
+    EXPECT_EQ(panel->voyage()->speedLoss.weatherDirection, core::WeatherDirection::Head);
+    panel->environmentSource()->setCurrentIndex(panel->environmentSource()->findData(QStringLiteral("files")));
+    EXPECT_EQ(panel->voyage()->speedLoss.weatherDirection, core::WeatherDirection::Data);
+
     // Opening the same file again does not list it twice.
     ASSERT_TRUE(w.openForecastFiles({files[0]}));
     EXPECT_EQ(panel->forecastList()->count(), 2);
