@@ -370,6 +370,14 @@ QWidget* VoyagePanel::buildWeatherBox()
             emit edited();
     });
 
+    land_ = addCombo(form, QStringLiteral("Land"), {});
+    land_->setObjectName(QStringLiteral("landSource"));
+    land_->addItem(QStringLiteral("Natural Earth 1:50m"), QStringLiteral("default"));
+    land_->addItem(QStringLiteral("none (open sea)"), QStringLiteral("none"));
+    land_->setToolTip(QStringLiteral("No grid node on land and no leg across it; a voyage file may name another "
+                                     "GDAL vector file"));
+    NumberField* coast = addField(form, QStringLiteral("Distance off the coast"), QStringLiteral("nm"), 0.0, 200.0, 1);
+    coast->setToolTip(QStringLiteral("Safety distance: grid nodes and legs keep at least this far from land"));
     NumberField* maxBn = addField(form, QStringLiteral("Max Beaufort"), QStringLiteral("BN"), 0.0, 12.0, 1);
     NumberField* maxHs = addField(form, QStringLiteral("Max wave height"), QStringLiteral("m"), 0.0, 30.0, 1);
     for (NumberField* f : {maxBn, maxHs}) {
@@ -491,6 +499,13 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     departureTimeSet_->setChecked(departure.has_value());
     departureTime_->setDateTime(departure ? QDateTime::fromSecsSinceEpoch(*departure, Qt::UTC)
                                           : QDateTime(QDate(2026, 1, 1), QTime(0, 0), Qt::UTC));
+    // A land file of the voyage's own is offered beside the two built-in choices.
+    while (land_->count() > 2)
+        land_->removeItem(2);
+    if (v.land != "default" && v.land != "none")
+        land_->addItem(QString::fromStdString(v.land).section(QLatin1Char('/'), -1), QString::fromStdString(v.land));
+    land_->setCurrentIndex(std::max(0, land_->findData(QString::fromStdString(v.land))));
+    field(QStringLiteral("Distance off the coast"))->setValue(v.landSafetyDistance_nm);
     field(QStringLiteral("Max Beaufort"))->setOptionalValue(v.limits.maxBeaufort);
     field(QStringLiteral("Max wave height"))->setOptionalValue(v.limits.maxWaveHeight_m);
     selectData(angleUnit_, v.environment.bnAngleUnit);
@@ -603,6 +618,8 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.departureTime = departureTimeSet_->isChecked()
         ? core::formatIsoUtc(departureTime_->dateTime().toSecsSinceEpoch())
         : std::string();
+    v.land = land_->currentData().toString().toStdString();
+    v.landSafetyDistance_nm = num("Distance off the coast");
     v.limits.maxBeaufort = field(QStringLiteral("Max Beaufort"))->value();
     v.limits.maxWaveHeight_m = field(QStringLiteral("Max wave height"))->value();
     v.environment.bnAngleUnit = dataOf<core::AngleUnit>(angleUnit_);

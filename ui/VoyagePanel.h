@@ -52,6 +52,8 @@ public:
     QProgressBar* progressBar() const { return progress_; }
     QLabel* messageLabel() const { return message_; }
     QComboBox* environmentSource() const { return environmentSource_; }
+    /// "default" (Natural Earth 1:50m), "none", or the voyage's own land file.
+    QComboBox* landSource() const { return land_; }
     QListWidget* forecastList() const { return forecastFiles_; }
     QDateTimeEdit* departureTimeEdit() const { return departureTime_; }
     QCheckBox* departureTimeSet() const { return departureTimeSet_; }
@@ -105,6 +107,7 @@ private:
     QListWidget* forecastFiles_ = nullptr;
     QPushButton* removeForecast_ = nullptr;
     QComboBox* bnFrom_ = nullptr;
+    QComboBox* land_ = nullptr;
     QCheckBox* departureTimeSet_ = nullptr;
     QDateTimeEdit* departureTime_ = nullptr;
     QComboBox* angleUnit_ = nullptr;

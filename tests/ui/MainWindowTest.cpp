@@ -105,6 +105,30 @@ TEST(MainWindow, OptimiseFillsTablesWithTheCoresResults)
     EXPECT_TRUE(w.map()->scene().stale);
 }
 
+TEST(MainWindow, LandAndCoastDistanceFromThePanelReachTheRun)
+{
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    VoyagePanel* panel = w.voyagePanel();
+    EXPECT_EQ(panel->voyage()->land, "default");
+    EXPECT_DOUBLE_EQ(panel->voyage()->landSafetyDistance_nm, 0.0);
+    typeInto(panel->field(QStringLiteral("Distance off the coast")), QStringLiteral("12.5"));
+    EXPECT_DOUBLE_EQ(panel->voyage()->landSafetyDistance_nm, 12.5);
+    typeInto(panel->field(QStringLiteral("Distance off the coast")), QStringLiteral("0"));
+
+    // Land off: the paper case without land, whose variable rpm the README
+    // and model.md §10 give as 82.86 % of the great circle at fixed rpm
+    // (85.58 % with land, which closes 21 nodes near the coasts).
+    panel->landSource()->setCurrentIndex(panel->landSource()->findData(QStringLiteral("none")));
+    ASSERT_EQ(panel->voyage()->land, "none");
+    ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
+    const core::StrategyResult* variable = w.plan()->find("variable-rpm");
+    ASSERT_NE(variable, nullptr);
+    EXPECT_NEAR(variable->relativeFuel_pct, 82.86, 0.005);
+    for (const std::string& note : w.plan()->notes)
+        EXPECT_EQ(note.find("land:"), std::string::npos) << note;
+}
+
 TEST(MainWindow, CancelStopsASlowRunWithin200ms)
 {
     MainWindow w(MainWindowOptions::headless());
