@@ -65,11 +65,11 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     comparison_->horizontalHeader()->setStretchLastSection(false);
 
-    legs_ = new QTableWidget(0, 10);
+    legs_ = new QTableWidget(0, 11);
     legs_->setObjectName(QStringLiteral("legTable"));
     legs_->setHorizontalHeaderLabels({QStringLiteral("Leg"), QStringLiteral("From"), QStringLiteral("ETA (h)"),
                                       QStringLiteral("rpm"), QStringLiteral("STW (kn)"), QStringLiteral("SOG (kn)"),
-                                      QStringLiteral("BN"), QStringLiteral("Weather (°)"),
+                                      QStringLiteral("BN"), QStringLiteral("Hs (m)"), QStringLiteral("Weather (°)"),
                                       QStringLiteral("Current (m/s)"), QStringLiteral("Fuel (t)")});
     styleTable(legs_);
     legs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -248,9 +248,14 @@ void ResultsPanel::fillLegs()
             if (leg.outsideMethodRange)
                 bn->setToolTip(QStringLiteral("BN above 6: outside the range of Kwon's method"));
             legs_->setItem(row, 6, bn);
-            legs_->setItem(row, 7, cell(formatNumber(leg.weatherAngle_deg, 0)));
-            legs_->setItem(row, 8, cell(formatNumber(leg.current_mps, 2)));
-            legs_->setItem(row, 9, cell(formatNumber(leg.fuel_t, 2)));
+            QTableWidgetItem* hs = cell(formatNumber(leg.waveHeight_m, 1));
+            if (std::isfinite(leg.wavePeriod_s))
+                hs->setToolTip(QStringLiteral("Highest significant wave height on the leg; mean period %1 s")
+                                   .arg(formatNumber(leg.wavePeriod_s, 1)));
+            legs_->setItem(row, 7, hs);
+            legs_->setItem(row, 8, cell(formatNumber(leg.weatherAngle_deg, 0)));
+            legs_->setItem(row, 9, cell(formatNumber(leg.current_mps, 2)));
+            legs_->setItem(row, 10, cell(formatNumber(leg.fuel_t, 2)));
         }
     }
     chart_->setResult(r);

@@ -22,6 +22,7 @@ struct Leg {
     double power_kw = 0.0;
     double fuel_t = 0.0;
     double beaufort = 0.0;
+    double waveHeight_m = kNaN;      ///< highest significant wave height met; NaN: no sample has one
     double wavePeriod_s = kNaN;      ///< time-weighted mean over the sample points that have one; NaN: none has
     double weatherAngle_deg = 0.0;   ///< 0 = head sea, 180 = following
     double current_mps = 0.0;        ///< current speed at the leg's sample point

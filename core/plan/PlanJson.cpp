@@ -83,6 +83,7 @@ nlohmann::json resultToJson(const StrategyResult& r)
                         {"power_kw", l.power_kw},
                         {"fuel_t", l.fuel_t},
                         {"bn", l.beaufort},
+                        {"wave_height_m", numberOrNull(l.waveHeight_m)},
                         {"wave_period_s", numberOrNull(l.wavePeriod_s)},
                         {"weather_angle_deg", l.weatherAngle_deg},
                         {"current_mps", l.current_mps},
@@ -173,7 +174,7 @@ std::string legsCsv(const StrategyResult& r)
     std::ostringstream s;
     s.precision(10);
     s << "leg,from_lat_deg,from_lon_deg,to_lat_deg,to_lon_deg,start_h,duration_h,distance_nm,course_deg,rpm,stw_kn,"
-         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps,wave_period_s\n";
+         "sog_kn,power_kw,fuel_t,bn,weather_angle_deg,current_mps,wave_height_m,wave_period_s\n";
     int i = 0;
     for (const Leg& l : r.legs) {
         s << ++i << ',' << l.from.lat_deg << ',' << l.from.lon_deg << ',' << l.to.lat_deg << ',' << l.to.lon_deg << ','
@@ -181,6 +182,9 @@ std::string legsCsv(const StrategyResult& r)
           << l.stw_kn << ',' << l.sog_kn << ',' << l.power_kw << ',' << l.fuel_t << ',' << l.beaufort << ','
           << l.weatherAngle_deg << ',' << l.current_mps << ',';
         // An empty cell, not "nan": spreadsheets and CSV readers take it as missing.
+        if (!std::isnan(l.waveHeight_m))
+            s << l.waveHeight_m;
+        s << ',';
         if (!std::isnan(l.wavePeriod_s))
             s << l.wavePeriod_s;
         s << '\n';

@@ -19,20 +19,23 @@ public:
 
     double now_s() const { return now_s_; }
 
-    void add(double dt_s, double rps, double power_W, double stw_mps, double angle_deg, double bn, double wavePeriod_s,
-             double current_mps, double currentAlong_mps)
+    /// A piece sailed for dt_s at `rps` with `power_W` (which the power
+    /// model may set apart from the piece's own).
+    void add(double dt_s, double rps, double power_W, const LegModel::Piece& p)
     {
-        if (!std::isnan(wavePeriod_s)) {
-            periodTime_ += wavePeriod_s * dt_s;
+        if (!std::isnan(p.wavePeriod_s)) {
+            periodTime_ += p.wavePeriod_s * dt_s;
             periodKnown_s_ += dt_s;
         }
+        if (!std::isnan(p.waveHeight_m) && !(out_.waveHeight_m >= p.waveHeight_m))   // also when none was known yet
+            out_.waveHeight_m = p.waveHeight_m;
         out_.energy_J += power_W * dt_s;
         rpsTime_ += rps * dt_s;
-        stwDistance_ += stw_mps * dt_s;
-        angleTime_ += angle_deg * dt_s;
-        out_.beaufort = std::max(out_.beaufort, bn);
-        out_.current_mps = std::max(out_.current_mps, current_mps);
-        out_.currentAlong_mps += currentAlong_mps * dt_s;
+        stwDistance_ += p.stw_mps * dt_s;
+        angleTime_ += p.angle_deg * dt_s;
+        out_.beaufort = std::max(out_.beaufort, p.bn);
+        out_.current_mps = std::max(out_.current_mps, p.current_mps);
+        out_.currentAlong_mps += p.currentAlong_mps * dt_s;
         now_s_ += dt_s;
     }
 
@@ -150,6 +153,7 @@ LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, do
     if (!(calm > 0.0) || std::isnan(c.beaufort) || limitsBroken(c) != 0)
         return p;
     p.bn = c.beaufort;
+    p.waveHeight_m = c.waveHeight_m;
     p.wavePeriod_s = c.wavePeriod_s;
     p.angle_deg = weatherAngle(s.course_deg, c);
     const double pct = loss_.lossPercent(ship_, calm, c.beaufort, p.angle_deg);
@@ -194,8 +198,7 @@ LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double depar
         const Piece p = pieceAtRps(s, c, rps);
         if (!p.feasible)
             return LegOutcome{};
-        sum.add(s.distance_m / p.sog_mps, rps, p.power_W, p.stw_mps, p.angle_deg, p.bn, p.wavePeriod_s, p.current_mps,
-                p.currentAlong_mps);
+        sum.add(s.distance_m / p.sog_mps, rps, p.power_W, p);
     }
     LegOutcome out = sum.finish(leg.distance_m);
     out.fuel_kg = fuelForEnergy_kg(out.energy_J);
@@ -256,7 +259,7 @@ LegOutcome LegModel::atSpeedOverGround(const LegGeometry& leg, double target_mps
         const double power = powerModel_ == PowerModel::Paper ? ship_.paperPower_W(ship_.calmSpeed_mps(n)) : pm.power_W;
         if (!(power > 0.0))
             return LegOutcome{};
-        sum.add(dt, n, power, pm.stw_mps, pm.angle_deg, pm.bn, pm.wavePeriod_s, pm.current_mps, pm.currentAlong_mps);
+        sum.add(dt, n, power, pm);
     }
     LegOutcome out = sum.finish(leg.distance_m);
     out.fuel_kg = fuelForEnergy_kg(out.energy_J);

@@ -40,6 +40,8 @@ struct LegOutcome {
     double speedThroughWater_mps = 0.0;
     double speedOverGround_mps = 0.0; ///< distance / time
     double beaufort = 0.0;          ///< the highest met on the leg
+    /// The highest significant wave height met; NaN when no sample has one.
+    double waveHeight_m = kNaN;
     /// Time-weighted mean over the samples whose data give one; NaN when none does.
     double wavePeriod_s = kNaN;
     double weatherAngle_deg = 0.0;
@@ -87,18 +89,21 @@ public:
     double rpsMin() const { return rpsMin_; }
     double rpsMax() const { return rpsMax_; }
 
-private:
+    /// One sample piece of a leg as sailed at a given rpm: what LegSum adds up.
     struct Piece {
         bool feasible = false;
         double sog_mps = 0.0;
         double stw_mps = 0.0;
         double power_W = 0.0;
         double bn = 0.0;
+        double waveHeight_m = kNaN;
         double wavePeriod_s = kNaN;
         double angle_deg = 0.0;
         double current_mps = 0.0;
         double currentAlong_mps = 0.0;
     };
+
+private:
     Piece pieceAtRps(const LegSample& s, const Conditions& c, double rps) const;
     LegOutcome atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* first) const;
     double fuelForEnergy_kg(double energy_J) const;

@@ -440,6 +440,7 @@ private:
             leg.power_kw = o.time_s > 0 ? o.energy_J / o.time_s / 1000.0 : 0.0;
             leg.fuel_t = o.fuel_kg / 1000.0;
             leg.beaufort = o.beaufort;
+            leg.waveHeight_m = o.waveHeight_m;
             leg.wavePeriod_s = o.wavePeriod_s;
             leg.weatherAngle_deg = o.weatherAngle_deg;
             leg.current_mps = o.current_mps;

@@ -386,3 +386,51 @@ TEST(SyntheticForecast, WavePeriodIsReportedWithEveryLegInJsonAndCsv)
     ASSERT_TRUE(std::getline(calmRows, row));
     EXPECT_EQ(row.back(), ',') << row;
 }
+
+TEST(SyntheticForecast, HighestWaveHeightOfEachLegIsReportedInJsonAndCsv)
+{
+    const std::string dir = passage::test::scratchDirectory("wave_height_legs");
+    const std::string path = dir + "/waves.grib2";
+    const SyntheticGrid grid{-160.0, 0.5, 9, 30.0, -0.5, 7};
+    // Rising eastwards, so on an eastbound leg sampled three times (at 1/6,
+    // 1/2 and 5/6 of it) the highest is met at 5/6 of the leg.
+    auto hs = [](double lon, double) { return 1.0 + 0.4 * (lon + 160.0); };
+    writeGrib2(path, grid, 10, "2026-06-01T00:00:00Z", {{0, 3, 0, 1, 0}},
+               [&](double lon, double lat, int) { return hs(lon, lat); });
+    nlohmann::json j = {{"departure", {{"name", "A"}, {"lat", 28.5}, {"lon", -159.5}}},
+                        {"arrival", {{"name", "B"}, {"lat", 28.5}, {"lon", -156.5}}},
+                        {"time_limit_h", 24.0},
+                        {"strategies", {"fixed-rpm"}},
+                        {"land", "none"},
+                        {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
+                        {"environment", {{"source", "files"}, {"files", {path}}, {"samples_per_leg", 3}}}};
+    const Plan plan = Planner(voyageFromJson(j, "wave height")).run();
+    const StrategyResult* r = plan.find("fixed-rpm");
+    ASSERT_NE(r, nullptr);
+    ASSERT_TRUE(r->feasible) << r->infeasibleReason;
+    ASSERT_EQ(r->legs.size(), 3u);
+    const nlohmann::json legs = resultToJson(*r).at("legs");
+    std::istringstream rows(legsCsv(*r));
+    std::string row;
+    std::getline(rows, row);
+    EXPECT_NE(row.find(",wave_height_m,wave_period_s"), std::string::npos) << row;
+    for (size_t i = 0; i < r->legs.size(); ++i) {
+        const Leg& leg = r->legs[i];
+        const LatLon last = geodesicInterpolate(leg.from, leg.to, 5.0 / 6.0);
+        const LatLon mid = geodesicInterpolate(leg.from, leg.to, 0.5);
+        EXPECT_NEAR(leg.waveHeight_m, hs(last.lon_deg, last.lat_deg), 1e-4) << "leg " << i;
+        EXPECT_GT(leg.waveHeight_m, hs(mid.lon_deg, mid.lat_deg) + 0.1) << "the highest, not the middle";
+        EXPECT_DOUBLE_EQ(legs.at(i).at("wave_height_m").get<double>(), leg.waveHeight_m);
+        ASSERT_TRUE(std::getline(rows, row));
+        // wave_height_m is the next-to-last cell; no period in the file, so the last is empty.
+        EXPECT_EQ(row.back(), ',') << row;
+        const std::string head = row.substr(0, row.size() - 1);
+        EXPECT_NEAR(std::stod(head.substr(head.rfind(',') + 1)), leg.waveHeight_m, 1e-6) << row;
+    }
+
+    // No wave data: null, not 0.
+    j["environment"] = {{"source", "calm"}};
+    const Plan calm = Planner(voyageFromJson(j, "calm")).run();
+    ASSERT_TRUE(calm.find("fixed-rpm")->feasible);
+    EXPECT_TRUE(resultToJson(*calm.find("fixed-rpm")).at("legs").at(0).at("wave_height_m").is_null());
+}
