@@ -106,8 +106,13 @@ nlohmann::json sweepJson(const std::vector<SweepRow>& rows, const std::vector<st
             }
             results.push_back(x);
         }
+        // Where and when the hard limits close legs differs with the departure.
+        nlohmann::json limits = nlohmann::json::array();
+        for (const LimitReport& l : row.plan.limits)
+            limits.push_back(limitToJson(l));
         departures.push_back({{"departure_time", formatIsoUtc(row.departure_utc)},
                               {"results", results},
+                              {"limits", limits},
                               {"notes", row.plan.notes}});
     }
     j["departures"] = departures;

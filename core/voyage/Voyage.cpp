@@ -458,12 +458,16 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
             (*node)[part] = value;
             return;
         }
-        if (!node->is_object() || !node->contains(part)) {
-            if (node->is_object() && part == "ship" && !node->contains(part)) {
-                (*node)[part] = nlohmann::json::object();
-            } else if (node->is_object() && !node->contains(part)) {
+        if (node->is_object() && !node->contains(part)) {
+            // A section the file leaves out (limits, grid, ship, ...) is
+            // created, as every effective voyage has it; anything else is unknown.
+            static const nlohmann::json sections = voyageToJson(voyageFromJson(voyagePresetJson("paper"), "paper"));
+            std::string slashed = path;
+            std::replace(slashed.begin(), slashed.end(), '.', '/');
+            const nlohmann::json::json_pointer pointer("/" + slashed);
+            if (!sections.contains(pointer) || !sections.at(pointer).is_object())
                 throw InputError("--set '" + setting + "': unknown key '" + path + "'");
-            }
+            (*node)[part] = nlohmann::json::object();
         }
         nlohmann::json& next = (*node)[part];
         if (next.is_string() && part == "ship")

@@ -116,3 +116,23 @@ TEST(Voyage, ForecastFilesTakeTheWeatherDirectionFromTheData)
     j["speed_loss"].erase("weather_direction");
     EXPECT_EQ(voyageToJson(voyageFromJson(j, "files"))["speed_loss"]["weather_direction"], "data");
 }
+
+TEST(Voyage, SetCreatesASectionTheFileLeavesOut)
+{
+    // A minimal voyage file has no "limits" or "grid": --set still reaches them,
+    // as the effective voyage has both; a section no voyage has is refused.
+    nlohmann::json j = {{"departure", {{"lat", 30.0}, {"lon", -160.0}}},
+                        {"arrival", {{"lat", 30.0}, {"lon", -150.0}}},
+                        {"time_limit_h", 40.0}};
+    applySetting(j, "limits.max_beaufort=6");
+    applySetting(j, "environment.gyre.centre_lat=41");
+    applySetting(j, "grid.stages=12");
+    const Voyage v = voyageFromJson(j, "minimal");
+    ASSERT_TRUE(v.limits.maxBeaufort.has_value());
+    EXPECT_DOUBLE_EQ(*v.limits.maxBeaufort, 6.0);
+    EXPECT_EQ(v.grid.stages, 12);
+    EXPECT_DOUBLE_EQ(v.environment.gyreCentreLat_deg, 41.0);
+    EXPECT_NE(errorOf([&] { applySetting(j, "limit.max_beaufort=6"); }).find("unknown key 'limit'"), std::string::npos);
+    EXPECT_NE(errorOf([&] { applySetting(j, "environment.swirl.x=1"); }).find("unknown key 'environment.swirl'"),
+              std::string::npos);
+}

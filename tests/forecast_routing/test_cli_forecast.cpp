@@ -114,6 +114,34 @@ TEST(ForecastCli, SweepFindsTheDepartureThatLetsAMovingStormPass)
     EXPECT_NE(s["environment"]["sources"][0]["path"].get<std::string>().find("storm"), std::string::npos);
 }
 
+TEST(ForecastCli, SweepSaysWhenTheLimitsCloseLegsForEachDeparture)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_cli_storm_limits");
+    // The moving gale of the sweep test: 17 m/s (BN 7) within 2° of a centre
+    // at 22N + 0.5°/h, over a 3 m/s breeze (BN 2).
+    writeWind(dir, 72.0, [](double lat, double t_h) { return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0; });
+    const std::string voyage = dir + "/voyage.json";
+    writeText(voyage, stormVoyage(dir).dump(2));
+    const CliRun r = run("sweep " + voyage + " --from 2026-06-01T00:00:00Z --to 2026-06-02T00:00:00Z --step 24 " +
+                         "--set limits.max_beaufort=6 --json " + dir + "/sweep.json");
+    ASSERT_TRUE(r.status == 0 || r.status == 3) << r.output;
+    const nlohmann::json j = readJson(dir + "/sweep.json");
+    ASSERT_EQ(j["departures"].size(), 2u);
+    // 00Z: the band covers the corridor (30N, ±2 nodes of 10 nm, 0.33°) from
+    // (30 - 2 - 0.33 - 22) / 0.5 = 11.3 h to (30 + 2 + 0.33 - 22) / 0.5 = 20.7 h.
+    const nlohmann::json first = j["departures"][0]["limits"];
+    ASSERT_EQ(first.size(), 1u);
+    EXPECT_EQ(first[0]["limit"], "max_beaufort");
+    EXPECT_GT(first[0]["legs_closed"].get<int>(), 0);
+    EXPECT_GE(first[0]["hours_after_departure"][0].get<double>(), 11.3);
+    EXPECT_LE(first[0]["hours_after_departure"][1].get<double>(), 20.7);
+    // 24 h later the band is north of 32N for good: nothing is closed.
+    const nlohmann::json next = j["departures"][1]["limits"];
+    ASSERT_EQ(next.size(), 1u);
+    EXPECT_EQ(next[0]["legs_closed"].get<int>(), 0);
+    EXPECT_TRUE(next[0]["hours_after_departure"].is_null());
+}
+
 TEST(ForecastCli, BadForecastInputsExitTwoNamingTheProblemAndWriteNothing)
 {
     const std::string dir = passage::test::scratchDirectory("forecast_cli_bad");
