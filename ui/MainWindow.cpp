@@ -231,12 +231,12 @@ bool MainWindow::loadPreset(const QString& name)
     }
 }
 
-std::string MainWindow::environmentKey(const core::Voyage& v)
+std::string MainWindow::environmentKey(const core::Voyage& v, bool withDeparture)
 {
     // Everything makeEnvironment() reads: the environment object, the
-    // departure time and the folder relative file names start from.
-    return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.departureTime + "|" +
-           v.baseDirectory;
+    // folder relative file names start from and the departure time.
+    return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.baseDirectory +
+           (withDeparture ? "|" + v.departureTime : std::string());
 }
 
 QString MainWindow::updatePreview(const core::Voyage& v)
@@ -247,18 +247,26 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     previewTimeLimit_h_ = v.timeLimit_h;
     QString environmentError;
     // Forecast files are read again only when the environment's settings
-    // change, not on every keystroke elsewhere in the form.
-    const std::string key = environmentKey(v);
+    // change, not on every keystroke elsewhere in the form; a new departure
+    // time over the same files reuses the fields already read.
+    const std::string key = environmentKey(v, true);
     if (key != previewEnvironmentKey_ || !previewEnvironment_) {
         try {
-            previewEnvironment_ = core::makeEnvironment(v);
+            const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
+            const auto departure = core::parseIsoUtc(v.departureTime);
+            if (gridded && departure && environmentKey(v, false) == previewFilesKey_)
+                previewEnvironment_ = gridded->withDepartureTime(*departure);
+            else
+                previewEnvironment_ = core::makeEnvironment(v);
             previewEnvironmentKey_ = key;
+            previewFilesKey_ = environmentKey(v, false);
             map_->setEnvironment(previewEnvironment_);
         } catch (const std::exception& e) {
             environmentError = QString::fromStdString(e.what());
             // Never show a field the voyage no longer asks for.
             previewEnvironment_.reset();
             previewEnvironmentKey_.clear();
+            previewFilesKey_.clear();
             map_->setEnvironment(nullptr);
             statusBar()->showMessage(QStringLiteral("Environment: %1").arg(environmentError), 10000);
         }
@@ -372,7 +380,8 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
     const auto shown = voyagePanel_->voyage();
     const core::Voyage& now = shown ? *shown : candidate;
     // Keep what was just read: the preview takes it without reading again.
-    previewEnvironmentKey_ = environmentKey(now);
+    previewEnvironmentKey_ = environmentKey(now, true);
+    previewFilesKey_ = environmentKey(now, false);
     previewEnvironment_ = env;
     map_->setEnvironment(env);
     voyagePanel_->showMessage(QString(), false);

@@ -136,8 +136,9 @@ private:
     void saveLayout();
     QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
     static QString forecastFileFilter();
-    /// What previewEnvironment_ depends on, to read files again only when it changes.
-    static std::string environmentKey(const core::Voyage& voyage);
+    /// What previewEnvironment_ depends on, to read files again only when it
+    /// changes; without the departure time, what the files' fields depend on.
+    static std::string environmentKey(const core::Voyage& voyage, bool withDeparture);
     static bool isForecastFile(const QString& path);
 
     MainWindowOptions options_;
@@ -156,6 +157,7 @@ private:
     std::optional<core::Voyage> importVoyage_;   ///< the voyage of the last import, for a plan-less view
     core::EnvironmentPtr previewEnvironment_;
     std::string previewEnvironmentKey_;   ///< the environment settings previewEnvironment_ was made from
+    std::string previewFilesKey_;         ///< the same without the departure time
     TimeBar* timeBar_;
     double previewTimeLimit_h_ = 240.0;
     std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out

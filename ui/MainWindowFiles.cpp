@@ -95,7 +95,10 @@ bool MainWindow::openVoyageFile(const QString& path)
         v.baseDirectory = QFileInfo(path).absolutePath().toStdString();
         voyagePanel_->setVoyage(v);
         voyagePath_ = path;
-        const QString environmentError = updatePreview(v);
+        // Preview what the panel now says (data paths made absolute), so
+        // that editing it later does not read the same files again.
+        const auto shown = voyagePanel_->voyage();
+        const QString environmentError = updatePreview(shown ? *shown : v);
         map_->resetView();
         setStale(plan_ != nullptr);
         if (!environmentError.isEmpty()) {

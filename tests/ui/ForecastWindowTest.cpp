@@ -186,6 +186,21 @@ TEST(ForecastWindow, TimeBarMovesTheFieldAndTheLegendSaysWhen)
     // Before the run the bar spans the time limit (36 h): it cannot go beyond.
     w.timeBar()->setTime_h(100.0);
     EXPECT_DOUBLE_EQ(w.timeBar()->time_h(), 36.0);
+
+    // A later departure over the same files: the fields already read are
+    // reused (the same field objects), seen from 12Z.
+    const auto* before12 = dynamic_cast<const core::GriddedEnvironment*>(w.map()->scene().environment.get());
+    ASSERT_NE(before12, nullptr);
+    const core::GriddedField* windU = before12->field(core::ForecastRole::WindU);
+    w.voyagePanel()->departureTimeEdit()->setDateTime(QDateTime(QDate(2026, 6, 1), QTime(12, 0), Qt::UTC));
+    const auto* at12 = dynamic_cast<const core::GriddedEnvironment*>(w.map()->scene().environment.get());
+    ASSERT_NE(at12, nullptr);
+    EXPECT_NE(at12, before12);
+    EXPECT_EQ(at12->field(core::ForecastRole::WindU), windU) << "the files were read again";
+    EXPECT_DOUBLE_EQ(at12->at({30.0, -155.0}, 0.0).beaufort, 2.0);            // 12Z: breeze
+    EXPECT_DOUBLE_EQ(at12->at({30.0, -155.0}, 12.0 * 3600.0).beaufort, 8.0);  // 24Z: gale
+    w.timeBar()->setTime_h(0.0);
+    EXPECT_EQ(MapLegend::weatherLines(w.map()->scene()).first(), QStringLiteral("Weather at T+0.0 h · 2026-06-01 12:00 UTC"));
 }
 
 TEST(ForecastWindow, ShipMarkerSitsWhereTheRouteHasTheShipAtThatTime)
