@@ -337,6 +337,23 @@ TEST(SyntheticForecast, NetcdfCfMeanPeriodByStandardNameWithMissingValues)
     EXPECT_NEAR(noPeriod.at({48.0, -7.0}, 0.0).waveHeight_m, 2.0, kTol);
 }
 
+namespace {
+
+/// 28.5N 159.5W eastwards to `arrivalLat` 156.5W in three great-circle legs
+/// at fixed rpm, over one forecast file, land off.
+nlohmann::json threeLegVoyage(const std::string& file, double arrivalLat)
+{
+    return {{"departure", {{"name", "A"}, {"lat", 28.5}, {"lon", -159.5}}},
+            {"arrival", {{"name", "B"}, {"lat", arrivalLat}, {"lon", -156.5}}},
+            {"time_limit_h", 24.0},
+            {"strategies", {"fixed-rpm"}},
+            {"land", "none"},
+            {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
+            {"environment", {{"source", "files"}, {"files", {file}}}}};
+}
+
+} // namespace
+
 TEST(SyntheticForecast, WavePeriodIsReportedWithEveryLegInJsonAndCsv)
 {
     const std::string dir = passage::test::scratchDirectory("wave_period_legs");
@@ -346,13 +363,7 @@ TEST(SyntheticForecast, WavePeriodIsReportedWithEveryLegInJsonAndCsv)
     auto period = [](double lon, double lat) { return 8.0 + 0.5 * (lon + 160.0) + 0.2 * (30.0 - lat); };
     writeGrib2(path, grid, 10, "2026-06-01T00:00:00Z", {{0, 3, 0, 1, 0}, {0, 11, 0, 1, 0}},
                [&](double lon, double lat, int band) { return band == 0 ? 1.5 : period(lon, lat); });
-    nlohmann::json j = {{"departure", {{"name", "A"}, {"lat", 28.5}, {"lon", -159.5}}},
-                        {"arrival", {{"name", "B"}, {"lat", 28.0}, {"lon", -156.5}}},
-                        {"time_limit_h", 24.0},
-                        {"strategies", {"fixed-rpm"}},
-                        {"land", "none"},
-                        {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
-                        {"environment", {{"source", "files"}, {"files", {path}}}}};
+    nlohmann::json j = threeLegVoyage(path, 28.0);
     const Plan plan = Planner(voyageFromJson(j, "wave period")).run();
     const StrategyResult* r = plan.find("fixed-rpm");
     ASSERT_NE(r, nullptr);
@@ -397,13 +408,8 @@ TEST(SyntheticForecast, HighestWaveHeightOfEachLegIsReportedInJsonAndCsv)
     auto hs = [](double lon, double) { return 1.0 + 0.4 * (lon + 160.0); };
     writeGrib2(path, grid, 10, "2026-06-01T00:00:00Z", {{0, 3, 0, 1, 0}},
                [&](double lon, double lat, int) { return hs(lon, lat); });
-    nlohmann::json j = {{"departure", {{"name", "A"}, {"lat", 28.5}, {"lon", -159.5}}},
-                        {"arrival", {{"name", "B"}, {"lat", 28.5}, {"lon", -156.5}}},
-                        {"time_limit_h", 24.0},
-                        {"strategies", {"fixed-rpm"}},
-                        {"land", "none"},
-                        {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
-                        {"environment", {{"source", "files"}, {"files", {path}}, {"samples_per_leg", 3}}}};
+    nlohmann::json j = threeLegVoyage(path, 28.5);
+    j["environment"]["samples_per_leg"] = 3;
     const Plan plan = Planner(voyageFromJson(j, "wave height")).run();
     const StrategyResult* r = plan.find("fixed-rpm");
     ASSERT_NE(r, nullptr);
