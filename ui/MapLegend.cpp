@@ -3,6 +3,7 @@
 #include "MapRenderer.h"
 #include "MapStyle.h"
 #include "environment/GriddedEnvironment.h"
+#include "environment/PaperEnvironment.h"
 #include "environment/UtcTime.h"
 
 #include <QFont>
@@ -111,6 +112,14 @@ std::optional<std::int64_t> MapLegend::departureUtc(const MapScene& scene)
     if (gridded && gridded->timeDependent())
         return gridded->departureTime_utc();
     return std::nullopt;
+}
+
+bool MapLegend::hasCurrents(const MapScene& scene)
+{
+    if (!scene.environment || dynamic_cast<const core::CalmEnvironment*>(scene.environment.get()))
+        return false;
+    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(scene.environment.get());
+    return !gridded || gridded->field(core::ForecastRole::CurrentU) || gridded->field(core::ForecastRole::CurrentV);
 }
 
 namespace {
@@ -223,7 +232,7 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
     }
 
     const bool showBeaufort = scene.layers.beaufort && scene.environment;
-    const bool showCurrent = scene.layers.currents && scene.environment;
+    const bool showCurrent = scene.layers.currents && hasCurrents(scene);
     // Field time and source only when a field is drawn or ships are shown at a time.
     const bool shipsAtTime = scene.layers.shipPositions && scene.plan && scene.environmentTime_s > 0.0;
     QStringList weather = showBeaufort || showCurrent || shipsAtTime ? weatherLines(scene) : QStringList();

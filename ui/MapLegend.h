@@ -34,6 +34,9 @@ public:
     /// the one a forecast that varies in time chose; nothing when neither
     /// says (a steady field without a departure_time).
     static std::optional<std::int64_t> departureUtc(const MapScene& scene);
+    /// Whether the scene's environment has currents at all (the paper's gyre,
+    /// a current file): without, the legend shows no current scale.
+    static bool hasCurrents(const MapScene& scene);
 
     /// Graticule spacing that keeps lines roughly 60–150 px apart.
     static double graticuleStep_deg(const MapViewport& viewport);

@@ -141,6 +141,10 @@ TEST(ForecastWindow, OpenedFilesBecomeTheVoyagesEnvironment)
     panel->environmentSource()->setCurrentIndex(panel->environmentSource()->findData(QStringLiteral("files")));
     EXPECT_EQ(panel->voyage()->speedLoss.weatherDirection, core::WeatherDirection::Data);
 
+    // Wind files have no current: the legend drops its current scale, which
+    // the paper's gyre has.
+    EXPECT_FALSE(MapLegend::hasCurrents(w.map()->scene()));
+
     // Opening the same file again does not list it twice.
     ASSERT_TRUE(w.openForecastFiles({files[0]}));
     EXPECT_EQ(panel->forecastList()->count(), 2);
@@ -341,6 +345,7 @@ TEST(ForecastWindow, PaperFieldLegendSaysItIsSteady)
     ASSERT_EQ(lines.size(), 2);
     EXPECT_EQ(lines[0], QStringLiteral("Weather: steady field · ships at T+0.0 h"));
     EXPECT_EQ(lines[1], QStringLiteral("Source: paper analytic field"));
+    EXPECT_TRUE(MapLegend::hasCurrents(w.map()->scene()));
     EXPECT_TRUE(w.timeBar()->label()->text().endsWith(QStringLiteral("steady field")));
     EXPECT_DOUBLE_EQ(w.timeBar()->span_h(), 240.0);
 }
