@@ -1,6 +1,5 @@
 #include "MapLegend.h"
 
-#include "MapRenderer.h"
 #include "MapStyle.h"
 #include "environment/GriddedEnvironment.h"
 #include "environment/PaperEnvironment.h"
@@ -184,7 +183,7 @@ QStringList MapLegend::weatherLines(const MapScene& scene)
     return lines;
 }
 
-void MapLegend::paint(QPainter& p, const MapScene& scene)
+void MapLegend::paint(QPainter& p, const MapScene& scene, std::size_t closedLegs)
 {
     const QFont font = mapFont(11, false);
     const QFont bold = mapFont(11, true);
@@ -221,7 +220,7 @@ void MapLegend::paint(QPainter& p, const MapScene& scene)
     }
 
     if (scene.layers.closedLegs && scene.limits.any()) {
-        const std::size_t closed = MapRenderer::closedLegs(scene).size();
+        const std::size_t closed = closedLegs;
         QStringList what;
         if (scene.limits.maxBeaufort)
             what << QStringLiteral("BN > %1").arg(*scene.limits.maxBeaufort, 0, 'f', 1);

@@ -6,6 +6,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -16,7 +17,9 @@ namespace passage::ui {
 /// of the picture so exported maps and screenshots explain themselves.
 class MapLegend {
 public:
-    static void paint(QPainter& p, const MapScene& scene);
+    /// `closedLegs`: how many legs the limits close at the scene's time
+    /// (MapRenderer::closedLegs), counted in the legend when limits are set.
+    static void paint(QPainter& p, const MapScene& scene, std::size_t closedLegs);
     static void paintGraticuleLabels(QPainter& p, const MapScene& scene);
 
     /// Text with a white halo, readable over any colour.

@@ -338,9 +338,8 @@ void paintShipPositions(QPainter& p, const MapScene& scene)
     p.restore();
 }
 
-void paintClosedLegs(QPainter& p, const MapScene& scene)
+void paintClosedLegs(QPainter& p, const MapScene& scene, const std::vector<MapRenderer::ClosedLeg>& closed)
 {
-    const std::vector<MapRenderer::ClosedLeg> closed = MapRenderer::closedLegs(scene);
     if (closed.empty())
         return;
     const MapViewport& vp = scene.viewport;
@@ -468,9 +467,9 @@ std::vector<MapRenderer::DrawnRoute> MapRenderer::drawnRoutes(const MapScene& sc
 std::vector<MapRenderer::ClosedLeg> MapRenderer::closedLegs(const MapScene& scene)
 {
     std::vector<ClosedLeg> closed;
-    if (!scene.limits.any() || !scene.grid || !scene.environment)
+    if (!scene.limits.any() || !scene.limitGraph || !scene.environment)
         return closed;
-    const core::RouteGraph graph(*scene.grid, std::max(1, scene.samplesPerLeg));
+    const core::RouteGraph& graph = *scene.limitGraph;
     for (int e = 0; e < graph.edgeCount(); ++e) {
         const core::LegGeometry& leg = graph.geometry(e);
         int broken = 0;
@@ -528,8 +527,9 @@ bool MapRenderer::paint(QPainter& p, const MapScene& scene, const std::atomic<bo
     }
     if (scene.layers.gridNodes && scene.grid)
         paintGridNodes(p, scene);
-    if (scene.layers.closedLegs)
-        paintClosedLegs(p, scene);
+    // Judged once per picture: the layer draws them and the legend counts them.
+    const std::vector<ClosedLeg> closed = scene.layers.closedLegs ? closedLegs(scene) : std::vector<ClosedLeg>();
+    paintClosedLegs(p, scene, closed);
     if (scene.layers.greatCircle)
         paintGreatCircle(p, scene);
     if ((scene.layers.routes || scene.layers.importedRoutes) && scene.plan)
@@ -543,7 +543,7 @@ bool MapRenderer::paint(QPainter& p, const MapScene& scene, const std::atomic<bo
     if (scene.layers.graticule)
         MapLegend::paintGraticuleLabels(p, scene);
     if (scene.layers.legend)
-        MapLegend::paint(p, scene);
+        MapLegend::paint(p, scene, closed.size());
     p.restore();
     return !cancelled(cancel);
 }

@@ -6,6 +6,7 @@
 #include "geo/LatLon.h"
 #include "grid/RouteGrid.h"
 #include "plan/Planner.h"
+#include "search/RouteGraph.h"
 #include "voyage/Voyage.h"
 
 #include <memory>
@@ -57,10 +58,11 @@ struct MapScene {
     /// The voyage's departure (ISO 8601 UTC), empty when not given; a
     /// forecast environment knows its own (GriddedEnvironment).
     std::string departureTime;
-    /// The voyage's hard limits and samples per leg, to show where the
-    /// limits close legs of the grid (nothing without limits).
+    /// The voyage's hard limits and the grid's legs to judge by them (built
+    /// once when the grid or the limits change; null without limits), to
+    /// show where the limits close legs.
     core::SeaLimits limits;
-    int samplesPerLeg = 1;
+    std::shared_ptr<const core::RouteGraph> limitGraph;
 };
 
 } // namespace passage::ui

@@ -67,14 +67,29 @@ void MapWidget::setDepartureTime(const std::string& isoUtc)
 void MapWidget::setLimits(const core::SeaLimits& limits, int samplesPerLeg)
 {
     scene_.limits = limits;
-    scene_.samplesPerLeg = samplesPerLeg;
+    samplesPerLeg_ = samplesPerLeg;
+    rebuildLimitGraph();
     requestRender();
 }
 
 void MapWidget::setGrid(std::shared_ptr<const core::RouteGrid> grid)
 {
     scene_.grid = std::move(grid);
+    rebuildLimitGraph();
     requestRender();
+}
+
+void MapWidget::rebuildLimitGraph()
+{
+    // Built here, not in every render: panning redraws many times a second.
+    const std::shared_ptr<const core::RouteGrid> grid = scene_.grid;
+    if (!scene_.limits.any() || !grid) {
+        scene_.limitGraph.reset();
+        return;
+    }
+    // The graph points into its grid: the deleter keeps the grid alive with it.
+    scene_.limitGraph = std::shared_ptr<const core::RouteGraph>(
+        new core::RouteGraph(*grid, std::max(1, samplesPerLeg_)), [grid](const core::RouteGraph* g) { delete g; });
 }
 
 void MapWidget::setPlan(std::shared_ptr<const core::Plan> plan)

@@ -69,6 +69,7 @@ protected:
 
 private:
     void requestRender();
+    void rebuildLimitGraph();
     void onRendered(const QImage& image, const MapViewport& viewport, double elapsed_ms);
 
     MapScene scene_;
@@ -84,6 +85,7 @@ private:
     QPointF pressPos_;
     QPointF lastPos_;
     double lastRender_ms_ = 0.0;
+    int samplesPerLeg_ = 1;   ///< of the voyage, for scene_.limitGraph
 };
 
 } // namespace passage::ui

@@ -408,7 +408,7 @@ TEST(ForecastWindow, LimitsShowTheLegsTheyCloseAtTheTimeShown)
     // BN 8 everywhere from 24 h: every leg of the grid is closed by BN > 5.
     w.timeBar()->setTime_h(36.0);
     const MapScene& scene = w.map()->scene();
-    const core::RouteGraph graph(*scene.grid, scene.samplesPerLeg);
+    const core::RouteGraph graph(*scene.grid, w.voyagePanel()->voyage()->environment.samplesPerLeg);
     const auto closed = MapRenderer::closedLegs(scene);
     EXPECT_EQ(int(closed.size()), graph.edgeCount());
     for (const auto& leg : closed)
