@@ -239,6 +239,14 @@ std::string MainWindow::environmentKey(const core::Voyage& v, bool withDeparture
            (withDeparture ? "|" + v.departureTime : std::string());
 }
 
+void MainWindow::setPreviewEnvironment(const core::Voyage& v, core::EnvironmentPtr environment)
+{
+    previewEnvironment_ = std::move(environment);
+    previewEnvironmentKey_ = environmentKey(v, true);
+    previewFilesKey_ = environmentKey(v, false);
+    map_->setEnvironment(previewEnvironment_);
+}
+
 QString MainWindow::updatePreview(const core::Voyage& v)
 {
     map_->setEndpoints(v.departure, v.arrival);
@@ -254,13 +262,9 @@ QString MainWindow::updatePreview(const core::Voyage& v)
         try {
             const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
             const auto departure = core::parseIsoUtc(v.departureTime);
-            if (gridded && departure && environmentKey(v, false) == previewFilesKey_)
-                previewEnvironment_ = gridded->withDepartureTime(*departure);
-            else
-                previewEnvironment_ = core::makeEnvironment(v);
-            previewEnvironmentKey_ = key;
-            previewFilesKey_ = environmentKey(v, false);
-            map_->setEnvironment(previewEnvironment_);
+            setPreviewEnvironment(v, gridded && departure && environmentKey(v, false) == previewFilesKey_
+                                         ? gridded->withDepartureTime(*departure)
+                                         : core::makeEnvironment(v));
         } catch (const std::exception& e) {
             environmentError = QString::fromStdString(e.what());
             // Never show a field the voyage no longer asks for.
@@ -351,24 +355,18 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
                              .arg(paths.join(QStringLiteral(", ")), problems.join(QStringLiteral("\n• "))));
         return false;
     }
-    core::Voyage candidate = *v;
-    candidate.environment.source = "files";
-    if (!candidate.environment.extra.is_object())
-        candidate.environment.extra = nlohmann::json::object();
-    nlohmann::json files = nlohmann::json::array();
-    QStringList all = voyagePanel_->forecastFiles();
-    for (const QString& path : paths)
-        if (!all.contains(QFileInfo(path).absoluteFilePath()))
-            all << QFileInfo(path).absoluteFilePath();
-    for (const QString& f : all)
-        files.push_back(f.toStdString());
-    candidate.environment.extra["files"] = files;
-    if (!candidate.environment.extra.contains("bn_from"))
-        candidate.environment.extra["bn_from"] = "auto";
+    // The panel composes the voyage with the files, as it will for the run;
+    // they are read (all together) before anything else changes, and the
+    // panel goes back to what it was when they cannot be used.
+    voyagePanel_->addForecastFiles(paths);
+    const auto now = voyagePanel_->voyage(&problems);
     core::EnvironmentPtr env;
     try {
-        env = core::makeEnvironment(candidate);
+        if (!now)
+            throw core::InputError(problems.join(QStringLiteral("; ")).toStdString());
+        env = core::makeEnvironment(*now);
     } catch (const std::exception& e) {
+        voyagePanel_->setVoyage(*v);
         const QString why = QString::fromStdString(e.what());
         bool named = false;
         for (const QString& path : paths)
@@ -376,16 +374,9 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
         showError(title, named ? why : QStringLiteral("%1: %2").arg(paths.join(QStringLiteral(", ")), why));
         return false;
     }
-    voyagePanel_->addForecastFiles(paths);
-    const auto shown = voyagePanel_->voyage();
-    const core::Voyage& now = shown ? *shown : candidate;
-    // Keep what was just read: the preview takes it without reading again.
-    previewEnvironmentKey_ = environmentKey(now, true);
-    previewFilesKey_ = environmentKey(now, false);
-    previewEnvironment_ = env;
-    map_->setEnvironment(env);
+    setPreviewEnvironment(*now, env);   // the preview takes what was just read
     voyagePanel_->showMessage(QString(), false);
-    updatePreview(now);
+    updatePreview(*now);
     setStale(plan_ != nullptr);
     statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
     return true;

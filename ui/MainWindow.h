@@ -118,6 +118,8 @@ private:
     /// The environment is read again only when its settings changed. Returns
     /// why the environment could not be made (empty when it could).
     QString updatePreview(const core::Voyage& voyage);
+    /// Shows `environment`, made from `voyage`, and remembers what it was made from.
+    void setPreviewEnvironment(const core::Voyage& voyage, core::EnvironmentPtr environment);
     /// Fits the time bar to what is shown: the time limit or the last ETA,
     /// the departure time and whether the weather moves.
     void updateTimeBar();
