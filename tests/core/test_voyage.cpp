@@ -1,4 +1,5 @@
 #include "util/Error.h"
+#include "../support/InputErrorOf.h"
 #include "voyage/Voyage.h"
 
 #include <gtest/gtest.h>
@@ -6,18 +7,9 @@
 #include <fstream>
 
 using namespace passage::core;
+using passage::test::inputErrorOf;
 
 namespace {
-
-std::string errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
 
 nlohmann::json paper() { return voyagePresetJson("paper"); }
 
@@ -48,7 +40,7 @@ TEST(Voyage, RangeLevels)
 TEST(Voyage, BadValuesNameTheKey)
 {
     auto with = [](const std::string& setting) {
-        return errorOf([&] {
+        return inputErrorOf([&] {
             nlohmann::json j = paper();
             applySetting(j, setting);
             voyageFromJson(j, "voyage file 'v.json'");
@@ -64,7 +56,7 @@ TEST(Voyage, BadValuesNameTheKey)
     EXPECT_NE(with("grid.colour=1").find("grid.colour: unknown key"), std::string::npos);
     EXPECT_NE(with("strategies=[\"fastest\"]").find("unknown strategy"), std::string::npos);
     EXPECT_EQ(with("arrival.lat=34.8"), ""); // moved, still a different place: valid
-    const std::string same = errorOf([] {
+    const std::string same = inputErrorOf([] {
         nlohmann::json j = paper();
         j["arrival"] = j["departure"];
         voyageFromJson(j, "v.json");
@@ -83,9 +75,9 @@ TEST(Voyage, SetParsesValuesAndRefusesUnknownPaths)
     EXPECT_EQ(v.grid.stages, 80);
     EXPECT_EQ(v.environment.bnAngleUnit, AngleUnit::Degrees);
     EXPECT_TRUE(v.speedLoss.clipGain);
-    EXPECT_NE(errorOf([&] { applySetting(j, "nothing"); }).find("KEY=VALUE"), std::string::npos);
-    EXPECT_NE(errorOf([&] { applySetting(j, "weather.k=1"); }).find("unknown key 'weather'"), std::string::npos);
-    EXPECT_NE(errorOf([&] { applySetting(j, "time_limit_h.x=1"); }).find("not an object"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { applySetting(j, "nothing"); }).find("KEY=VALUE"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { applySetting(j, "weather.k=1"); }).find("unknown key 'weather'"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { applySetting(j, "time_limit_h.x=1"); }).find("not an object"), std::string::npos);
 }
 
 TEST(Voyage, MalformedFileNamesLineAndColumn)
@@ -95,10 +87,10 @@ TEST(Voyage, MalformedFileNamesLineAndColumn)
         std::ofstream out(path);
         out << "{\n  \"time_limit_h\": 240,\n  \"grid\": {\"stages\": 40,,}\n}\n";
     }
-    const std::string e = errorOf([&] { readVoyageFile(path); });
+    const std::string e = inputErrorOf([&] { readVoyageFile(path); });
     EXPECT_NE(e.find("bad_voyage.json"), std::string::npos) << e;
     EXPECT_NE(e.find("line 3"), std::string::npos) << e;
-    EXPECT_NE(errorOf([] { readVoyageFile("/nonexistent/v.json"); }).find("cannot be opened"), std::string::npos);
+    EXPECT_NE(inputErrorOf([] { readVoyageFile("/nonexistent/v.json"); }).find("cannot be opened"), std::string::npos);
 }
 
 TEST(Voyage, ForecastFilesTakeTheWeatherDirectionFromTheData)
@@ -132,7 +124,7 @@ TEST(Voyage, SetCreatesASectionTheFileLeavesOut)
     EXPECT_DOUBLE_EQ(*v.limits.maxBeaufort, 6.0);
     EXPECT_EQ(v.grid.stages, 12);
     EXPECT_DOUBLE_EQ(v.environment.gyreCentreLat_deg, 41.0);
-    EXPECT_NE(errorOf([&] { applySetting(j, "limit.max_beaufort=6"); }).find("unknown key 'limit'"), std::string::npos);
-    EXPECT_NE(errorOf([&] { applySetting(j, "environment.swirl.x=1"); }).find("unknown key 'environment.swirl'"),
+    EXPECT_NE(inputErrorOf([&] { applySetting(j, "limit.max_beaufort=6"); }).find("unknown key 'limit'"), std::string::npos);
+    EXPECT_NE(inputErrorOf([&] { applySetting(j, "environment.swirl.x=1"); }).find("unknown key 'environment.swirl'"),
               std::string::npos);
 }

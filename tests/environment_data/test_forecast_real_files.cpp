@@ -4,6 +4,7 @@
 #include "environment/ForecastFile.h"
 #include "environment/GriddedEnvironment.h"
 #include "util/Error.h"
+#include "../support/InputErrorOf.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <cmath>
 
 using namespace passage::core;
+using passage::test::inputErrorOf;
 
 namespace {
 
@@ -46,16 +48,6 @@ bool hasNoteContaining(const Environment& env, const std::string& text)
 {
     const auto notes = env.notes();
     return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) { return n.find(text) != std::string::npos; });
-}
-
-std::string inputErrorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
 #include "util/Error.h"
+#include "../support/InputErrorOf.h"
 #include "voyage/Voyage.h"
 
 #include <gdal_priv.h>
@@ -19,6 +20,7 @@
 #include <sstream>
 
 using namespace passage::core;
+using passage::test::inputErrorOf;
 using passage::test::GribField;
 using passage::test::NetcdfVariable;
 using passage::test::SyntheticGrid;
@@ -34,16 +36,6 @@ double analytic(double lon_deg, double lat_deg, double hours)
 {
     const double lon360 = lon_deg < 0.0 ? lon_deg + 360.0 : lon_deg;
     return 0.5 + 0.01 * (lon360 - 170.0) + 0.02 * (lat_deg - 35.0) + 0.1 * hours;
-}
-
-std::string inputErrorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
 }
 
 } // namespace
