@@ -132,15 +132,20 @@ QString shortTime(const std::string& iso)
 
 } // namespace
 
+QString MapLegend::timeShown(double time_h, std::optional<std::int64_t> departure_utc)
+{
+    QString when = QStringLiteral("T+%1 h").arg(time_h, 0, 'f', 1);
+    if (departure_utc)
+        when += QStringLiteral(" · %1 UTC")
+                    .arg(shortTime(core::formatIsoUtc(*departure_utc + std::int64_t(std::llround(time_h * 3600.0)))));
+    return when;
+}
+
 QStringList MapLegend::weatherLines(const MapScene& scene)
 {
     if (!scene.environment)
         return {};
-    const double t_h = scene.environmentTime_s / 3600.0;
-    QString when = QStringLiteral("T+%1 h").arg(t_h, 0, 'f', 1);
-    if (const auto departure = departureUtc(scene))
-        when += QStringLiteral(" · %1 UTC")
-                    .arg(shortTime(core::formatIsoUtc(*departure + std::int64_t(std::llround(t_h * 3600.0)))));
+    const QString when = timeShown(scene.environmentTime_s / 3600.0, departureUtc(scene));
     QStringList lines;
     lines << (scene.environment->timeDependent() ? QStringLiteral("Weather at ") + when
                                                  : QStringLiteral("Weather: steady field · ships at ") + when);

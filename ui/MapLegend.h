@@ -37,6 +37,9 @@ public:
     /// the one a forecast that varies in time chose; nothing when neither
     /// says (a steady field without a departure_time).
     static std::optional<std::int64_t> departureUtc(const MapScene& scene);
+    /// "T+36.0 h · 2026-06-02 12:00 UTC" (without a departure, "T+36.0 h"):
+    /// the time bar's and the legend's one wording of a time.
+    static QString timeShown(double time_h, std::optional<std::int64_t> departure_utc);
     /// Whether the scene's environment has currents at all (the paper's gyre,
     /// a current file): without, the legend shows no current scale.
     static bool hasCurrents(const MapScene& scene);

@@ -1,6 +1,6 @@
 #include "TimeBar.h"
 
-#include "environment/UtcTime.h"
+#include "MapLegend.h"
 
 #include <QHBoxLayout>
 #include <QStyle>
@@ -78,12 +78,7 @@ void TimeBar::setTime_h(double time_h)
 
 void TimeBar::updateLabel()
 {
-    QString text = QStringLiteral("T+%1 h").arg(time_h(), 0, 'f', 1);
-    if (departure_) {
-        const QString iso =
-            QString::fromStdString(core::formatIsoUtc(*departure_ + std::int64_t(std::llround(time_h() * 3600.0))));
-        text += QStringLiteral(" · %1 %2 UTC").arg(iso.left(10), iso.mid(11, 5));
-    }
+    QString text = MapLegend::timeShown(time_h(), departure_);
     if (!timeDependent_)
         text += QStringLiteral(" · steady field");
     label_->setText(text);
