@@ -18,6 +18,10 @@ inline constexpr int kExitInfeasible = 3;
 /// InputError naming the option when it is the last argument.
 std::string optionValue(const std::vector<std::string>& args, size_t& i);
 
+/// Throws the InputError for an argument a planning command does not take:
+/// an unknown option, or a second voyage file (takeVoyageArgs took the first).
+[[noreturn]] void refuseVoyageCommandArgument(const std::string& arg);
+
 /// The voyage options every planning command takes.
 struct VoyageArgs {
     std::string voyageFile;

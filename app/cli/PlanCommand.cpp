@@ -29,10 +29,8 @@ int runPlan(std::vector<std::string> args)
             formats = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
-        else if (!s.empty() && s[0] == '-')
-            throw InputError("unknown option '" + s + "'; see passage-cli --help");
         else
-            throw InputError("unexpected argument '" + s + "': only one voyage file may be given");
+            refuseVoyageCommandArgument(s);
     }
     const std::vector<RouteFormat> exportFormats = parseRouteFormats(formats);
     const Voyage voyage = loadVoyage(va);

@@ -152,10 +152,8 @@ int runSweep(std::vector<std::string> args)
             jsonOut = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
-        else if (!s.empty() && s[0] == '-')
-            throw InputError("unknown option '" + s + "'; see passage-cli --help");
         else
-            throw InputError("unexpected argument '" + s + "': only one voyage file may be given");
+            refuseVoyageCommandArgument(s);
     }
     if (fromText.empty() || toText.empty() || stepText.empty())
         throw InputError("sweep: expected --from TIME --to TIME --step HOURS (times in ISO 8601 UTC, e.g. "

@@ -15,6 +15,13 @@ std::string optionValue(const std::vector<std::string>& args, size_t& i)
     return args[++i];
 }
 
+void refuseVoyageCommandArgument(const std::string& s)
+{
+    if (!s.empty() && s[0] == '-')
+        throw InputError("unknown option '" + s + "'; see passage-cli --help");
+    throw InputError("unexpected argument '" + s + "': only one voyage file may be given");
+}
+
 VoyageArgs takeVoyageArgs(std::vector<std::string>& args)
 {
     VoyageArgs a;
