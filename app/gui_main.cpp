@@ -1,9 +1,9 @@
 // passage: the desktop planner. A thin front door: parses arguments and
 // hands over to passage_ui (the window, or a headless screenshot).
 
-#include "ui/AppFonts.h"
-#include "ui/MainWindow.h"
-#include "ui/Screenshot.h"
+#include "window/AppFonts.h"
+#include "window/MainWindow.h"
+#include "window/Screenshot.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -1,9 +1,9 @@
 // A full redraw of the map with every layer, as the window draws it.
 //   build/release/tests/bench/bench_map --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "map/MapRenderer.h"
+#include "panels/ResultsPanel.h"
 #include "plan/Planner.h"
-#include "ui/AppFonts.h"
-#include "ui/MapRenderer.h"
-#include "ui/ResultsPanel.h"
+#include "window/AppFonts.h"
 
 #include <QApplication>
 #include <benchmark/benchmark.h>

@@ -10,12 +10,12 @@
 #include "SyntheticForecast.h"
 #include "environment/GriddedEnvironment.h"
 #include "geo/Geodesy.h"
+#include "map/MapLegend.h"
+#include "map/MapRenderer.h"
+#include "map/MapStyle.h"
 #include "plan/ShipPosition.h"
 #include "search/RouteGraph.h"
-#include "ui/MainWindow.h"
-#include "ui/MapLegend.h"
-#include "ui/MapRenderer.h"
-#include "ui/MapStyle.h"
+#include "window/MainWindow.h"
 
 #include <QDragEnterEvent>
 #include <QDropEvent>

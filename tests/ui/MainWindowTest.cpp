@@ -2,9 +2,9 @@
 // the worker, compare the tables with core's own results; Cancel a slow run;
 // invalid input; stale results; picking on the map; files.
 
-#include "ui/MainWindow.h"
-#include "ui/MapStyle.h"
+#include "map/MapStyle.h"
 #include "plan/Planner.h"
+#include "window/MainWindow.h"
 
 #include <QElapsedTimer>
 #include <QFile>

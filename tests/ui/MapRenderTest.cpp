@@ -5,10 +5,10 @@
 
 #include "RenderChecker.h"
 
-#include "ui/MapRenderer.h"
-#include "ui/MapStyle.h"
-#include "ui/ResultsPanel.h"
 #include "geo/Geodesy.h"
+#include "map/MapRenderer.h"
+#include "map/MapStyle.h"
+#include "panels/ResultsPanel.h"
 #include "plan/Planner.h"
 #include "voyage/Voyage.h"
 

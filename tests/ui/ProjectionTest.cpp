@@ -1,5 +1,5 @@
-#include "ui/MapRenderer.h"
-#include "ui/MapViewport.h"
+#include "map/MapRenderer.h"
+#include "map/MapViewport.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // otherwise, also when CTest lists the tests at build time) with the
 // bundled font, then GoogleTest.
 
-#include "ui/AppFonts.h"
+#include "window/AppFonts.h"
 
 #include <QApplication>
 #include <gtest/gtest.h>

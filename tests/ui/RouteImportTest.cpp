@@ -3,12 +3,12 @@
 // evaluated on the worker exactly as core evaluates it; bad files end in an
 // error that names them.
 
-#include "ui/MainWindow.h"
-#include "ui/MapStyle.h"
+#include "map/MapStyle.h"
 #include "plan/Planner.h"
 #include "plan/RouteEvaluation.h"
 #include "routefiles/RouteReader.h"
 #include "routefiles/RouteWriter.h"
+#include "window/MainWindow.h"
 
 #include <QFile>
 #include <QSignalSpy>

@@ -1,0 +1,69 @@
+#pragma once
+
+#include "map/MapScene.h"
+
+#include <QImage>
+#include <QPainter>
+#include <QPolygonF>
+
+#include <atomic>
+#include <functional>
+
+namespace passage::ui {
+
+/// Paints a MapScene. The one drawing path used by the window, the PNG and
+/// SVG export, the headless screenshot and the screenshot tests; it needs
+/// no widget and runs on any thread.
+class MapRenderer {
+public:
+    /// Paints the whole map onto `painter` (an image or an SVG generator),
+    /// sized as scene.viewport.size(). Returns false when cancelled, which is
+    /// checked between layers and between raster rows.
+    static bool paint(QPainter& painter, const MapScene& scene, const std::atomic<bool>* cancel = nullptr);
+
+    /// Renders into a new ARGB32 image of the viewport's size at 96 DPI.
+    /// A null image when cancelled.
+    static QImage render(const MapScene& scene, const std::atomic<bool>* cancel = nullptr);
+
+    /// A route as painted: screen polyline (at the central copy of the
+    /// world), colour, and whether it is the selected one (drawn last).
+    struct DrawnRoute {
+        std::string strategy;
+        QPolygonF screen;
+        QColor colour;
+        bool selected = false;
+        bool imported = false;   ///< an imported route: drawn dash-dot
+    };
+    /// The ship marker of the time bar: a ring around this radius (white
+    /// inside 2 px less, the route's colour out to 2.5 px more) and a heading
+    /// line this long beyond it, in shipHeadingColour().
+    static constexpr double kShipMarkerRadius_px = 6.0;
+    static constexpr double kShipHeadingLine_px = 14.0;
+    static QColor shipHeadingColour(const QColor& route) { return route.darker(170); }
+    /// How far a route is moved aside where it shares waypoints with another.
+    static constexpr double kSharedRouteOffset_px = 5.0;
+    /// The routes of the scene's plan in painting order (the great-circle
+    /// baselines are left out unless selected; the selected route comes last).
+    static std::vector<DrawnRoute> drawnRoutes(const MapScene& scene);
+
+    /// The legs of the scene's grid that its limits close at the time shown
+    /// (any sample point of the leg beyond a limit, as the planner judges
+    /// them), with the limits each breaks (SeaLimits::broken bits).
+    struct ClosedLeg {
+        core::LatLon from;
+        core::LatLon to;
+        int broken = 0;
+    };
+    static std::vector<ClosedLeg> closedLegs(const MapScene& scene);
+
+    /// The route of a result as drawn: leg end points with longitudes
+    /// unwrapped around the central meridian.
+    static std::vector<core::LatLon> routePoints(const core::StrategyResult& result, double centralMeridian_deg);
+
+    /// Calls `draw(offset)` for each whole-turn offset (…, −360, 0, 360, …)
+    /// at which the longitude span [west, east] is visible.
+    static void forEachWorldCopy(const MapViewport& viewport, double west_deg, double east_deg,
+                                 const std::function<void(double offset_deg)>& draw);
+};
+
+} // namespace passage::ui

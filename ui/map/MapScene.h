@@ -1,0 +1,68 @@
+#pragma once
+
+#include "environment/Environment.h"
+#include "geo/LatLon.h"
+#include "grid/RouteGrid.h"
+#include "map/LandGeometry.h"
+#include "map/MapViewport.h"
+#include "plan/Planner.h"
+#include "search/RouteGraph.h"
+#include "voyage/Voyage.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace passage::ui {
+
+/// Which layers are drawn. Grid nodes are off by default: 800 dots hide
+/// the weather under them.
+struct MapLayers {
+    bool beaufort = true;
+    bool currents = true;
+    bool land = true;
+    bool graticule = true;
+    bool gridNodes = false;
+    bool greatCircle = true;
+    bool routes = true;
+    bool importedRoutes = true;   ///< only drawn once a route is imported
+    bool markers = true;
+    /// Where each route's ship is at the time on the time bar (drawn once
+    /// the time is past departure).
+    bool shipPositions = true;
+    /// Legs of the grid that the voyage's hard limits close at the time shown.
+    bool closedLegs = true;
+    bool legend = true;
+};
+
+/// Everything one picture of the map needs, copied out of the window (as
+/// QgsMapSettings is): plain values and shared pointers to immutable data,
+/// so a worker can draw it while the GUI keeps changing its own state.
+struct MapScene {
+    MapViewport viewport;
+    MapLayers layers;
+    std::shared_ptr<const LandGeometry> land;
+    core::EnvironmentPtr environment;
+    std::shared_ptr<const core::RouteGrid> grid;
+    std::shared_ptr<const core::Plan> plan;
+    /// Great circle to draw (the plan's, or the grid's before a run).
+    std::vector<core::LatLon> greatCircle;
+    std::string selectedStrategy;
+    core::Port departure;
+    core::Port arrival;
+    /// The voyage changed after the plan was made: routes are drawn faded.
+    bool stale = false;
+    /// The time shown, seconds after departure: the weather fields are
+    /// sampled at it and each route's ship is drawn where it is then.
+    double environmentTime_s = 0.0;
+    /// The voyage's departure (ISO 8601 UTC), empty when not given; a
+    /// forecast environment knows its own (GriddedEnvironment).
+    std::string departureTime;
+    /// The voyage's hard limits and the grid's legs to judge by them (built
+    /// once when the grid or the limits change; null without limits), to
+    /// show where the limits close legs.
+    core::SeaLimits limits;
+    std::shared_ptr<const core::RouteGraph> limitGraph;
+};
+
+} // namespace passage::ui

@@ -1,0 +1,102 @@
+#include "map/MapStyle.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace passage::ui::MapStyle {
+
+QColor beaufortColour(double beaufort)
+{
+    static const std::array<QRgb, 13> scale = {
+        0xffeef7fb, // 0 calm
+        0xffcbe7f3, // 1
+        0xffa4d8e6, // 2
+        0xff9fd6a9, // 3
+        0xffc7e38a, // 4
+        0xfff3e27a, // 5
+        0xfff8bb5a, // 6
+        0xfff08c42, // 7
+        0xffe35a33, // 8
+        0xffc73131, // 9
+        0xffa3264f, // 10
+        0xff80296f, // 11
+        0xff58287a, // 12 hurricane
+    };
+    if (!std::isfinite(beaufort))
+        return sea();
+    const int i = std::clamp(int(std::lround(beaufort)), 0, 12);
+    return QColor::fromRgba(scale[std::size_t(i)]);
+}
+
+QColor seaUnderBeaufort(double beaufort)
+{
+    const QColor s = sea();
+    const QColor b = beaufortColour(beaufort);
+    const double a = kBeaufortAlpha / 255.0;
+    auto mix = [a](int under, int over) { return int(std::lround(over * a + under * (1.0 - a))); };
+    return QColor(mix(s.red(), b.red()), mix(s.green(), b.green()), mix(s.blue(), b.blue()));
+}
+
+QColor sea() { return QColor(0xd6, 0xe6, 0xf2); }
+QColor land() { return QColor(0xe4, 0xdc, 0xc8); }
+QColor coast() { return QColor(0x8c, 0x80, 0x6a); }
+QColor graticule() { return QColor(0x55, 0x66, 0x77, 110); }
+QColor greatCircle() { return QColor(0xe0, 0x10, 0x10); }
+QColor closedLeg() { return QColor(0x90, 0x00, 0x30); }
+QColor currentArrow() { return QColor(0x1d, 0x3c, 0x5a); }
+QColor gridNode() { return QColor(0x40, 0x40, 0x40); }
+QColor selectedRoute() { return QColor(0x00, 0x3d, 0xe6); }
+QColor departure() { return QColor(0x10, 0x8a, 0x3c); }
+QColor arrival() { return QColor(0x9c, 0x12, 0x30); }
+
+bool isImportedStrategy(const std::string& strategy)
+{
+    return strategy.rfind("imported: ", 0) == 0;
+}
+
+QColor importedRoute()
+{
+    return QColor(0xf0, 0x6c, 0x00);
+}
+
+QColor strategyColour(const std::string& strategy)
+{
+    if (isImportedStrategy(strategy))
+        return importedRoute();
+    if (strategy == "fixed-speed")
+        return QColor(0xd0, 0x1c, 0x8b);
+    if (strategy == "fixed-rpm")
+        return QColor(0x1a, 0x1a, 0x1a);
+    if (strategy == "variable-rpm")
+        return QColor(0x0a, 0x8f, 0x8f);
+    if (strategy == "great-circle-fixed-speed")
+        return QColor(0xff, 0x8c, 0x00);
+    if (strategy == "great-circle-fixed-rpm")
+        return QColor(0xb0, 0x30, 0x30);
+    return QColor(0x66, 0x66, 0x66);
+}
+
+QString strategyLabel(const std::string& strategy)
+{
+    if (strategy == "fixed-speed")
+        return QStringLiteral("Fixed speed");
+    if (strategy == "fixed-rpm")
+        return QStringLiteral("Fixed rpm");
+    if (strategy == "variable-rpm")
+        return QStringLiteral("Variable rpm");
+    if (strategy == "great-circle-fixed-speed")
+        return QStringLiteral("Great circle, fixed speed");
+    if (strategy == "great-circle-fixed-rpm")
+        return QStringLiteral("Great circle, fixed rpm");
+    return QString::fromStdString(strategy);
+}
+
+bool isGreatCircleStrategy(const std::string& strategy)
+{
+    return strategy.rfind("great-circle", 0) == 0;
+}
+
+QString fontFamily() { return QStringLiteral("DejaVu Sans"); }
+
+} // namespace passage::ui::MapStyle

@@ -1,0 +1,270 @@
+#include "panels/ResultsPanel.h"
+
+#include "map/MapStyle.h"
+#include "panels/PositionEditor.h"
+#include "plan/ShipPosition.h"
+
+#include <QHeaderView>
+#include <QSignalBlocker>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace passage::ui {
+
+QString formatNumber(double value, int decimals)
+{
+    if (!std::isfinite(value))
+        return QStringLiteral("—");
+    return QString::number(value, 'f', decimals);
+}
+
+namespace {
+
+QTableWidgetItem* cell(const QString& text, bool number = true)
+{
+    auto* item = new QTableWidgetItem(text);
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+    item->setTextAlignment(number ? (Qt::AlignRight | Qt::AlignVCenter) : (Qt::AlignLeft | Qt::AlignVCenter));
+    return item;
+}
+
+void styleTable(QTableWidget* t)
+{
+    t->setSelectionBehavior(QAbstractItemView::SelectRows);
+    t->setSelectionMode(QAbstractItemView::SingleSelection);
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    t->verticalHeader()->setVisible(false);
+    t->verticalHeader()->setDefaultSectionSize(20);
+    t->horizontalHeader()->setHighlightSections(false);
+    t->setAlternatingRowColors(true);
+}
+
+} // namespace
+
+ResultsPanel::ResultsPanel(QWidget* parent)
+    : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 2, 4, 2);
+    stale_ = new QLabel(QStringLiteral("These results are stale: the voyage changed after the run. Optimise again."));
+    stale_->setObjectName(QStringLiteral("staleBanner"));
+    stale_->setStyleSheet(QStringLiteral("background: #fff1c2; color: #7a4a00; padding: 3px; border: 1px solid #e0b040;"));
+    stale_->setVisible(false);
+    layout->addWidget(stale_);
+
+    comparison_ = new QTableWidget(0, ColumnCount);
+    comparison_->setObjectName(QStringLiteral("comparisonTable"));
+    comparison_->setHorizontalHeaderLabels({QStringLiteral("Strategy"), QStringLiteral("Fuel (t)"),
+                                            QStringLiteral("CO₂ (t)"), QStringLiteral("ETA (h)"),
+                                            QStringLiteral("Rel. fuel (%)"), QStringLiteral("Speed or rpm"),
+                                            QStringLiteral("Distance (nm)")});
+    styleTable(comparison_);
+    comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    comparison_->horizontalHeader()->setStretchLastSection(false);
+
+    legs_ = new QTableWidget(0, 11);
+    legs_->setObjectName(QStringLiteral("legTable"));
+    legs_->setHorizontalHeaderLabels({QStringLiteral("Leg"), QStringLiteral("From"), QStringLiteral("ETA (h)"),
+                                      QStringLiteral("rpm"), QStringLiteral("STW (kn)"), QStringLiteral("SOG (kn)"),
+                                      QStringLiteral("BN"), QStringLiteral("Hs (m)"), QStringLiteral("Weather (°)"),
+                                      QStringLiteral("Current (m/s)"), QStringLiteral("Fuel (t)")});
+    styleTable(legs_);
+    legs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    legs_->horizontalHeader()->setStretchLastSection(true);
+
+    chart_ = new RouteChart;
+    notes_ = new QLabel;
+    notes_->setWordWrap(true);
+    notes_->setStyleSheet(QStringLiteral("color: #444;"));
+
+    auto* tables = new QSplitter(Qt::Vertical);
+    tables->addWidget(comparison_);
+    tables->addWidget(legs_);
+    tables->setStretchFactor(0, 0);
+    tables->setStretchFactor(1, 1);
+    auto* split = new QSplitter(Qt::Horizontal);
+    split->addWidget(tables);
+    split->addWidget(chart_);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 1);
+    // Room for the five strategies of the comparison at once; the legs scroll.
+    comparison_->setMinimumHeight(6 * 20 + 28);
+    tables->setSizes({6 * 20 + 28, 200});
+    split->setSizes({760, 460});
+    layout->addWidget(split, 1);
+    layout->addWidget(notes_);
+
+    connect(comparison_, &QTableWidget::itemSelectionChanged, this, [this] {
+        const auto rows = comparison_->selectionModel()->selectedRows();
+        if (rows.isEmpty() || !plan_)
+            return;
+        const int row = rows.front().row();
+        if (row < 0 || row >= int(plan_->results.size()))
+            return;
+        selected_ = plan_->results[std::size_t(row)].strategy;
+        fillLegs();
+        emit strategySelected(selected_);
+    });
+    connect(legs_, &QTableWidget::cellClicked, this, [this](int row, int) {
+        const core::StrategyResult* r = plan_ ? plan_->find(selected_) : nullptr;
+        if (r && row >= 0 && row < int(r->legs.size()))
+            emit legActivated(r->legs[std::size_t(row)].start_h);
+    });
+}
+
+void ResultsPanel::setTime_h(double time_h)
+{
+    time_h_ = time_h;
+    chart_->setTime_h(time_h);
+    const core::StrategyResult* r = plan_ ? plan_->find(selected_) : nullptr;
+    const auto ship = r ? core::shipPositionAt(*r, time_h) : std::nullopt;
+    if (!ship || !(time_h > 0.0)) {
+        legs_->clearSelection();
+        return;
+    }
+    const QSignalBlocker block(legs_);
+    legs_->selectRow(ship->leg);
+    legs_->scrollToItem(legs_->item(ship->leg, 0));
+}
+
+QString ResultsPanel::cellText(const core::StrategyResult& r, Column column)
+{
+    switch (column) {
+    case Strategy: return MapStyle::strategyLabel(r.strategy);
+    case Fuel: return r.feasible ? formatNumber(r.fuel_t, 1) : QStringLiteral("infeasible");
+    case Co2: return r.feasible ? formatNumber(r.co2_t, 1) : QStringLiteral("—");
+    case Eta: return r.feasible ? formatNumber(r.eta_h, 1) : QStringLiteral("—");
+    case RelativeFuel: return r.feasible ? formatNumber(r.relativeFuel_pct, 2) : QStringLiteral("—");
+    case SpeedOrRpm:
+        if (!r.feasible)
+            return QStringLiteral("—");
+        if (std::isfinite(r.speed_kn))
+            return QStringLiteral("%1 kn").arg(formatNumber(r.speed_kn, 1));
+        if (std::isfinite(r.rpm))
+            return QStringLiteral("%1 rpm").arg(formatNumber(r.rpm, 1));
+        if (!r.legs.empty()) {
+            double lo = r.legs.front().rpm, hi = lo;
+            for (const core::Leg& leg : r.legs) {
+                lo = std::min(lo, leg.rpm);
+                hi = std::max(hi, leg.rpm);
+            }
+            return QStringLiteral("%1–%2 rpm").arg(formatNumber(lo, 1), formatNumber(hi, 1));
+        }
+        return QStringLiteral("variable");
+    case Distance: return r.feasible ? formatNumber(r.distance_nm, 0) : QStringLiteral("—");
+    case ColumnCount: break;
+    }
+    return {};
+}
+
+std::string ResultsPanel::preferredStrategy(const core::Plan& plan)
+{
+    const core::StrategyResult* best = nullptr;
+    for (const core::StrategyResult& r : plan.results) {
+        if (!r.feasible || r.legs.empty() || MapStyle::isGreatCircleStrategy(r.strategy)
+            || MapStyle::isImportedStrategy(r.strategy))
+            continue;
+        if (!best || r.fuel_t < best->fuel_t)
+            best = &r;
+    }
+    if (!best)
+        for (const core::StrategyResult& r : plan.results)
+            if (r.feasible && !r.legs.empty())
+                return r.strategy;
+    return best ? best->strategy : std::string();
+}
+
+void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan)
+{
+    plan_ = std::move(plan);
+    const QSignalBlocker block(comparison_);
+    comparison_->clearContents();
+    comparison_->setRowCount(plan_ ? int(plan_->results.size()) : 0);
+    if (plan_) {
+        for (std::size_t i = 0; i < plan_->results.size(); ++i) {
+            const core::StrategyResult& r = plan_->results[i];
+            for (int c = 0; c < ColumnCount; ++c) {
+                QTableWidgetItem* item = cell(cellText(r, Column(c)), c != Strategy);
+                if (c == Strategy)
+                    item->setForeground(MapStyle::isGreatCircleStrategy(r.strategy) ? MapStyle::greatCircle()
+                                                                                    : MapStyle::strategyColour(r.strategy));
+                if (!r.feasible)
+                    item->setToolTip(QString::fromStdString(r.infeasibleReason));
+                else if (!r.notes.empty())
+                    item->setToolTip(QString::fromStdString(r.notes.front()));
+                comparison_->setItem(int(i), c, item);
+            }
+        }
+        QStringList notes;
+        for (const std::string& n : plan_->notes)
+            notes << QString::fromStdString(n);
+        notes_->setText(notes.join(QStringLiteral("  ·  ")));
+    } else {
+        notes_->clear();
+    }
+    selected_.clear();
+    if (plan_)
+        selectStrategy(preferredStrategy(*plan_));
+    else
+        fillLegs();
+}
+
+void ResultsPanel::selectStrategy(const std::string& strategy)
+{
+    if (!plan_)
+        return;
+    for (std::size_t i = 0; i < plan_->results.size(); ++i) {
+        if (plan_->results[i].strategy == strategy) {
+            comparison_->selectRow(int(i));
+            if (selected_ != strategy) {
+                selected_ = strategy;
+                fillLegs();
+                emit strategySelected(selected_);
+            }
+            return;
+        }
+    }
+}
+
+void ResultsPanel::fillLegs()
+{
+    const core::StrategyResult* r = plan_ ? plan_->find(selected_) : nullptr;
+    legs_->clearContents();
+    legs_->setRowCount(r ? int(r->legs.size()) : 0);
+    if (r) {
+        for (std::size_t i = 0; i < r->legs.size(); ++i) {
+            const core::Leg& leg = r->legs[i];
+            const int row = int(i);
+            legs_->setItem(row, 0, cell(QString::number(i + 1)));
+            legs_->setItem(row, 1, cell(formatPosition(leg.from), false));
+            legs_->setItem(row, 2, cell(formatNumber(leg.start_h + leg.duration_h, 1)));
+            legs_->setItem(row, 3, cell(formatNumber(leg.rpm, 1)));
+            legs_->setItem(row, 4, cell(formatNumber(leg.stw_kn, 2)));
+            legs_->setItem(row, 5, cell(formatNumber(leg.sog_kn, 2)));
+            QTableWidgetItem* bn = cell(formatNumber(leg.beaufort, 0));
+            if (leg.outsideMethodRange)
+                bn->setToolTip(QStringLiteral("BN above 6: outside the range of Kwon's method"));
+            legs_->setItem(row, 6, bn);
+            QTableWidgetItem* hs = cell(formatNumber(leg.waveHeight_m, 1));
+            if (std::isfinite(leg.wavePeriod_s))
+                hs->setToolTip(QStringLiteral("Highest significant wave height on the leg; mean period %1 s")
+                                   .arg(formatNumber(leg.wavePeriod_s, 1)));
+            legs_->setItem(row, 7, hs);
+            legs_->setItem(row, 8, cell(formatNumber(leg.weatherAngle_deg, 0)));
+            legs_->setItem(row, 9, cell(formatNumber(leg.current_mps, 2)));
+            legs_->setItem(row, 10, cell(formatNumber(leg.fuel_t, 2)));
+        }
+    }
+    chart_->setResult(r);
+    setTime_h(time_h_);
+}
+
+void ResultsPanel::setStale(bool stale)
+{
+    stale_->setVisible(stale && plan_);
+}
+
+} // namespace passage::ui

@@ -1,0 +1,64 @@
+#pragma once
+
+#include "panels/RouteChart.h"
+#include "plan/Planner.h"
+
+#include <QLabel>
+#include <QTableWidget>
+#include <QWidget>
+
+#include <memory>
+#include <string>
+
+namespace passage::ui {
+
+/// The answers of a run: the comparison of strategies (the paper's Table 5),
+/// the legs of the selected route, and its rpm/speed chart.
+class ResultsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ResultsPanel(QWidget* parent = nullptr);
+
+    void setPlan(std::shared_ptr<const core::Plan> plan);
+    void setStale(bool stale);
+    /// Selects a strategy's row (and shows its legs and chart).
+    void selectStrategy(const std::string& strategy);
+    /// The time bar moved: mark the leg the selected route's ship is on
+    /// (its row selected and scrolled to) and the time on the chart.
+    void setTime_h(double time_h);
+    const std::string& selectedStrategy() const { return selected_; }
+
+    QTableWidget* comparisonTable() const { return comparison_; }
+    QTableWidget* legTable() const { return legs_; }
+    RouteChart* chart() const { return chart_; }
+    QLabel* staleBanner() const { return stale_; }
+
+    /// Column order of the comparison table.
+    enum Column { Strategy, Fuel, Co2, Eta, RelativeFuel, SpeedOrRpm, Distance, ColumnCount };
+    /// The text a comparison cell shows for a result (tests compare against it).
+    static QString cellText(const core::StrategyResult& result, Column column);
+    /// The strategy the panel selects first: the lowest fuel among the routed ones.
+    static std::string preferredStrategy(const core::Plan& plan);
+
+signals:
+    void strategySelected(const std::string& strategy);
+    /// The user clicked a leg: hours after departure at which it starts.
+    void legActivated(double start_h);
+
+private:
+    void fillLegs();
+    double time_h_ = 0.0;
+
+    std::shared_ptr<const core::Plan> plan_;
+    std::string selected_;
+    QLabel* stale_;
+    QLabel* notes_;
+    QTableWidget* comparison_;
+    QTableWidget* legs_;
+    RouteChart* chart_;
+};
+
+/// A number with fixed decimals, or "—" when it is not finite.
+QString formatNumber(double value, int decimals);
+
+} // namespace passage::ui

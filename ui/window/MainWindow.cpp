@@ -1,0 +1,652 @@
+#include "window/MainWindow.h"
+
+#include "environment/GriddedEnvironment.h"
+#include "environment/UtcTime.h"
+#include "map/MapLegend.h"
+#include "map/MapStyle.h"
+#include "panels/PositionEditor.h"
+#include "util/Error.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QVBoxLayout>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <cmath>
+#include <limits>
+
+namespace passage::ui {
+
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent)
+    , options_(options)
+{
+    setWindowTitle(QStringLiteral("Passage — weather routing planner"));
+    setWindowIcon(QIcon(QStringLiteral(":/passage/icons/passage.svg")));
+    setObjectName(QStringLiteral("passageMainWindow"));
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks);
+    QString portError;
+    ports_ = PortList::loadBundled(&portError);
+
+    // The map with the time bar under it.
+    auto* centre = new QWidget(this);
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    map_ = new MapWidget(centre);
+    map_->setObjectName(QStringLiteral("map"));
+    timeBar_ = new TimeBar(centre);
+    centreLayout->addWidget(map_, 1);
+    centreLayout->addWidget(timeBar_);
+    setCentralWidget(centre);
+    setAcceptDrops(true);
+    job_ = new OptimiseJob(this);
+
+    voyagePanel_ = new VoyagePanel(ports_);
+    // Wide enough for a port, its coordinates and the Pick button on one line.
+    voyagePanel_->setMinimumWidth(372);
+    auto* voyageDock = new QDockWidget(QStringLiteral("Voyage"), this);
+    voyageDock->setObjectName(QStringLiteral("voyageDock"));
+    voyageDock->setWidget(voyagePanel_);
+    voyageDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::LeftDockWidgetArea, voyageDock);
+
+    layers_ = new LayerPanel;
+    auto* layerDock = new QDockWidget(QStringLiteral("Layers"), this);
+    layerDock->setObjectName(QStringLiteral("layerDock"));
+    layerDock->setWidget(layers_);
+    layerDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::RightDockWidgetArea, layerDock);
+
+    results_ = new ResultsPanel;
+    auto* resultsDock = new QDockWidget(QStringLiteral("Results"), this);
+    resultsDock->setObjectName(QStringLiteral("resultsDock"));
+    resultsDock->setWidget(results_);
+    resultsDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::BottomDockWidgetArea, resultsDock);
+    // The voyage panel keeps the full height on the left; the results take
+    // the whole width under the map and the (short) layer list.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    resizeDocks({voyageDock, layerDock}, {380, 175}, Qt::Horizontal);
+    resizeDocks({resultsDock}, {330}, Qt::Vertical);
+
+    cursorLabel_ = new QLabel(QStringLiteral("Move the pointer over the map"));
+    cursorLabel_->setObjectName(QStringLiteral("cursorLabel"));
+    statusBar()->addWidget(cursorLabel_, 1);
+
+    buildMenus();
+    QMenu* docks = menuBar()->addMenu(QStringLiteral("&Panels"));
+    docks->addAction(voyageDock->toggleViewAction());
+    docks->addAction(layerDock->toggleViewAction());
+    docks->addAction(resultsDock->toggleViewAction());
+
+    connect(voyagePanel_, &VoyagePanel::edited, this, &MainWindow::onVoyageEdited);
+    connect(voyagePanel_, &VoyagePanel::presetRequested, this, [this](const QString& name) {
+        loadPreset(name);
+        setStale(plan_ != nullptr);
+    });
+    connect(voyagePanel_, &VoyagePanel::optimiseRequested, this, &MainWindow::startOptimisation);
+    connect(voyagePanel_, &VoyagePanel::addForecastRequested, this, [this] {
+        QSettings settings;
+        const QStringList paths = QFileDialog::getOpenFileNames(
+            this, QStringLiteral("Open forecast files"), settings.value(QStringLiteral("files/lastDir")).toString(),
+            forecastFileFilter());
+        if (!paths.isEmpty()) {
+            settings.setValue(QStringLiteral("files/lastDir"), QFileInfo(paths.first()).absolutePath());
+            openForecastFiles(paths);
+        }
+    });
+    connect(timeBar_, &TimeBar::timeChanged, this, [this](double time_h) {
+        map_->setEnvironmentTime(time_h * 3600.0);
+        results_->setTime_h(time_h);
+        if (lastCursor_)
+            onCursor(*lastCursor_);
+    });
+    connect(voyagePanel_, &VoyagePanel::cancelRequested, this, &MainWindow::cancelOptimisation);
+    connect(voyagePanel_, &VoyagePanel::pickRequested, this, [this](bool departure) {
+        pickTarget_ = departure ? 1 : 2;
+        map_->setCursor(Qt::CrossCursor);
+        statusBar()->showMessage(
+            QStringLiteral("Click on the map to set the %1").arg(departure ? QStringLiteral("departure") : QStringLiteral("arrival")));
+    });
+    connect(layers_, &LayerPanel::layersChanged, map_, &MapWidget::setLayers);
+    connect(layers_, &LayerPanel::projectionChanged, map_, &MapWidget::setProjection);
+    connect(layers_, &LayerPanel::resetViewRequested, map_, &MapWidget::resetView);
+    connect(map_, &MapWidget::cursorMoved, this, &MainWindow::onCursor);
+    connect(map_, &MapWidget::cursorLeft, this, [this] {
+        lastCursor_.reset();
+        cursorLabel_->setText(QString());
+    });
+    connect(map_, &MapWidget::clicked, this, &MainWindow::onMapClicked);
+    connect(results_, &ResultsPanel::legActivated, this, [this](double start_h) {
+        // The first step of the bar on the leg, not the nearest (which may fall on the leg before).
+        timeBar_->setTime_h(std::ceil(start_h * TimeBar::kStepsPerHour - 1e-9) / TimeBar::kStepsPerHour);
+    });
+    connect(results_, &ResultsPanel::strategySelected, this,
+            [this](const std::string& s) { map_->setSelectedStrategy(s); });
+    connect(job_, &OptimiseJob::progress, voyagePanel_, &VoyagePanel::setProgress);
+    connect(job_, &OptimiseJob::finished, this, &MainWindow::onOptimised);
+    connect(job_, &OptimiseJob::evaluationFinished, this, &MainWindow::onRouteEvaluated);
+    connect(job_, &OptimiseJob::workerStopped, this, [this](double latency_s) {
+        if (!job_->isRunning())
+            statusBar()->showMessage(
+                QStringLiteral("Cancelled; the solver stopped %1 ms after Cancel").arg(latency_s * 1000.0, 0, 'f', 0),
+                10000);
+    });
+
+    QString landError;
+    map_->setLand(LandGeometry::loadDefault(&landError, &landMask_));
+    if (!landError.isEmpty())
+        statusBar()->showMessage(QStringLiteral("No land drawn: %1").arg(landError), 10000);
+    if (!portError.isEmpty())
+        statusBar()->showMessage(portError, 10000);
+
+    loadPreset(QStringLiteral("paper"));
+    resize(1600, 1000);
+    if (options_.rememberLayout)
+        restoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus()
+{
+    buildFileMenu(menuBar()->addMenu(QStringLiteral("&File")));
+
+    QMenu* voyage = menuBar()->addMenu(QStringLiteral("&Voyage"));
+    QAction* run = voyage->addAction(QStringLiteral("&Optimise"), this, &MainWindow::startOptimisation);
+    run->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    QAction* stop = voyage->addAction(QStringLiteral("&Cancel optimisation"), this, &MainWindow::cancelOptimisation);
+    stop->setShortcut(QKeySequence(Qt::Key_Escape));
+    voyage->addSeparator();
+    for (const std::string& name : core::voyagePresetNames()) {
+        const QString preset = QString::fromStdString(name);
+        voyage->addAction(QStringLiteral("Load preset “%1”").arg(preset), this, [this, preset] {
+            loadPreset(preset);
+            setStale(plan_ != nullptr);
+        });
+    }
+
+    QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
+    auto* projections = new QActionGroup(this);
+    for (ProjectionKind kind : {ProjectionKind::Mercator, ProjectionKind::Equirectangular}) {
+        QAction* a = view->addAction(projectionName(kind));
+        a->setCheckable(true);
+        a->setChecked(kind == ProjectionKind::Mercator);
+        a->setShortcut(kind == ProjectionKind::Mercator ? QKeySequence(Qt::CTRL | Qt::Key_M)
+                                                        : QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+        projections->addAction(a);
+        connect(a, &QAction::triggered, this, [this, kind] {
+            layers_->setProjection(kind);
+            map_->setProjection(kind);
+        });
+    }
+    view->addSeparator();
+    view->addAction(QStringLiteral("&Whole voyage"), QKeySequence(Qt::CTRL | Qt::Key_0), map_, &MapWidget::resetView);
+    view->addAction(QStringLiteral("Zoom &in"), QKeySequence::ZoomIn, this, [this] { map_->zoomBy(1.25); });
+    view->addAction(QStringLiteral("Zoom &out"), QKeySequence::ZoomOut, this, [this] { map_->zoomBy(0.8); });
+    QAction* grid = view->addAction(QStringLiteral("&Grid nodes"));
+    grid->setCheckable(true);
+    grid->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+    connect(grid, &QAction::toggled, this, [this](bool on) {
+        MapLayers l = layers_->layers();
+        l.gridNodes = on;
+        layers_->setLayers(l);
+        map_->setLayers(l);
+    });
+
+    QMenu* help = menuBar()->addMenu(QStringLiteral("&Help"));
+    help->addAction(QStringLiteral("&About Passage"), this, [this] {
+        QMessageBox::about(this, QStringLiteral("About Passage"),
+                           QStringLiteral("<b>Passage</b> %1<br>Weather routing for ships after Park &amp; Kim: "
+                                          "fixed speed, fixed rpm and variable rpm over a grid around the great "
+                                          "circle.<br>Land: Natural Earth (public domain). Font: DejaVu Sans.")
+                               .arg(QStringLiteral(PASSAGE_VERSION)));
+    });
+}
+
+bool MainWindow::loadPreset(const QString& name)
+{
+    try {
+        const core::Voyage v = core::voyageFromJson(core::voyagePresetJson(name.toStdString()), name.toStdString());
+        voyagePanel_->setVoyage(v);
+        voyagePath_.clear();
+        updatePreview(v);
+        map_->resetView();
+        return true;
+    } catch (const std::exception& e) {
+        showError(QStringLiteral("Preset"), QStringLiteral("Preset “%1”: %2").arg(name, QString::fromStdString(e.what())));
+        return false;
+    }
+}
+
+std::string MainWindow::environmentKey(const core::Voyage& v, bool withDeparture)
+{
+    // Everything makeEnvironment() reads: the environment object, the
+    // folder relative file names start from and the departure time.
+    return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.baseDirectory +
+           (withDeparture ? "|" + v.departureTime : std::string());
+}
+
+void MainWindow::setPreviewEnvironment(const core::Voyage& v, core::EnvironmentPtr environment)
+{
+    previewEnvironment_ = std::move(environment);
+    previewEnvironmentKey_ = environmentKey(v, true);
+    previewFilesKey_ = environmentKey(v, false);
+    map_->setEnvironment(previewEnvironment_);
+}
+
+QString MainWindow::updatePreview(const core::Voyage& v)
+{
+    map_->setEndpoints(v.departure, v.arrival);
+    map_->setDepartureTime(v.departureTime);
+    map_->setLimits(v.limits, v.environment.samplesPerLeg);
+    previewTimeLimit_h_ = v.timeLimit_h;
+    QString environmentError;
+    // Forecast files are read again only when the environment's settings
+    // change, not on every keystroke elsewhere in the form; a new departure
+    // time over the same files reuses the fields already read.
+    const std::string key = environmentKey(v, true);
+    if (key != previewEnvironmentKey_ || !previewEnvironment_) {
+        try {
+            const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
+            const auto departure = core::parseIsoUtc(v.departureTime);
+            setPreviewEnvironment(v, gridded && departure && environmentKey(v, false) == previewFilesKey_
+                                         ? gridded->withDepartureTime(*departure)
+                                         : core::makeEnvironment(v));
+        } catch (const std::exception& e) {
+            environmentError = QString::fromStdString(e.what());
+            // Never show a field the voyage no longer asks for.
+            previewEnvironment_.reset();
+            previewEnvironmentKey_.clear();
+            previewFilesKey_.clear();
+            map_->setEnvironment(nullptr);
+            statusBar()->showMessage(QStringLiteral("Environment: %1").arg(environmentError), 10000);
+        }
+    }
+    try {
+        auto grid = std::make_shared<const core::RouteGrid>(v.departure.position, v.arrival.position, v.grid);
+        map_->setGreatCircle(grid->greatCircle());
+        map_->setGrid(std::move(grid));
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
+    }
+    if (environmentError.isEmpty())
+        checkForecastCoverage(v);
+    updateTimeBar();
+    return environmentError;
+}
+
+void MainWindow::checkForecastCoverage(const core::Voyage& v)
+{
+    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
+    const auto& grid = map_->scene().grid;
+    if (!gridded || !grid)
+        return;
+    try {
+        // The planner's own check, on the corridor it will use.
+        std::vector<core::LatLon> corridor;
+        for (int k = 0; k <= grid->stages(); ++k)
+            for (int i = grid->minLateral(k); i <= grid->maxLateral(k); ++i)
+                if (!landMask_ || !landMask_->isLand(grid->node(k, i)))   // as the planner, sea nodes only
+                    corridor.push_back(grid->node(k, i));
+        gridded->requireCoverage(corridor, 0.0, v.timeLimit_h * 3600.0);
+    } catch (const std::exception& e) {
+        const QString why = QString::fromStdString(e.what());
+        voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1").arg(why), true);
+        statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(why), 10000);
+    }
+}
+
+void MainWindow::updateTimeBar()
+{
+    const core::EnvironmentPtr& env = map_->scene().environment;
+    double span_h = plan_ ? plan_->voyage.timeLimit_h : previewTimeLimit_h_;
+    if (shownPlan_)
+        for (const core::StrategyResult& r : shownPlan_->results)
+            if (r.feasible && std::isfinite(r.eta_h))
+                span_h = std::max(span_h, r.eta_h);
+    timeBar_->setSpan_h(span_h);
+    timeBar_->setDeparture(MapLegend::departureUtc(map_->scene()));
+    timeBar_->setTimeDependent(env && env->timeDependent());
+    map_->setEnvironmentTime(timeBar_->time_h() * 3600.0);
+}
+
+QString MainWindow::forecastFileFilter()
+{
+    return QStringLiteral("Forecasts (*.grib2 *.grb2 *.grib *.grb *.grib1 *.grb1 *.nc *.nc4);;All files (*)");
+}
+
+bool MainWindow::isForecastFile(const QString& path)
+{
+    static const QStringList suffixes = {QStringLiteral("grib2"), QStringLiteral("grb2"), QStringLiteral("grib"),
+                                         QStringLiteral("grb"),   QStringLiteral("grib1"), QStringLiteral("grb1"),
+                                         QStringLiteral("nc"),    QStringLiteral("nc4")};
+    return suffixes.contains(QFileInfo(path).suffix().toLower());
+}
+
+bool MainWindow::openForecastFiles(const QStringList& paths)
+{
+    const QString title = QStringLiteral("Open forecast files");
+    if (paths.isEmpty())
+        return false;
+    for (const QString& path : paths)
+        if (!QFileInfo(path).isFile()) {
+            showError(title, QStringLiteral("%1: no such file; expected a GRIB or NetCDF forecast").arg(path));
+            return false;
+        }
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        // The forecast is read with the voyage's other settings (departure
+        // time, BN source): they must be valid first.
+        showError(title, QStringLiteral("%1: not opened, the voyage is not valid:\n• %2")
+                             .arg(paths.join(QStringLiteral(", ")), problems.join(QStringLiteral("\n• "))));
+        return false;
+    }
+    // The panel composes the voyage with the files, as it will for the run;
+    // they are read (all together) before anything else changes, and the
+    // panel goes back to what it was when they cannot be used.
+    voyagePanel_->addForecastFiles(paths);
+    const auto now = voyagePanel_->voyage(&problems);
+    core::EnvironmentPtr env;
+    try {
+        if (!now)
+            throw core::InputError(problems.join(QStringLiteral("; ")).toStdString());
+        env = core::makeEnvironment(*now);
+    } catch (const std::exception& e) {
+        voyagePanel_->setVoyage(*v);
+        const QString why = QString::fromStdString(e.what());
+        bool named = false;
+        for (const QString& path : paths)
+            named = named || why.contains(QFileInfo(path).fileName());
+        showError(title, named ? why : QStringLiteral("%1: %2").arg(paths.join(QStringLiteral(", ")), why));
+        return false;
+    }
+    setPreviewEnvironment(*now, env);   // the preview takes what was just read
+    voyagePanel_->showMessage(QString(), false);
+    updatePreview(*now);
+    setStale(plan_ != nullptr);
+    statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
+    return true;
+}
+
+bool MainWindow::openDroppedFiles(const QStringList& paths)
+{
+    static const QStringList routeSuffixes = {QStringLiteral("rtz"), QStringLiteral("rtzp"), QStringLiteral("gpx"),
+                                              QStringLiteral("geojson"), QStringLiteral("kml"), QStringLiteral("csv")};
+    QStringList forecasts;
+    for (const QString& path : paths) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (isForecastFile(path) || suffix == QLatin1String("json") || routeSuffixes.contains(suffix))
+            continue;
+        showError(QStringLiteral("Open dropped files"),
+                  QStringLiteral("%1: not a file Passage opens; expected a forecast (.grib2, .grb2, .grib, .grb, "
+                                 ".nc, .nc4), a voyage (.json) or a route (.rtz, .gpx, .geojson, .kml, .csv)")
+                      .arg(path));
+        return false;
+    }
+    bool ok = true;
+    for (const QString& path : paths) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (isForecastFile(path))
+            forecasts << path;
+        else if (suffix == QLatin1String("json"))
+            ok = openVoyageFile(path) && ok;
+        else
+            ok = importRoute(path) && ok;
+    }
+    if (!forecasts.isEmpty())
+        ok = openForecastFiles(forecasts) && ok;
+    return ok;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    const QMimeData* mime = event->mimeData();
+    bool local = mime->hasUrls();
+    for (const QUrl& url : mime->urls())
+        local = local && url.isLocalFile();
+    if (local)
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    if (paths.isEmpty())
+        return;
+    event->acceptProposedAction();
+    openDroppedFiles(paths);
+}
+
+void MainWindow::onVoyageEdited()
+{
+    if (plan_)
+        setStale(true);
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        voyagePanel_->showMessage(problems.join(QLatin1Char('\n')), true);
+        return;
+    }
+    voyagePanel_->showMessage(QString(), false);
+    updatePreview(*v);
+}
+
+void MainWindow::setStale(bool stale)
+{
+    stale_ = stale && plan_;
+    map_->setStale(stale_);
+    results_->setStale(stale_);
+}
+
+bool MainWindow::startOptimisation()
+{
+    if (job_->isRunning()) {
+        statusBar()->showMessage(QStringLiteral("An optimisation is already running"), 4000);
+        return false;
+    }
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        voyagePanel_->showMessage(problems.join(QLatin1Char('\n')), true);
+        showError(QStringLiteral("Cannot optimise"),
+                  QStringLiteral("The voyage is not valid:\n• %1").arg(problems.join(QStringLiteral("\n• "))));
+        return false;
+    }
+    voyagePanel_->showMessage(QString(), false);
+    voyagePanel_->setRunning(true);
+    statusBar()->showMessage(QStringLiteral("Optimising %1 → %2…")
+                                 .arg(QString::fromStdString(v->departure.name), QString::fromStdString(v->arrival.name)));
+    job_->start(*v);
+    emit optimisationStarted();
+    return true;
+}
+
+void MainWindow::cancelOptimisation()
+{
+    if (job_->isRunning()) {
+        job_->cancel();
+        statusBar()->showMessage(QStringLiteral("Cancelling…"));
+    }
+}
+
+void MainWindow::onOptimised(const OptimiseOutcome& out)
+{
+    voyagePanel_->setRunning(false);
+    if (out.cancelled) {
+        voyagePanel_->setProgress(0.0, QStringLiteral("cancelled"));
+        statusBar()->showMessage(QStringLiteral("Cancelled"), 10000);
+        emit optimisationFinished(false);
+        return;
+    }
+    if (!out.ok()) {
+        voyagePanel_->setProgress(0.0, QStringLiteral("failed"));
+        showError(QStringLiteral("Optimisation failed"), out.error);
+        emit optimisationFinished(false);
+        return;
+    }
+    plan_ = out.plan;
+    planner_ = out.planner;
+    // The map shows what the run used: its environment and its grid (with
+    // nodes on land marked), through an aliasing pointer that keeps the
+    // planner alive.
+    map_->setEnvironment(planner_->environment());
+    map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
+    map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
+    map_->setDepartureTime(plan_->voyage.departureTime);
+    map_->setLimits(plan_->voyage.limits, plan_->voyage.environment.samplesPerLeg);
+    showPlan();
+    setStale(false);
+    voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
+    statusBar()->showMessage(QStringLiteral("Optimised %1 strategies in %2 s")
+                                 .arg(plan_->results.size())
+                                 .arg(out.elapsed_s, 0, 'f', 2),
+                             10000);
+    emit optimisationFinished(true);
+}
+
+void MainWindow::showPlan()
+{
+    if (!plan_ && imported_.empty()) {
+        shownPlan_.reset();
+    } else {
+        auto shown = std::make_shared<core::Plan>(plan_ ? *plan_ : core::Plan{});
+        if (!plan_ && importVoyage_)
+            shown->voyage = *importVoyage_;
+        // Relative fuel as in the plan: against its great circle at fixed rpm.
+        const core::StrategyResult* reference = shown->find("great-circle-fixed-rpm");
+        const double referenceFuel_t =
+            reference && reference->feasible ? reference->fuel_t : std::numeric_limits<double>::quiet_NaN();
+        for (const auto& r : imported_) {
+            core::StrategyResult row = *r;
+            row.relativeFuel_pct = std::isfinite(referenceFuel_t) && row.feasible
+                ? 100.0 * row.fuel_t / referenceFuel_t
+                : std::numeric_limits<double>::quiet_NaN();
+            shown->results.push_back(std::move(row));
+        }
+        shownPlan_ = std::move(shown);
+    }
+    map_->setPlan(shownPlan_);
+    results_->setPlan(shownPlan_);
+    map_->setSelectedStrategy(results_->selectedStrategy());
+    updateTimeBar();
+}
+
+void MainWindow::onCursor(const core::LatLon& p)
+{
+    lastCursor_ = p;
+    QString text = formatPosition(p, 2);
+    const core::EnvironmentPtr& env = map_->scene().environment;
+    if (landMask_ && landMask_->isLand(p)) {
+        text += QStringLiteral("    land");
+    } else if (env) {
+        const core::Conditions c = env->at(p, map_->scene().environmentTime_s);
+        if (std::isfinite(c.beaufort))
+            text += QStringLiteral("    BN %1").arg(c.beaufort, 0, 'f', std::floor(c.beaufort) == c.beaufort ? 0 : 1);
+        if (std::isfinite(c.weatherFrom_deg))
+            text += QStringLiteral(" from %1°").arg(c.weatherFrom_deg, 3, 'f', 0, QLatin1Char('0'));
+        if (std::isfinite(c.waveHeight_m))
+            text += QStringLiteral("    Hs %1 m").arg(c.waveHeight_m, 0, 'f', 1);
+        if (std::isfinite(c.wavePeriod_s))
+            text += QStringLiteral(", period %1 s").arg(c.wavePeriod_s, 0, 'f', 1);
+        const double speed = std::hypot(c.currentEast_mps, c.currentNorth_mps);
+        if (std::isfinite(speed)) {
+            const double towards = core::normaliseBearing(std::atan2(c.currentEast_mps, c.currentNorth_mps) * core::kRadToDeg);
+            text += speed < 1e-3 ? QStringLiteral("    current 0.00 m/s")
+                                 : QStringLiteral("    current %1 m/s (%2 kn) towards %3°")
+                                       .arg(speed, 0, 'f', 2)
+                                       .arg(speed / core::kMpsPerKnot, 0, 'f', 2)
+                                       .arg(towards, 3, 'f', 0, QLatin1Char('0'));
+        }
+    }
+    cursorLabel_->setText(text);
+}
+
+void MainWindow::onMapClicked(const core::LatLon& p)
+{
+    if (pickTarget_ == 0)
+        return;
+    PositionEditor* editor = pickTarget_ == 1 ? voyagePanel_->departureEditor() : voyagePanel_->arrivalEditor();
+    pickTarget_ = 0;
+    map_->setCursor(Qt::OpenHandCursor);
+    editor->setPicked(p);
+    statusBar()->showMessage(QStringLiteral("Set to %1").arg(formatPosition(p)), 4000);
+}
+
+void MainWindow::showError(const QString& title, const QString& message)
+{
+    lastError_ = message;
+    statusBar()->showMessage(message.section(QLatin1Char('\n'), 0, 0), 10000);
+    if (!options_.messageBoxes)
+        return;
+    // Window-modal and non-blocking, so a running job and the tests go on.
+    auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setObjectName(QStringLiteral("errorBox"));
+    box->open();
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // Layers as a string of 0/1 in MapLayers order; a missing or short
+    // value leaves the defaults.
+    const QString bits = settings.value(QStringLiteral("map/layers")).toString();
+    MapLayers l = layers_->layers();
+    bool* flags[] = {&l.beaufort, &l.currents, &l.land, &l.graticule, &l.gridNodes,
+                     &l.greatCircle, &l.routes, &l.markers, &l.legend, &l.shipPositions, &l.closedLegs};
+    if (bits.size() == int(std::size(flags))) {
+        for (int i = 0; i < bits.size(); ++i)
+            *flags[i] = bits[i] == QLatin1Char('1');
+        layers_->setLayers(l);
+        map_->setLayers(l);
+    }
+    if (settings.value(QStringLiteral("map/projection")).toString() == projectionName(ProjectionKind::Equirectangular)) {
+        layers_->setProjection(ProjectionKind::Equirectangular);
+        map_->setProjection(ProjectionKind::Equirectangular);
+    }
+}
+
+void MainWindow::saveLayout()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    const MapLayers l = layers_->layers();
+    QString bits;
+    for (bool b : {l.beaufort, l.currents, l.land, l.graticule, l.gridNodes, l.greatCircle, l.routes, l.markers, l.legend, l.shipPositions, l.closedLegs})
+        bits += b ? QLatin1Char('1') : QLatin1Char('0');
+    settings.setValue(QStringLiteral("map/layers"), bits);
+    settings.setValue(QStringLiteral("map/projection"), projectionName(map_->scene().viewport.projectionKind()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (job_->isRunning()) {
+        job_->cancel();
+        job_->waitForFinished();
+    }
+    if (options_.rememberLayout)
+        saveLayout();
+    event->accept();
+}
+
+} // namespace passage::ui

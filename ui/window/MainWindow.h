@@ -1,0 +1,172 @@
+#pragma once
+
+#include "map/MapWidget.h"
+#include "panels/LayerPanel.h"
+#include "panels/PortList.h"
+#include "panels/ResultsPanel.h"
+#include "panels/TimeBar.h"
+#include "panels/VoyagePanel.h"
+#include "window/OptimiseJob.h"
+
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace passage::ui {
+
+struct MainWindowOptions {
+    /// Restore and save window geometry and dock layout with QSettings;
+    /// off for screenshots and tests so they do not depend on the user's.
+    bool rememberLayout = true;
+    /// Show errors in message boxes; off for the headless screenshot, which
+    /// reports them on stderr instead.
+    bool messageBoxes = true;
+
+    /// Neither: for the headless screenshot and the tests, which must not
+    /// depend on the user's layout nor wait on a modal box.
+    static MainWindowOptions headless()
+    {
+        MainWindowOptions o;
+        o.rememberLayout = false;
+        o.messageBoxes = false;
+        return o;
+    }
+};
+
+/// The planner's window: the map in the middle, the voyage panel on the
+/// left, layers on the right, results below. It composes the panels and
+/// moves data between them and the optimisation job; the file menu lives in
+/// MainWindowFiles.cpp.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const MainWindowOptions& options = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    MapWidget* map() const { return map_; }
+    VoyagePanel* voyagePanel() const { return voyagePanel_; }
+    ResultsPanel* resultsPanel() const { return results_; }
+    LayerPanel* layerPanel() const { return layers_; }
+    OptimiseJob* optimiseJob() const { return job_; }
+    TimeBar* timeBar() const { return timeBar_; }
+    const std::shared_ptr<const core::Plan>& plan() const { return plan_; }
+    /// What the map and the results table show: the plan's results followed
+    /// by those of the imported routes (null when there is neither).
+    const std::shared_ptr<const core::Plan>& shownPlan() const { return shownPlan_; }
+    /// The evaluations of the imported routes, in import order.
+    const std::vector<std::shared_ptr<const core::StrategyResult>>& importedResults() const { return imported_; }
+    bool resultsStale() const { return stale_; }
+    /// The last error shown (message box or status), for tests and the CLI.
+    const QString& lastError() const { return lastError_; }
+
+    /// Shows a built-in voyage ("paper", "paper-smooth").
+    bool loadPreset(const QString& name);
+    /// Shows a voyage read from a file; false and an error naming the file.
+    bool openVoyageFile(const QString& path);
+    bool saveVoyageFile(const QString& path);
+    /// File → Open forecast files…: adds GRIB/NetCDF files to the voyage's
+    /// environment after reading them (all together, as the run will).
+    /// False, with an error naming the file and nothing changed, when a file
+    /// cannot be used. A forecast that does not cover the voyage's corridor
+    /// or time window is kept, with a warning saying what is missing.
+    bool openForecastFiles(const QStringList& paths);
+    /// Files dropped on the window, by kind: forecasts (.grib2, .grb2, .grib,
+    /// .grb, .nc, .nc4), a voyage (.json) or routes to import (.rtz, .gpx,
+    /// .geojson, .kml, .csv). False with an error naming a file of another kind.
+    bool openDroppedFiles(const QStringList& paths);
+    bool exportMapPng(const QString& path);
+    bool exportMapSvg(const QString& path);
+    /// Writes the selected route through core's route files; the format
+    /// follows the extension (.rtz, .gpx, .geojson, .kml, .csv).
+    bool exportRoute(const QString& path);
+
+    /// Validates the panel and starts the worker; false (with a message) when
+    /// the voyage is invalid or a run is going.
+    bool startOptimisation();
+    void cancelOptimisation();
+
+public slots:
+    /// File → Import route…: reads a route file (RTZ, GPX, GeoJSON, CSV,
+    /// KML) and evaluates it on the worker with the current voyage as
+    /// "imported: <file name>", least fuel along its track within the time
+    /// limit. False (with an error naming the file) when the file cannot be
+    /// read, the voyage is invalid or an import is being evaluated;
+    /// routeImported() reports the end of an evaluation that started.
+    bool importRoute(const QString& path);
+
+signals:
+    void optimisationStarted();
+    /// After every run: ok, cancelled or failed (see optimiseJob()->lastOutcome()).
+    void optimisationFinished(bool ok);
+    /// After every import: ok, or failed (see lastError()).
+    void routeImported(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void buildMenus();
+    void buildFileMenu(QMenu* menu);
+    void onVoyageEdited();
+    /// Shows the voyage's end points, grid and environment before a run.
+    /// The environment is read again only when its settings changed. Returns
+    /// why the environment could not be made (empty when it could).
+    QString updatePreview(const core::Voyage& voyage);
+    /// Shows `environment`, made from `voyage`, and remembers what it was made from.
+    void setPreviewEnvironment(const core::Voyage& voyage, core::EnvironmentPtr environment);
+    /// Fits the time bar to what is shown: the time limit or the last ETA,
+    /// the departure time and whether the weather moves.
+    void updateTimeBar();
+    /// Warns (panel message and status bar) when the forecast does not
+    /// cover the voyage's corridor or time window.
+    void checkForecastCoverage(const core::Voyage& voyage);
+    void onOptimised(const OptimiseOutcome& outcome);
+    void onRouteEvaluated(const EvaluationOutcome& outcome);
+    /// Composes shownPlan_ from plan_ and imported_ and hands it to the map and tables.
+    void showPlan();
+    void onCursor(const core::LatLon& position);
+    void onMapClicked(const core::LatLon& position);
+    void setStale(bool stale);
+    void showError(const QString& title, const QString& message);
+    void restoreLayout();
+    void saveLayout();
+    QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
+    static QString forecastFileFilter();
+    /// What previewEnvironment_ depends on, to read files again only when it
+    /// changes; without the departure time, what the files' fields depend on.
+    static std::string environmentKey(const core::Voyage& voyage, bool withDeparture);
+    static bool isForecastFile(const QString& path);
+
+    MainWindowOptions options_;
+    PortList ports_;
+    MapWidget* map_;
+    VoyagePanel* voyagePanel_;
+    ResultsPanel* results_;
+    LayerPanel* layers_;
+    OptimiseJob* job_;
+    QLabel* cursorLabel_;
+    QString voyagePath_;
+    std::shared_ptr<const core::Plan> plan_;
+    std::shared_ptr<const core::Planner> planner_;
+    std::shared_ptr<const core::Plan> shownPlan_;
+    std::vector<std::shared_ptr<const core::StrategyResult>> imported_;
+    std::optional<core::Voyage> importVoyage_;   ///< the voyage of the last import, for a plan-less view
+    core::EnvironmentPtr previewEnvironment_;
+    std::string previewEnvironmentKey_;   ///< the environment settings previewEnvironment_ was made from
+    std::string previewFilesKey_;         ///< the same without the departure time
+    TimeBar* timeBar_;
+    double previewTimeLimit_h_ = 240.0;
+    std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out
+    bool stale_ = false;
+    std::optional<core::LatLon> lastCursor_;   ///< for the read-out when the time moves
+    int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
+    QString lastError_;
+};
+
+} // namespace passage::ui
