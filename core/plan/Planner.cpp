@@ -4,6 +4,7 @@
 #include "environment/PaperEnvironment.h"
 #include "geo/Geodesy.h"
 #include "land/LandMask.h"
+#include "plan/DerivedResults.h"
 #include "search/RouteGraph.h"
 #include "strategy/LegModel.h"
 #include "strategy/StrategySolver.h"
@@ -356,12 +357,7 @@ Planner::Planner(Voyage voyage, EnvironmentPtr environment)
         // The data must hold every node a route may pass and the whole time
         // window, or legs would silently meet NaN and look unusable. Nodes on
         // land are left out: a regional sea model need not reach inland.
-        std::vector<LatLon> corridor;
-        for (int k = 0; k <= grid_->stages(); ++k)
-            for (int i = grid_->minLateral(k); i <= grid_->maxLateral(k); ++i)
-                if (grid_->usable(k, i))
-                    corridor.push_back(grid_->node(k, i));
-        gridded->requireCoverage(corridor, 0.0, voyage_.timeLimit_h * 3600.0);
+        gridded->requireCoverage(seaCorridor(*grid_), 0.0, voyage_.timeLimit_h * 3600.0);
     }
 }
 
@@ -387,12 +383,17 @@ Plan Planner::run(const ProgressCallback& progress) const
             return false;
         return !land || legAtSea(*land, voyage_, a, b);
     };
-    const RouteGraph full(*grid_, voyage_.environment.samplesPerLeg, false, atSea);
+    // Shared with the plan, which keeps the grid the graph points into.
+    const std::shared_ptr<const RouteGraph> fullGraph(
+        new RouteGraph(*grid_, voyage_.environment.samplesPerLeg, false, atSea),
+        [grid = grid_](const RouteGraph* g) { delete g; });
+    const RouteGraph& full = *fullGraph;
     const RouteGraph centre(*grid_, voyage_.environment.samplesPerLeg, true, atSea);
     if (stopped) {
         plan.cancelled = true;
         return plan;
     }
+    plan.graph = fullGraph;
     const bool fullOpen = connected(full);
     const bool centreOpen = connected(centre);
     const std::string safety =
@@ -519,12 +520,13 @@ Plan Planner::run(const ProgressCallback& progress) const
     for (const auto& r : solved)
         if (r.strategy == "great-circle-fixed-rpm" && r.feasible)
             reference = &r;
+    if (reference)
+        plan.referenceFuel_t = reference->fuel_t;
     for (const auto& name : requested) {
         for (auto& r : solved) {
             if (r.strategy != name)
                 continue;
-            if (reference && r.feasible)
-                r.relativeFuel_pct = 100.0 * r.fuel_t / reference->fuel_t;
+            r.relativeFuel_pct = relativeFuel_pct(r, plan);
             plan.results.push_back(r);
         }
     }

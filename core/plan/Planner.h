@@ -15,6 +15,8 @@ namespace passage::core {
 
 /// Progress of a solve: fraction in [0, 1] and what is being done. Return
 /// false to cancel; the solve then stops at its next check (well under 0.1 s).
+class RouteGraph;
+
 using ProgressCallback = std::function<bool(double fraction, const std::string& what)>;
 
 /// Everything a run produced. Writers and map layers read this, never
@@ -27,6 +29,12 @@ struct Plan {
     std::vector<DataSource> sources;
     std::vector<std::string> notes;
     std::vector<LimitReport> limits; ///< one per limit the voyage sets, in the order of SeaLimits
+    /// The graph the strategies were solved on (sea legs only), for what is
+    /// derived from the plan (plan/DerivedResults.h); it keeps its grid alive.
+    std::shared_ptr<const RouteGraph> graph;
+    /// Fuel of the great circle at fixed rpm, the reference of relative
+    /// fuel (solved whether requested or not); NaN when infeasible.
+    double referenceFuel_t = kNaN;
     bool cancelled = false;
 
     const StrategyResult* find(const std::string& strategy) const;
