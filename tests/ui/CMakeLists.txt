@@ -24,3 +24,8 @@ passage_add_test(NAME test_ui_forecast
   SOURCES ForecastWindowTest.cpp QtTestMain.cpp ${CMAKE_SOURCE_DIR}/tests/environment_data/SyntheticForecast.cpp
   LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
 target_include_directories(test_ui_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)
+# The window's planning state is Qt-free: built from its source with core
+# alone (no Qt on the include path), so a Qt include there fails to build.
+passage_add_test(NAME test_ui_planning_state
+  SOURCES PlanningStateTest.cpp ${CMAKE_SOURCE_DIR}/ui/window/PlanningState.cpp)
+target_include_directories(test_ui_planning_state PRIVATE ${CMAKE_SOURCE_DIR}/ui)

@@ -5,6 +5,7 @@
 #include "map/MapLegend.h"
 #include "map/MapStyle.h"
 #include "panels/PositionEditor.h"
+#include "plan/DerivedResults.h"
 #include "util/Error.h"
 
 #include <QActionGroup>
@@ -94,7 +95,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(voyagePanel_, &VoyagePanel::edited, this, &MainWindow::onVoyageEdited);
     connect(voyagePanel_, &VoyagePanel::presetRequested, this, [this](const QString& name) {
         loadPreset(name);
-        setStale(plan_ != nullptr);
+        setStale(state_.plan() != nullptr);
     });
     connect(voyagePanel_, &VoyagePanel::optimiseRequested, this, &MainWindow::startOptimisation);
     connect(voyagePanel_, &VoyagePanel::addForecastRequested, this, [this] {
@@ -108,6 +109,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         }
     });
     connect(timeBar_, &TimeBar::timeChanged, this, [this](double time_h) {
+        state_.setTime_h(time_h);
         map_->setEnvironmentTime(time_h * 3600.0);
         results_->setTime_h(time_h);
         if (lastCursor_)
@@ -134,7 +136,10 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         timeBar_->setTime_h(std::ceil(start_h * TimeBar::kStepsPerHour - 1e-9) / TimeBar::kStepsPerHour);
     });
     connect(results_, &ResultsPanel::strategySelected, this,
-            [this](const std::string& s) { map_->setSelectedStrategy(s); });
+            [this](const std::string& s) {
+                state_.setSelectedStrategy(s);
+                map_->setSelectedStrategy(s);
+            });
     connect(job_, &OptimiseJob::progress, voyagePanel_, &VoyagePanel::setProgress);
     connect(job_, &OptimiseJob::finished, this, &MainWindow::onOptimised);
     connect(job_, &OptimiseJob::evaluationFinished, this, &MainWindow::onRouteEvaluated);
@@ -174,7 +179,7 @@ void MainWindow::buildMenus()
         const QString preset = QString::fromStdString(name);
         voyage->addAction(QStringLiteral("Load preset “%1”").arg(preset), this, [this, preset] {
             loadPreset(preset);
-            setStale(plan_ != nullptr);
+            setStale(state_.plan() != nullptr);
         });
     }
 
@@ -221,7 +226,7 @@ bool MainWindow::loadPreset(const QString& name)
     try {
         const core::Voyage v = core::voyageFromJson(core::voyagePresetJson(name.toStdString()), name.toStdString());
         voyagePanel_->setVoyage(v);
-        voyagePath_.clear();
+        state_.setVoyagePath({});
         updatePreview(v);
         map_->resetView();
         return true;
@@ -231,20 +236,22 @@ bool MainWindow::loadPreset(const QString& name)
     }
 }
 
-std::string MainWindow::environmentKey(const core::Voyage& v, bool withDeparture)
-{
-    // Everything makeEnvironment() reads: the environment object, the
-    // folder relative file names start from and the departure time.
-    return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.baseDirectory +
-           (withDeparture ? "|" + v.departureTime : std::string());
-}
-
 void MainWindow::setPreviewEnvironment(const core::Voyage& v, core::EnvironmentPtr environment)
 {
-    previewEnvironment_ = std::move(environment);
-    previewEnvironmentKey_ = environmentKey(v, true);
-    previewFilesKey_ = environmentKey(v, false);
-    map_->setEnvironment(previewEnvironment_);
+    state_.setPreviewEnvironment(v, std::move(environment));
+    map_->setEnvironment(state_.previewEnvironment());
+}
+
+core::EnvironmentPtr MainWindow::previewEnvironmentFor(const core::Voyage& v) const
+{
+    const PlanningState::EnvironmentChange change = state_.environmentChange(v);
+    if (change == PlanningState::EnvironmentChange::None)
+        return state_.previewEnvironment();
+    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(state_.previewEnvironment().get());
+    const auto departure = core::parseIsoUtc(v.departureTime);
+    if (change == PlanningState::EnvironmentChange::DepartureOnly && gridded && departure)
+        return gridded->withDepartureTime(*departure);
+    return core::makeEnvironment(v);
 }
 
 QString MainWindow::updatePreview(const core::Voyage& v)
@@ -252,25 +259,18 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     map_->setEndpoints(v.departure, v.arrival);
     map_->setDepartureTime(v.departureTime);
     map_->setLimits(v.limits, v.environment.samplesPerLeg);
-    previewTimeLimit_h_ = v.timeLimit_h;
+    state_.setPreviewTimeLimit_h(v.timeLimit_h);
     QString environmentError;
     // Forecast files are read again only when the environment's settings
     // change, not on every keystroke elsewhere in the form; a new departure
     // time over the same files reuses the fields already read.
-    const std::string key = environmentKey(v, true);
-    if (key != previewEnvironmentKey_ || !previewEnvironment_) {
+    if (state_.environmentChange(v) != PlanningState::EnvironmentChange::None) {
         try {
-            const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
-            const auto departure = core::parseIsoUtc(v.departureTime);
-            setPreviewEnvironment(v, gridded && departure && environmentKey(v, false) == previewFilesKey_
-                                         ? gridded->withDepartureTime(*departure)
-                                         : core::makeEnvironment(v));
+            setPreviewEnvironment(v, previewEnvironmentFor(v));
         } catch (const std::exception& e) {
             environmentError = QString::fromStdString(e.what());
             // Never show a field the voyage no longer asks for.
-            previewEnvironment_.reset();
-            previewEnvironmentKey_.clear();
-            previewFilesKey_.clear();
+            state_.clearPreviewEnvironment();
             map_->setEnvironment(nullptr);
             statusBar()->showMessage(QStringLiteral("Environment: %1").arg(environmentError), 10000);
         }
@@ -290,18 +290,13 @@ QString MainWindow::updatePreview(const core::Voyage& v)
 
 void MainWindow::checkForecastCoverage(const core::Voyage& v)
 {
-    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
+    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(state_.previewEnvironment().get());
     const auto& grid = map_->scene().grid;
     if (!gridded || !grid)
         return;
     try {
-        // The planner's own check, on the corridor it will use.
-        std::vector<core::LatLon> corridor;
-        for (int k = 0; k <= grid->stages(); ++k)
-            for (int i = grid->minLateral(k); i <= grid->maxLateral(k); ++i)
-                if (!landMask_ || !landMask_->isLand(grid->node(k, i)))   // as the planner, sea nodes only
-                    corridor.push_back(grid->node(k, i));
-        gridded->requireCoverage(corridor, 0.0, v.timeLimit_h * 3600.0);
+        // The planner's own check, on the corridor it will use (sea nodes only).
+        gridded->requireCoverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0);
     } catch (const std::exception& e) {
         const QString why = QString::fromStdString(e.what());
         voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1").arg(why), true);
@@ -312,12 +307,7 @@ void MainWindow::checkForecastCoverage(const core::Voyage& v)
 void MainWindow::updateTimeBar()
 {
     const core::EnvironmentPtr& env = map_->scene().environment;
-    double span_h = plan_ ? plan_->voyage.timeLimit_h : previewTimeLimit_h_;
-    if (shownPlan_)
-        for (const core::StrategyResult& r : shownPlan_->results)
-            if (r.feasible && std::isfinite(r.eta_h))
-                span_h = std::max(span_h, r.eta_h);
-    timeBar_->setSpan_h(span_h);
+    timeBar_->setSpan_h(state_.timeSpan_h());
     timeBar_->setDeparture(MapLegend::departureUtc(map_->scene()));
     timeBar_->setTimeDependent(env && env->timeDependent());
     map_->setEnvironmentTime(timeBar_->time_h() * 3600.0);
@@ -377,7 +367,7 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
     setPreviewEnvironment(*now, env);   // the preview takes what was just read
     voyagePanel_->showMessage(QString(), false);
     updatePreview(*now);
-    setStale(plan_ != nullptr);
+    setStale(state_.plan() != nullptr);
     statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
     return true;
 }
@@ -436,7 +426,7 @@ void MainWindow::dropEvent(QDropEvent* event)
 
 void MainWindow::onVoyageEdited()
 {
-    if (plan_)
+    if (state_.plan())
         setStale(true);
     QStringList problems;
     const auto v = voyagePanel_->voyage(&problems);
@@ -450,9 +440,9 @@ void MainWindow::onVoyageEdited()
 
 void MainWindow::setStale(bool stale)
 {
-    stale_ = stale && plan_;
-    map_->setStale(stale_);
-    results_->setStale(stale_);
+    state_.setStale(stale);
+    map_->setStale(state_.stale());
+    results_->setStale(state_.stale());
 }
 
 bool MainWindow::startOptimisation()
@@ -501,21 +491,22 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
         emit optimisationFinished(false);
         return;
     }
-    plan_ = out.plan;
-    planner_ = out.planner;
+    state_.setPlan(out.plan, out.planner);
+    const core::Plan& plan = *state_.plan();
+    const std::shared_ptr<const core::Planner>& planner = state_.planner();
     // The map shows what the run used: its environment and its grid (with
     // nodes on land marked), through an aliasing pointer that keeps the
     // planner alive.
-    map_->setEnvironment(planner_->environment());
-    map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
-    map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
-    map_->setDepartureTime(plan_->voyage.departureTime);
-    map_->setLimits(plan_->voyage.limits, plan_->voyage.environment.samplesPerLeg);
+    map_->setEnvironment(planner->environment());
+    map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner, &planner->grid()));
+    map_->setGreatCircle(plan.greatCircle.size() >= 2 ? plan.greatCircle : planner->grid().greatCircle());
+    map_->setDepartureTime(plan.voyage.departureTime);
+    map_->setLimits(plan.voyage.limits, plan.voyage.environment.samplesPerLeg);
     showPlan();
     setStale(false);
     voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
     statusBar()->showMessage(QStringLiteral("Optimised %1 strategies in %2 s")
-                                 .arg(plan_->results.size())
+                                 .arg(plan.results.size())
                                  .arg(out.elapsed_s, 0, 'f', 2),
                              10000);
     emit optimisationFinished(true);
@@ -523,28 +514,10 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
 
 void MainWindow::showPlan()
 {
-    if (!plan_ && imported_.empty()) {
-        shownPlan_.reset();
-    } else {
-        auto shown = std::make_shared<core::Plan>(plan_ ? *plan_ : core::Plan{});
-        if (!plan_ && importVoyage_)
-            shown->voyage = *importVoyage_;
-        // Relative fuel as in the plan: against its great circle at fixed rpm.
-        const core::StrategyResult* reference = shown->find("great-circle-fixed-rpm");
-        const double referenceFuel_t =
-            reference && reference->feasible ? reference->fuel_t : std::numeric_limits<double>::quiet_NaN();
-        for (const auto& r : imported_) {
-            core::StrategyResult row = *r;
-            row.relativeFuel_pct = std::isfinite(referenceFuel_t) && row.feasible
-                ? 100.0 * row.fuel_t / referenceFuel_t
-                : std::numeric_limits<double>::quiet_NaN();
-            shown->results.push_back(std::move(row));
-        }
-        shownPlan_ = std::move(shown);
-    }
-    map_->setPlan(shownPlan_);
-    results_->setPlan(shownPlan_);
-    map_->setSelectedStrategy(results_->selectedStrategy());
+    map_->setPlan(state_.shownPlan());
+    results_->setPlan(state_.shownPlan());
+    state_.setSelectedStrategy(results_->selectedStrategy());
+    map_->setSelectedStrategy(state_.selectedStrategy());
     updateTimeBar();
 }
 

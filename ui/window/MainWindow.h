@@ -7,6 +7,7 @@
 #include "panels/TimeBar.h"
 #include "panels/VoyagePanel.h"
 #include "window/OptimiseJob.h"
+#include "window/PlanningState.h"
 
 #include <QLabel>
 #include <QMainWindow>
@@ -53,13 +54,15 @@ public:
     LayerPanel* layerPanel() const { return layers_; }
     OptimiseJob* optimiseJob() const { return job_; }
     TimeBar* timeBar() const { return timeBar_; }
-    const std::shared_ptr<const core::Plan>& plan() const { return plan_; }
+    /// What the window knows of the planning besides its widgets.
+    const PlanningState& planningState() const { return state_; }
+    const std::shared_ptr<const core::Plan>& plan() const { return state_.plan(); }
     /// What the map and the results table show: the plan's results followed
     /// by those of the imported routes (null when there is neither).
-    const std::shared_ptr<const core::Plan>& shownPlan() const { return shownPlan_; }
+    const std::shared_ptr<const core::Plan>& shownPlan() const { return state_.shownPlan(); }
     /// The evaluations of the imported routes, in import order.
-    const std::vector<std::shared_ptr<const core::StrategyResult>>& importedResults() const { return imported_; }
-    bool resultsStale() const { return stale_; }
+    const std::vector<std::shared_ptr<const core::StrategyResult>>& importedResults() const { return state_.imported(); }
+    bool resultsStale() const { return state_.stale(); }
     /// The last error shown (message box or status), for tests and the CLI.
     const QString& lastError() const { return lastError_; }
 
@@ -120,6 +123,9 @@ private:
     QString updatePreview(const core::Voyage& voyage);
     /// Shows `environment`, made from `voyage`, and remembers what it was made from.
     void setPreviewEnvironment(const core::Voyage& voyage, core::EnvironmentPtr environment);
+    /// The preview environment for `voyage`: the one shown, shifted to a new
+    /// departure, or made again, as PlanningState::environmentChange() says.
+    core::EnvironmentPtr previewEnvironmentFor(const core::Voyage& voyage) const;
     /// Fits the time bar to what is shown: the time limit or the last ETA,
     /// the departure time and whether the weather moves.
     void updateTimeBar();
@@ -128,7 +134,7 @@ private:
     void checkForecastCoverage(const core::Voyage& voyage);
     void onOptimised(const OptimiseOutcome& outcome);
     void onRouteEvaluated(const EvaluationOutcome& outcome);
-    /// Composes shownPlan_ from plan_ and imported_ and hands it to the map and tables.
+    /// Hands the state's shown plan to the map and tables.
     void showPlan();
     void onCursor(const core::LatLon& position);
     void onMapClicked(const core::LatLon& position);
@@ -138,9 +144,6 @@ private:
     void saveLayout();
     QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
     static QString forecastFileFilter();
-    /// What previewEnvironment_ depends on, to read files again only when it
-    /// changes; without the departure time, what the files' fields depend on.
-    static std::string environmentKey(const core::Voyage& voyage, bool withDeparture);
     static bool isForecastFile(const QString& path);
 
     MainWindowOptions options_;
@@ -151,19 +154,9 @@ private:
     LayerPanel* layers_;
     OptimiseJob* job_;
     QLabel* cursorLabel_;
-    QString voyagePath_;
-    std::shared_ptr<const core::Plan> plan_;
-    std::shared_ptr<const core::Planner> planner_;
-    std::shared_ptr<const core::Plan> shownPlan_;
-    std::vector<std::shared_ptr<const core::StrategyResult>> imported_;
-    std::optional<core::Voyage> importVoyage_;   ///< the voyage of the last import, for a plan-less view
-    core::EnvironmentPtr previewEnvironment_;
-    std::string previewEnvironmentKey_;   ///< the environment settings previewEnvironment_ was made from
-    std::string previewFilesKey_;         ///< the same without the departure time
+    PlanningState state_;
     TimeBar* timeBar_;
-    double previewTimeLimit_h_ = 240.0;
     std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out
-    bool stale_ = false;
     std::optional<core::LatLon> lastCursor_;   ///< for the read-out when the time moves
     int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
     QString lastError_;

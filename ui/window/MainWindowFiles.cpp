@@ -28,9 +28,9 @@ void MainWindow::buildFileMenu(QMenu* file)
             openVoyageFile(path);
     });
     file->addAction(QStringLiteral("&Save voyage"), QKeySequence::Save, this, [this] {
-        const QString path = voyagePath_.isEmpty()
+        const QString path = state_.voyagePath().empty()
             ? askPath(true, QStringLiteral("Save voyage"), QStringLiteral("Voyage (*.json)"), QStringLiteral("json"))
-            : voyagePath_;
+            : QString::fromStdString(state_.voyagePath());
         if (!path.isEmpty())
             saveVoyageFile(path);
     });
@@ -94,13 +94,13 @@ bool MainWindow::openVoyageFile(const QString& path)
         // Data files named relative to the voyage file are found beside it, as the CLI does.
         v.baseDirectory = QFileInfo(path).absolutePath().toStdString();
         voyagePanel_->setVoyage(v);
-        voyagePath_ = path;
+        state_.setVoyagePath(path.toStdString());
         // Preview what the panel now says (data paths made absolute), so
         // that editing it later does not read the same files again.
         const auto shown = voyagePanel_->voyage();
         const QString environmentError = updatePreview(shown ? *shown : v);
         map_->resetView();
-        setStale(plan_ != nullptr);
+        setStale(state_.plan() != nullptr);
         if (!environmentError.isEmpty()) {
             // The voyage is open and can be mended on the panel, but its weather cannot be read.
             showError(QStringLiteral("Open voyage"),
@@ -133,14 +133,15 @@ bool MainWindow::saveVoyageFile(const QString& path)
         showError(QStringLiteral("Save voyage"), why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why));
         return false;
     }
-    voyagePath_ = path;
+    state_.setVoyagePath(path.toStdString());
     statusBar()->showMessage(QStringLiteral("Saved %1").arg(path), 5000);
     return true;
 }
 
 bool MainWindow::exportRoute(const QString& path)
 {
-    const core::StrategyResult* r = shownPlan_ ? shownPlan_->find(results_->selectedStrategy()) : nullptr;
+    const std::shared_ptr<const core::Plan>& shown = state_.shownPlan();
+    const core::StrategyResult* r = shown ? shown->find(results_->selectedStrategy()) : nullptr;
     if (!r) {
         showError(QStringLiteral("Export route"), QStringLiteral("%1: nothing to export; optimise first").arg(path));
         return false;
@@ -152,8 +153,8 @@ bool MainWindow::exportRoute(const QString& path)
         return false;
     }
     try {
-        core::Route route = core::routeFromResult(*r, r->strategy, shownPlan_->voyage.departureTime);
-        route.ship = shownPlan_->voyage.ship.name;
+        core::Route route = core::routeFromResult(*r, r->strategy, shown->voyage.departureTime);
+        route.ship = shown->voyage.ship.name;
         // A bridge (ECDIS) wants few waypoints; the analysis formats keep every leg.
         const bool bridge = *format == core::RouteFormat::Rtz10 || *format == core::RouteFormat::Rtz11
             || *format == core::RouteFormat::Gpx;
@@ -191,7 +192,7 @@ bool MainWindow::importRoute(const QString& path)
                              .arg(path, problems.join(QStringLiteral("\n• "))));
         return false;
     }
-    importVoyage_ = *v;
+    state_.setImportVoyage(*v);
     const QString label = QStringLiteral("imported: %1").arg(QFileInfo(path).fileName());
     if (!job_->startEvaluation(*v, std::move(track), label, path)) {
         showError(title, QStringLiteral("%1: the evaluation could not start").arg(path));
@@ -210,11 +211,11 @@ void MainWindow::onRouteEvaluated(const EvaluationOutcome& out)
     }
     // Importing the same file name again replaces the earlier evaluation.
     const std::string name = out.result->strategy;
-    std::erase_if(imported_, [&](const auto& r) { return r->strategy == name; });
-    imported_.push_back(out.result);
+    state_.addImported(out.result);
     showPlan();
     results_->selectStrategy(name);
-    map_->setSelectedStrategy(results_->selectedStrategy());
+    state_.setSelectedStrategy(results_->selectedStrategy());
+    map_->setSelectedStrategy(state_.selectedStrategy());
     const QString fuel = out.result->feasible ? QStringLiteral("%1 t").arg(out.result->fuel_t, 0, 'f', 1)
                                               : QString::fromStdString(out.result->infeasibleReason);
     statusBar()->showMessage(QStringLiteral("Evaluated %1: %2 in %3 s").arg(out.label, fuel).arg(out.elapsed_s, 0, 'f', 2),
