@@ -2,6 +2,7 @@
 // the worker, compare the tables with core's own results; Cancel a slow run;
 // invalid input; stale results; picking on the map; files.
 
+#include "map/MapRenderer.h"
 #include "map/MapStyle.h"
 #include "plan/Planner.h"
 #include "window/MainWindow.h"
@@ -127,6 +128,27 @@ TEST(MainWindow, LandAndCoastDistanceFromThePanelReachTheRun)
     EXPECT_NEAR(variable->relativeFuel_pct, 82.86, 0.005);
     for (const std::string& note : w.plan()->notes)
         EXPECT_EQ(note.find("land:"), std::string::npos) << note;
+}
+
+TEST(MainWindow, MapCountsTheLegsThePlannerClosed)
+{
+    // The paper case with max BN 5: the planner leaves legs that cross land
+    // out of its graph, so the map must judge that graph, not every leg of
+    // the grid (which once drew 291 closed legs against the plan's 289).
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    typeInto(w.voyagePanel()->field(QStringLiteral("Max Beaufort")), QStringLiteral("5"));
+    ASSERT_TRUE(w.map()->scene().limits.maxBeaufort.has_value());
+    ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
+
+    ASSERT_EQ(w.plan()->limits.size(), 1u);
+    const core::LimitReport& report = w.plan()->limits.front();
+    EXPECT_EQ(report.limit, "max_beaufort");
+    EXPECT_EQ(report.legsClosed, 289);
+    const MapScene& scene = w.map()->scene();
+    ASSERT_NE(scene.limitGraph, nullptr);
+    EXPECT_EQ(scene.limitGraph.get(), w.plan()->graph.get()) << "the map judges the graph the plan was solved on";
+    EXPECT_EQ(int(MapRenderer::closedLegs(scene).size()), report.legsClosed);
 }
 
 TEST(MainWindow, CancelStopsASlowRunWithin200ms)

@@ -466,19 +466,9 @@ std::vector<MapRenderer::DrawnRoute> MapRenderer::drawnRoutes(const MapScene& sc
 
 std::vector<MapRenderer::ClosedLeg> MapRenderer::closedLegs(const MapScene& scene)
 {
-    std::vector<ClosedLeg> closed;
     if (!scene.limits.any() || !scene.limitGraph || !scene.environment)
-        return closed;
-    const core::RouteGraph& graph = *scene.limitGraph;
-    for (int e = 0; e < graph.edgeCount(); ++e) {
-        const core::LegGeometry& leg = graph.geometry(e);
-        int broken = 0;
-        for (const core::LegSample& s : leg.samples)
-            broken |= scene.limits.broken(scene.environment->at(s.midpoint, scene.environmentTime_s));
-        if (broken)
-            closed.push_back({leg.from, leg.to, broken});
-    }
-    return closed;
+        return {};
+    return core::closedLegs(*scene.limitGraph, scene.limits, *scene.environment, scene.environmentTime_s);
 }
 
 std::vector<LatLon> MapRenderer::routePoints(const core::StrategyResult& result, double centralMeridian_deg)

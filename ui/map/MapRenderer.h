@@ -1,6 +1,7 @@
 #pragma once
 
 #include "map/MapScene.h"
+#include "plan/DerivedResults.h"
 
 #include <QImage>
 #include <QPainter>
@@ -46,14 +47,11 @@ public:
     /// baselines are left out unless selected; the selected route comes last).
     static std::vector<DrawnRoute> drawnRoutes(const MapScene& scene);
 
-    /// The legs of the scene's grid that its limits close at the time shown
-    /// (any sample point of the leg beyond a limit, as the planner judges
-    /// them), with the limits each breaks (SeaLimits::broken bits).
-    struct ClosedLeg {
-        core::LatLon from;
-        core::LatLon to;
-        int broken = 0;
-    };
+    /// The legs of the scene's limit graph that its limits close at the
+    /// time shown, judged by core (plan/DerivedResults closedLegs); after a
+    /// run the graph is the one the plan was solved on, so the map draws
+    /// and counts the legs the planner closed.
+    using ClosedLeg = core::ClosedLeg;
     static std::vector<ClosedLeg> closedLegs(const MapScene& scene);
 
     /// The route of a result as drawn: leg end points with longitudes

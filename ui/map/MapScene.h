@@ -58,9 +58,11 @@ struct MapScene {
     /// The voyage's departure (ISO 8601 UTC), empty when not given; a
     /// forecast environment knows its own (GriddedEnvironment).
     std::string departureTime;
-    /// The voyage's hard limits and the grid's legs to judge by them (built
-    /// once when the grid or the limits change; null without limits), to
-    /// show where the limits close legs.
+    /// The voyage's hard limits and the legs to judge by them, to show where
+    /// the limits close legs: the graph the plan was solved on (Plan::graph,
+    /// sea legs only) when the scene's grid is the plan's, else, before a
+    /// run, every leg of the grid (built once when the grid or the limits
+    /// change); null without limits.
     core::SeaLimits limits;
     std::shared_ptr<const core::RouteGraph> limitGraph;
 };

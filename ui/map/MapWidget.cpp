@@ -87,14 +87,25 @@ void MapWidget::rebuildLimitGraph()
         scene_.limitGraph.reset();
         return;
     }
-    // The graph points into its grid: the deleter keeps the grid alive with it.
-    scene_.limitGraph = std::shared_ptr<const core::RouteGraph>(
-        new core::RouteGraph(*grid, std::max(1, samplesPerLeg_)), [grid](const core::RouteGraph* g) { delete g; });
+    // After a run, the legs the planner judged (land left out), not a graph of our own.
+    if (scene_.plan && scene_.plan->graph && &scene_.plan->graph->grid() == grid.get()) {
+        scene_.limitGraph = scene_.plan->graph;
+        return;
+    }
+    const int samples = std::max(1, samplesPerLeg_);
+    if (!previewLimitGraph_ || &previewLimitGraph_->grid() != grid.get() || previewLimitGraphSamples_ != samples) {
+        // The graph points into its grid: the deleter keeps the grid alive with it.
+        previewLimitGraph_ = std::shared_ptr<const core::RouteGraph>(
+            new core::RouteGraph(*grid, samples), [grid](const core::RouteGraph* g) { delete g; });
+        previewLimitGraphSamples_ = samples;
+    }
+    scene_.limitGraph = previewLimitGraph_;
 }
 
 void MapWidget::setPlan(std::shared_ptr<const core::Plan> plan)
 {
     scene_.plan = std::move(plan);
+    rebuildLimitGraph();
     requestRender();
 }
 

@@ -86,6 +86,9 @@ private:
     QPointF lastPos_;
     double lastRender_ms_ = 0.0;
     int samplesPerLeg_ = 1;   ///< of the voyage, for scene_.limitGraph
+    /// Every leg of the grid, for the limits before a run (no plan's graph yet).
+    std::shared_ptr<const core::RouteGraph> previewLimitGraph_;
+    int previewLimitGraphSamples_ = 0;
 };
 
 } // namespace passage::ui
