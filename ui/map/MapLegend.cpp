@@ -188,131 +188,164 @@ QStringList MapLegend::weatherLines(const MapScene& scene)
     return lines;
 }
 
-void MapLegend::paint(QPainter& p, const MapScene& scene, std::size_t closedLegs)
+namespace {
+
+constexpr double kLegendLine_px = 16.0;
+constexpr double kSwatch_px = 16.0;
+constexpr double kMaxWeatherWidth_px = 420.0;
+const QColor kLegendInk(0x20, 0x20, 0x20);
+
+/// A line of the legend drawn as a stroke beside its label.
+struct StrokeEntry {
+    QString label;
+    QColor colour;
+    bool dashed;
+    bool dashDot = false;
+};
+
+/// What the legend box holds, top to bottom: the weather lines, the
+/// Beaufort scale, the current arrow, then the strokes.
+struct LegendContent {
+    QStringList weather;
+    bool showBeaufort = false;
+    bool showCurrent = false;
+    std::vector<StrokeEntry> strokes;
+};
+
+/// The great circle and one entry per route drawn (the great-circle
+/// baselines only when selected), with the route's fuel.
+std::vector<StrokeEntry> routeEntries(const MapScene& scene)
 {
-    const QFont font = mapFont(11, false);
-    const QFont bold = mapFont(11, true);
-    const QFontMetricsF fm(font);
-    const double line = 16.0;
-
-    struct Entry {
-        QString label;
-        QColor colour;
-        bool dashed;
-        bool dashDot = false;
-    };
-    std::vector<Entry> lines;
+    std::vector<StrokeEntry> entries;
     if (scene.layers.greatCircle && scene.greatCircle.size() >= 2)
-        lines.push_back({QStringLiteral("Great circle"), MapStyle::greatCircle(), true});
-    if ((scene.layers.routes || scene.layers.importedRoutes) && scene.plan) {
-        for (const core::StrategyResult& r : scene.plan->results) {
-            if (!r.feasible || r.legs.empty())
-                continue;
-            const bool imported = MapStyle::isImportedStrategy(r.strategy);
-            if (!(imported ? scene.layers.importedRoutes : scene.layers.routes))
-                continue;
-            const bool selected = r.strategy == scene.selectedStrategy;
-            if (MapStyle::isGreatCircleStrategy(r.strategy) && !selected)
-                continue;
-            QString label = MapStyle::strategyLabel(r.strategy);
-            if (std::isfinite(r.fuel_t))
-                label += QStringLiteral("  %1 t").arg(r.fuel_t, 0, 'f', 1);
-            if (selected)
-                label += QStringLiteral(" (selected)");
-            lines.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false,
-                             imported});
-        }
+        entries.push_back({QStringLiteral("Great circle"), MapStyle::greatCircle(), true});
+    if (!(scene.layers.routes || scene.layers.importedRoutes) || !scene.plan)
+        return entries;
+    for (const core::StrategyResult& r : scene.plan->results) {
+        if (!r.feasible || r.legs.empty())
+            continue;
+        const bool imported = MapStyle::isImportedStrategy(r.strategy);
+        if (!(imported ? scene.layers.importedRoutes : scene.layers.routes))
+            continue;
+        const bool selected = r.strategy == scene.selectedStrategy;
+        if (MapStyle::isGreatCircleStrategy(r.strategy) && !selected)
+            continue;
+        QString label = MapStyle::strategyLabel(r.strategy);
+        if (std::isfinite(r.fuel_t))
+            label += QStringLiteral("  %1 t").arg(r.fuel_t, 0, 'f', 1);
+        if (selected)
+            label += QStringLiteral(" (selected)");
+        entries.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false,
+                           imported});
     }
+    return entries;
+}
 
-    if (scene.layers.closedLegs && scene.limits.any()) {
-        const std::size_t closed = closedLegs;
-        QStringList what;
-        if (scene.limits.maxBeaufort)
-            what << QStringLiteral("BN > %1").arg(*scene.limits.maxBeaufort, 0, 'f', 1);
-        if (scene.limits.maxWaveHeight_m)
-            what << QStringLiteral("Hs > %1 m").arg(*scene.limits.maxWaveHeight_m, 0, 'f', 1);
-        lines.push_back({QStringLiteral("Closed now (%1): %2 legs").arg(what.join(QStringLiteral(", "))).arg(closed),
-                         MapStyle::closedLeg(), false});
-    }
+/// "Closed now (BN > 5.0): 289 legs", when the layer is on and limits are set.
+std::optional<StrokeEntry> closedLegsEntry(const MapScene& scene, std::size_t closedLegs)
+{
+    if (!scene.layers.closedLegs || !scene.limits.any())
+        return std::nullopt;
+    QStringList what;
+    if (scene.limits.maxBeaufort)
+        what << QStringLiteral("BN > %1").arg(*scene.limits.maxBeaufort, 0, 'f', 1);
+    if (scene.limits.maxWaveHeight_m)
+        what << QStringLiteral("Hs > %1 m").arg(*scene.limits.maxWaveHeight_m, 0, 'f', 1);
+    return StrokeEntry{QStringLiteral("Closed now (%1): %2 legs").arg(what.join(QStringLiteral(", "))).arg(closedLegs),
+                       MapStyle::closedLeg(), false};
+}
 
-    const bool showBeaufort = scene.layers.beaufort && scene.environment;
-    const bool showCurrent = scene.layers.currents && hasCurrents(scene);
+LegendContent legendContent(const MapScene& scene, std::size_t closedLegs, const QFontMetricsF& fm)
+{
+    LegendContent c;
+    c.strokes = routeEntries(scene);
+    if (auto closed = closedLegsEntry(scene, closedLegs))
+        c.strokes.push_back(std::move(*closed));
+    c.showBeaufort = scene.layers.beaufort && scene.environment;
+    c.showCurrent = scene.layers.currents && MapLegend::hasCurrents(scene);
     // Field time and source only when a field is drawn or ships are shown at a time.
     const bool shipsAtTime = scene.layers.shipPositions && scene.plan && scene.environmentTime_s > 0.0;
-    QStringList weather = showBeaufort || showCurrent || shipsAtTime ? weatherLines(scene) : QStringList();
-    const double maxTextWidth = 420.0;
-    for (QString& w : weather)
-        w = fm.elidedText(w, Qt::ElideMiddle, maxTextWidth);
-    const double swatch = 16.0;
-    double width = showBeaufort ? 13 * swatch + 16 : 120.0;
-    for (const Entry& e : lines)
+    if (c.showBeaufort || c.showCurrent || shipsAtTime)
+        c.weather = MapLegend::weatherLines(scene);
+    for (QString& w : c.weather)
+        w = fm.elidedText(w, Qt::ElideMiddle, kMaxWeatherWidth_px);
+    return c;
+}
+
+QSizeF legendSize(const LegendContent& c, const QFontMetricsF& fm, const QFontMetricsF& boldFm)
+{
+    double width = c.showBeaufort ? 13 * kSwatch_px + 16 : 120.0;
+    for (const StrokeEntry& e : c.strokes)
         width = std::max(width, 42.0 + fm.horizontalAdvance(e.label) + 12.0);
-    for (int i = 0; i < weather.size(); ++i)
-        width = std::max(width, (i == 0 ? QFontMetricsF(bold) : fm).horizontalAdvance(weather[i]) + 16.0);
-    double height = 8.0 + weather.size() * line + (weather.isEmpty() ? 0.0 : 4.0);
-    if (showBeaufort)
-        height += line + swatch + 14.0;
-    if (showCurrent)
-        height += line + 2;
-    height += lines.size() * line + 4.0;
-    if (height < 20.0)
-        return;
+    for (int i = 0; i < c.weather.size(); ++i)
+        width = std::max(width, (i == 0 ? boldFm : fm).horizontalAdvance(c.weather[i]) + 16.0);
+    double height = 8.0 + c.weather.size() * kLegendLine_px + (c.weather.isEmpty() ? 0.0 : 4.0);
+    if (c.showBeaufort)
+        height += kLegendLine_px + kSwatch_px + 14.0;
+    if (c.showCurrent)
+        height += kLegendLine_px + 2;
+    height += c.strokes.size() * kLegendLine_px + 4.0;
+    return {width, height};
+}
 
-    const QSizeF size = QSizeF(scene.viewport.size());
-    const QRectF box(8.0, size.height() - height - 8.0, width, height);
-    p.save();
-    p.setPen(QPen(QColor(0x60, 0x70, 0x80), 1.0));
-    p.setBrush(QColor(255, 255, 255, 225));
-    p.drawRoundedRect(box, 4, 4);
-    p.setFont(font);
-    const QColor ink(0x20, 0x20, 0x20);
-    double y = box.top() + 6.0;
-    const double x = box.left() + 8.0;
-
+/// The weather lines, the first in bold; returns the y below them.
+double paintWeatherLines(QPainter& p, const QStringList& weather, double x, double y, const QFont& font,
+                         const QFont& bold)
+{
     for (int i = 0; i < weather.size(); ++i) {
         p.setFont(i == 0 ? bold : font);
-        p.setPen(i == 0 ? ink : QColor(0x40, 0x48, 0x50));
+        p.setPen(i == 0 ? kLegendInk : QColor(0x40, 0x48, 0x50));
         p.drawText(QPointF(x, y + 11), weather[i]);
-        y += line;
+        y += kLegendLine_px;
     }
     if (!weather.isEmpty())
         y += 4.0;
     p.setFont(font);
+    return y;
+}
 
-    if (showBeaufort) {
-        p.setFont(bold);
-        p.setPen(ink);
-        p.drawText(QPointF(x, y + 11), QStringLiteral("Beaufort number (BN)"));
-        y += line;
-        p.setFont(font);
-        for (int bn = 0; bn <= 12; ++bn) {
-            const QRectF cell(x + bn * swatch, y, swatch, swatch);
-            p.setPen(Qt::NoPen);
-            p.setBrush(MapStyle::beaufortColour(bn));
-            p.drawRect(cell);
-            p.setPen(ink);
-            p.drawText(QRectF(cell.left(), cell.bottom(), swatch, 13), Qt::AlignHCenter | Qt::AlignTop,
-                       QString::number(bn));
-        }
-        p.setPen(QPen(QColor(0x60, 0x60, 0x60), 0.8));
-        p.setBrush(Qt::NoBrush);
-        p.drawRect(QRectF(x, y, 13 * swatch, swatch));
-        y += swatch + 14.0;
+/// The title and the 13 swatches BN 0–12 with their numbers; returns the y below.
+double paintBeaufortScale(QPainter& p, double x, double y, const QFont& font, const QFont& bold)
+{
+    p.setFont(bold);
+    p.setPen(kLegendInk);
+    p.drawText(QPointF(x, y + 11), QStringLiteral("Beaufort number (BN)"));
+    y += kLegendLine_px;
+    p.setFont(font);
+    for (int bn = 0; bn <= 12; ++bn) {
+        const QRectF cell(x + bn * kSwatch_px, y, kSwatch_px, kSwatch_px);
+        p.setPen(Qt::NoPen);
+        p.setBrush(MapStyle::beaufortColour(bn));
+        p.drawRect(cell);
+        p.setPen(kLegendInk);
+        p.drawText(QRectF(cell.left(), cell.bottom(), kSwatch_px, 13), Qt::AlignHCenter | Qt::AlignTop,
+                   QString::number(bn));
     }
-    if (showCurrent) {
-        const double len = currentArrowLength_px(0.2);
-        const QPointF a(x + 2, y + 8), b(x + 2 + len, y + 8);
-        p.setPen(QPen(MapStyle::currentArrow(), 1.3));
-        p.setBrush(MapStyle::currentArrow());
-        p.drawLine(a, b);
-        QPolygonF head;
-        head << b << b + QPointF(-6, -3) << b + QPointF(-6, 3);
-        p.drawPolygon(head);
-        p.setPen(ink);
-        p.drawText(QPointF(x + 42, y + 12), QStringLiteral("Current 0.2 m/s"));
-        y += line + 2;
-    }
-    for (const Entry& e : lines) {
+    p.setPen(QPen(QColor(0x60, 0x60, 0x60), 0.8));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(QRectF(x, y, 13 * kSwatch_px, kSwatch_px));
+    return y + kSwatch_px + 14.0;
+}
+
+/// The arrow of a 0.2 m/s current at the map's scale; returns the y below.
+double paintCurrentScale(QPainter& p, double x, double y)
+{
+    const double len = MapLegend::currentArrowLength_px(0.2);
+    const QPointF a(x + 2, y + 8), b(x + 2 + len, y + 8);
+    p.setPen(QPen(MapStyle::currentArrow(), 1.3));
+    p.setBrush(MapStyle::currentArrow());
+    p.drawLine(a, b);
+    QPolygonF head;
+    head << b << b + QPointF(-6, -3) << b + QPointF(-6, 3);
+    p.drawPolygon(head);
+    p.setPen(kLegendInk);
+    p.drawText(QPointF(x + 42, y + 12), QStringLiteral("Current 0.2 m/s"));
+    return y + kLegendLine_px + 2;
+}
+
+void paintStrokeEntries(QPainter& p, const std::vector<StrokeEntry>& strokes, double x, double y)
+{
+    for (const StrokeEntry& e : strokes) {
         QPen pen(e.colour, e.dashed ? 2.2 : 3.0, e.dashed ? Qt::CustomDashLine : Qt::SolidLine, Qt::FlatCap);
         if (e.dashed)
             pen.setDashPattern({4.0, 2.5});
@@ -320,11 +353,42 @@ void MapLegend::paint(QPainter& p, const MapScene& scene, std::size_t closedLegs
             pen.setDashPattern({5.0, 2.0, 1.0, 2.0});
         p.setPen(pen);
         p.drawLine(QPointF(x, y + 8), QPointF(x + 32, y + 8));
-        p.setPen(ink);
+        p.setPen(kLegendInk);
         p.drawText(QPointF(x + 42, y + 12), e.label);
-        y += line;
+        y += kLegendLine_px;
     }
+}
+
+void paintLegendBox(QPainter& p, const QRectF& box, const LegendContent& c, const QFont& font, const QFont& bold)
+{
+    p.save();
+    p.setPen(QPen(QColor(0x60, 0x70, 0x80), 1.0));
+    p.setBrush(QColor(255, 255, 255, 225));
+    p.drawRoundedRect(box, 4, 4);
+    p.setFont(font);
+    const double x = box.left() + 8.0;
+    double y = paintWeatherLines(p, c.weather, x, box.top() + 6.0, font, bold);
+    if (c.showBeaufort)
+        y = paintBeaufortScale(p, x, y, font, bold);
+    if (c.showCurrent)
+        y = paintCurrentScale(p, x, y);
+    paintStrokeEntries(p, c.strokes, x, y);
     p.restore();
+}
+
+} // namespace
+
+void MapLegend::paint(QPainter& p, const MapScene& scene, std::size_t closedLegs)
+{
+    const QFont font = mapFont(11, false);
+    const QFont bold = mapFont(11, true);
+    const QFontMetricsF fm(font);
+    const LegendContent content = legendContent(scene, closedLegs, fm);
+    const QSizeF legend = legendSize(content, fm, QFontMetricsF(bold));
+    if (legend.height() < 20.0)
+        return;
+    const QSizeF size = QSizeF(scene.viewport.size());
+    paintLegendBox(p, QRectF(QPointF(8.0, size.height() - legend.height() - 8.0), legend), content, font, bold);
 
     if (scene.stale && scene.plan)
         paintHaloText(p, QPointF(size.width() / 2 - 170, 32),
