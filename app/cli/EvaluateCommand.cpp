@@ -1,7 +1,6 @@
 #include "cli/Commands.h"
 
 #include "plan/PlanJson.h"
-#include "plan/Planner.h"
 #include "plan/RouteEvaluation.h"
 #include "routefiles/RouteReader.h"
 #include "util/AtomicFile.h"
@@ -28,89 +27,109 @@ double positiveNumber(const std::string& flag, const std::string& text)
     throw InputError(flag + " '" + text + "': expected a positive number");
 }
 
-} // namespace
-
-// Fuel, ETA and legs of a route planned elsewhere, sailed one of three ways:
-// a fixed rpm, a fixed speed, or the least fuel within the voyage's time
-// limit (variable rpm along the given track).
-int runEvaluate(std::vector<std::string> args)
+TrackToEvaluate trackOf(const Route& route, const std::string& path)
 {
-    std::string routePath, voyageFile, jsonOut, strategy = "variable-rpm";
-    double rpm = 0.0, speed_kn = 0.0;
+    TrackToEvaluate track;
+    for (const auto& w : route.waypoints)
+        track.points.push_back(w.position);
+    if (!route.waypoints.empty()) {
+        track.firstName = route.waypoints.front().name;
+        track.lastName = route.waypoints.back().name;
+    }
+    track.source = path;
+    return track;
+}
+
+/// evaluate's arguments, checked.
+struct EvaluateArgs {
+    std::string routePath;
+    std::string jsonOut;
+    std::string strategy = "variable-rpm";
+    double rpm = 0.0;
+    double speed_kn = 0.0;
     bool quiet = false;
+    VoyageArgs voyage;
+};
+
+/// The voyage gives the ship, the sea and the model settings; the route
+/// replaces departure, arrival and the grid. A fixed rpm or speed becomes the
+/// voyage's single level.
+void addFixedLevel(EvaluateArgs& a)
+{
+    if (a.strategy == "fixed-rpm")
+        a.voyage.settings.push_back("rpm={\"min\":" + std::to_string(a.rpm) + ",\"max\":" + std::to_string(a.rpm) +
+                                    ",\"step\":1}");
+    if (a.strategy == "fixed-speed")
+        a.voyage.settings.push_back("speed_kn={\"min\":" + std::to_string(a.speed_kn) +
+                                    ",\"max\":" + std::to_string(a.speed_kn) + ",\"step\":1}");
+}
+
+void checkStrategy(const EvaluateArgs& a)
+{
+    if (a.routePath.empty())
+        throw InputError("evaluate: missing ROUTE (an RTZ, GPX, GeoJSON or CSV route file)");
+    if (a.strategy == "fixed-rpm" && a.rpm <= 0.0)
+        throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
+    if (a.strategy == "fixed-speed" && a.speed_kn <= 0.0)
+        throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
+    if (a.strategy != "fixed-rpm" && a.strategy != "fixed-speed" && a.strategy != "variable-rpm")
+        throw InputError("evaluate --strategy '" + a.strategy + "': expected fixed-rpm, fixed-speed or variable-rpm");
+}
+
+EvaluateArgs parseEvaluateArgs(const std::vector<std::string>& args)
+{
+    EvaluateArgs a;
+    std::string voyageFile;
     std::vector<std::string> rest;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& s = args[i];
         if (s == "--voyage")
             voyageFile = optionValue(args, i);
         else if (s == "--strategy")
-            strategy = optionValue(args, i);
+            a.strategy = optionValue(args, i);
         else if (s == "--rpm")
-            rpm = positiveNumber("--rpm", optionValue(args, i));
+            a.rpm = positiveNumber("--rpm", optionValue(args, i));
         else if (s == "--speed-kn")
-            speed_kn = positiveNumber("--speed-kn", optionValue(args, i));
+            a.speed_kn = positiveNumber("--speed-kn", optionValue(args, i));
         else if (s == "--json")
-            jsonOut = optionValue(args, i);
+            a.jsonOut = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
-            quiet = true;
+            a.quiet = true;
         else if (s == "--set" || s == "--preset") {
             rest.push_back(s);
             rest.push_back(optionValue(args, i));
         } else if (!s.empty() && s[0] == '-')
             throw InputError("unknown option '" + s + "'; see passage-cli --help");
-        else if (routePath.empty())
-            routePath = s;
+        else if (a.routePath.empty())
+            a.routePath = s;
         else
             throw InputError("unexpected argument '" + s + "': evaluate takes one route file");
     }
-    if (routePath.empty())
-        throw InputError("evaluate: missing ROUTE (an RTZ, GPX, GeoJSON or CSV route file)");
-    if (strategy == "fixed-rpm" && rpm <= 0.0)
-        throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
-    if (strategy == "fixed-speed" && speed_kn <= 0.0)
-        throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
-    if (strategy != "fixed-rpm" && strategy != "fixed-speed" && strategy != "variable-rpm")
-        throw InputError("evaluate --strategy '" + strategy + "': expected fixed-rpm, fixed-speed or variable-rpm");
+    checkStrategy(a);
     if (!voyageFile.empty())
         rest.insert(rest.begin(), voyageFile);
-    VoyageArgs va = takeVoyageArgs(rest);
+    a.voyage = takeVoyageArgs(rest);
     if (!rest.empty())
         throw InputError("unexpected argument '" + rest.front() + "'");
+    addFixedLevel(a);
+    return a;
+}
 
-    const Route route = readRoute(routePath);
-    std::vector<LatLon> track;
-    for (const auto& w : route.waypoints)
-        track.push_back(w.position);
+} // namespace
 
-    // The voyage gives the ship, the sea and the model settings; the route
-    // replaces departure, arrival and the grid.
-    if (strategy == "fixed-rpm")
-        va.settings.push_back("rpm={\"min\":" + std::to_string(rpm) + ",\"max\":" + std::to_string(rpm) + ",\"step\":1}");
-    if (strategy == "fixed-speed")
-        va.settings.push_back("speed_kn={\"min\":" + std::to_string(speed_kn) + ",\"max\":" + std::to_string(speed_kn) +
-                              ",\"step\":1}");
-    Voyage voyage = loadVoyage(va);
-    voyage.departure = {route.waypoints.front().name.empty() ? "start" : route.waypoints.front().name, track.front()};
-    voyage.arrival = {route.waypoints.back().name.empty() ? "end" : route.waypoints.back().name, track.back()};
-    voyage.strategies = {strategy};
-    const EnvironmentPtr env = makeEnvironment(voyage);
-    const StrategyResult r = evaluateRoute(voyage, track, strategy, env);
-    const double limit_h = voyage.timeLimit_h;
-
-    Plan plan;
-    plan.voyage = voyage;
-    plan.environmentDescription = env->describe();
-    plan.sources = env->sources();
-    plan.notes = env->notes();
-    plan.notes.push_back("evaluated route: " + routePath + " (" + std::to_string(track.size()) + " waypoints)");
-    if (r.feasible && r.eta_h > limit_h)
-        plan.notes.push_back("the ETA " + std::to_string(static_cast<int>(std::ceil(r.eta_h))) +
-                             " h exceeds the voyage's time limit of " + std::to_string(static_cast<int>(limit_h)) + " h");
-    plan.results.push_back(r);
-    if (!quiet)
+// Fuel, ETA and legs of a route planned elsewhere, sailed one of three ways:
+// a fixed rpm, a fixed speed, or the least fuel within the voyage's time
+// limit (variable rpm along the given track; core's evaluateTrack).
+int runEvaluate(std::vector<std::string> args)
+{
+    const EvaluateArgs a = parseEvaluateArgs(args);
+    const TrackToEvaluate track = trackOf(readRoute(a.routePath), a.routePath);
+    const Plan plan = evaluateTrack(loadVoyage(a.voyage), track, a.strategy);
+    const StrategyResult& r = plan.results.front();
+    if (!a.quiet)
         std::cout << planTable(plan);
-    if (!jsonOut.empty())
-        writeFileAtomically(jsonOut, planToJson(plan).dump(2) + "\n");
+    if (!a.jsonOut.empty())
+        writeFileAtomically(a.jsonOut, planToJson(plan).dump(2) + "\n");
     if (!r.feasible) {
         std::cerr << "passage-cli: the route cannot be sailed so: " << r.infeasibleReason << "\n";
         return kExitInfeasible;

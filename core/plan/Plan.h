@@ -2,6 +2,9 @@
 
 #include "environment/Environment.h"
 #include "geo/LatLon.h"
+#include "voyage/Voyage.h"
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -82,6 +85,26 @@ struct StrategyResult {
     double solve_ms = 0.0;
     std::vector<Leg> legs;
     std::vector<std::string> notes;  ///< e.g. "BN > 6 met on 3 legs: outside Kwon's range"
+};
+
+/// Progress of a preparation or a solve: fraction in [0, 1] and what is
+/// being done. Return false to cancel; the work then stops at its next check
+/// (well under 0.1 s).
+using ProgressCallback = std::function<bool(double fraction, const std::string& what)>;
+
+/// Everything a run produced. Writers and map layers read this, never
+/// recompute it.
+struct Plan {
+    Voyage voyage;
+    std::vector<StrategyResult> results;
+    std::vector<LatLon> greatCircle;        ///< stage points of the great circle
+    std::string environmentDescription;
+    std::vector<DataSource> sources;
+    std::vector<std::string> notes;
+    std::vector<LimitReport> limits; ///< one per limit the voyage sets, in the order of SeaLimits
+    bool cancelled = false;
+
+    const StrategyResult* find(const std::string& strategy) const;
 };
 
 } // namespace passage::core

@@ -1,12 +1,14 @@
 #include "plan/RouteEvaluation.h"
 
 #include "grid/RouteGrid.h"
+#include "plan/PreparedPassage.h"
 #include "search/RouteGraph.h"
 #include "strategy/LegModel.h"
 #include "strategy/StrategySolver.h"
 #include "util/Error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 namespace passage::core {
@@ -45,6 +47,30 @@ StrategyResult evaluateRoute(const Voyage& voyageIn, const std::vector<LatLon>& 
     StrategyResult r = solveStrategy(solved, ctx);
     r.strategy = strategy;
     return r;
+}
+
+Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, const std::string& strategy)
+{
+    if (track.points.empty())
+        throw InputError("evaluate route: " + track.source + ": the track has 0 point(s); expected at least two");
+    voyage.departure = {track.firstName.empty() ? "start" : track.firstName, track.points.front()};
+    voyage.arrival = {track.lastName.empty() ? "end" : track.lastName, track.points.back()};
+    voyage.strategies = {strategy};
+    const EnvironmentPtr env = makeEnvironment(voyage);
+    const StrategyResult r = evaluateRoute(voyage, track.points, strategy, env);
+    const double limit_h = voyage.timeLimit_h;
+
+    Plan plan;
+    plan.voyage = voyage;
+    plan.environmentDescription = env->describe();
+    plan.sources = env->sources();
+    plan.notes = env->notes();
+    plan.notes.push_back("evaluated route: " + track.source + " (" + std::to_string(track.points.size()) + " waypoints)");
+    if (r.feasible && r.eta_h > limit_h)
+        plan.notes.push_back("the ETA " + std::to_string(static_cast<int>(std::ceil(r.eta_h))) +
+                             " h exceeds the voyage's time limit of " + std::to_string(static_cast<int>(limit_h)) + " h");
+    plan.results.push_back(r);
+    return plan;
 }
 
 } // namespace passage::core

@@ -22,4 +22,18 @@ namespace passage::core {
 StrategyResult evaluateRoute(const Voyage& voyage, const std::vector<LatLon>& track, const std::string& strategy,
                              EnvironmentPtr environment);
 
+/// A route planned elsewhere, as passage-cli evaluate reads it.
+struct TrackToEvaluate {
+    std::vector<LatLon> points;
+    std::string firstName;  ///< the departure's name; empty: "start"
+    std::string lastName;   ///< the arrival's name; empty: "end"
+    std::string source;     ///< where it came from (a file), for the notes
+};
+
+/// The plan of one result: `track` sailed through the voyage's ship and sea
+/// (evaluateRoute over makeEnvironment(voyage)), with the voyage's ends and
+/// strategy replaced by the track's and `strategy`. Its notes name the
+/// track and say when the ETA exceeds the voyage's time limit.
+Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, const std::string& strategy);
+
 } // namespace passage::core

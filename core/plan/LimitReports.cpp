@@ -1,0 +1,180 @@
+#include "plan/LimitReports.h"
+
+#include "geo/Geodesy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <tuple>
+
+namespace passage::core {
+namespace {
+
+std::string fixed(double v, int decimals)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    return text;
+}
+
+std::string latitudeText(double lat_deg) { return fixed(std::fabs(lat_deg), 1) + "°" + (lat_deg < 0.0 ? "S" : "N"); }
+
+std::string longitudeText(double lon_deg)
+{
+    const double lon = normaliseLongitude(lon_deg);
+    return fixed(std::fabs(lon), 1) + "°" + (lon < 0.0 ? "W" : "E");
+}
+
+/// The narrowest span running eastwards from west to east that holds every
+/// longitude: the whole circle less the widest gap between neighbours. Min
+/// and max would put closed legs either side of 180° (Tokyo → San
+/// Francisco) on a span round the other side of the globe.
+std::pair<double, double> eastwardSpan(std::vector<double> lons)
+{
+    for (double& l : lons)
+        l = normaliseLongitude(l);
+    std::sort(lons.begin(), lons.end());
+    const size_t n = lons.size();
+    double widest = lons.front() + 360.0 - lons.back(); // from the easternmost round to the westernmost
+    size_t west = 0;
+    for (size_t i = 1; i < n; ++i) {
+        if (lons[i] - lons[i - 1] > widest) {
+            widest = lons[i] - lons[i - 1];
+            west = i;
+        }
+    }
+    return {lons[west], lons[(west + n - 1) % n]};
+}
+
+} // namespace
+
+std::vector<LimitReport> limitReports(const Voyage& v, const LegModel& legs, const RouteGraph& g, const Environment& env)
+{
+    std::vector<LimitReport> reports;
+    if (!v.limits.any())
+        return reports;
+    const bool timeDependent = env.timeDependent();
+    const double step_s = 3.0 * 3600.0;
+    std::vector<double> times{0.0};
+    if (timeDependent) {
+        times.clear();
+        for (double t = 0.0; t <= v.timeLimit_h * 3600.0 + 1e-6; t += step_s)
+            times.push_back(t);
+    }
+    // Per limit, bit i of LegModel::limitsBroken.
+    struct Closed {
+        int always = 0;
+        int sometimes = 0;
+        int stageFrom = std::numeric_limits<int>::max();
+        int stageTo = -1;
+        double south = 90.0;
+        double north = -90.0;
+        std::vector<double> lons;
+        double firstTime_s = std::numeric_limits<double>::infinity();
+        double lastTime_s = -std::numeric_limits<double>::infinity();
+    };
+    Closed closed[2];
+    bool waveHeightKnown = false;
+    for (int e = 0; e < g.edgeCount(); ++e) {
+        int brokenAlways = 3, brokenSometimes = 0;
+        for (double t : times) {
+            int broken = 0;
+            for (const LegSample& s : g.geometry(e).samples) {
+                const Conditions c = env.at(s.midpoint, t);
+                waveHeightKnown = waveHeightKnown || !std::isnan(c.waveHeight_m);
+                broken |= legs.limitsBroken(c);
+            }
+            brokenAlways &= broken;
+            brokenSometimes |= broken;
+            for (int i = 0; i < 2; ++i) {
+                if ((broken >> i) & 1) {
+                    closed[i].firstTime_s = std::min(closed[i].firstTime_s, t);
+                    closed[i].lastTime_s = std::max(closed[i].lastTime_s, t);
+                }
+            }
+        }
+        if (brokenSometimes == 0)
+            continue;
+        const LegGeometry& geo = g.geometry(e);
+        const LatLon mid = geodesicInterpolate(geo.from, geo.to, 0.5);
+        const int stage = g.stageOf(g.edge(e).from);
+        for (int i = 0; i < 2; ++i) {
+            if (!((brokenSometimes >> i) & 1))
+                continue;
+            Closed& c = closed[i];
+            c.sometimes += 1;
+            c.always += (brokenAlways >> i) & 1;
+            c.stageFrom = std::min(c.stageFrom, stage);
+            c.stageTo = std::max(c.stageTo, stage + 1);
+            c.south = std::min(c.south, mid.lat_deg);
+            c.north = std::max(c.north, mid.lat_deg);
+            c.lons.push_back(mid.lon_deg);
+        }
+    }
+
+    const int stages = g.grid().stages();
+    const double stage_nm = g.grid().greatCircleDistance_m() / kMetresPerNauticalMile / stages;
+    auto report = [&](int i, const char* name, double value, const char* unit) {
+        LimitReport r;
+        r.limit = name;
+        r.value = value;
+        r.unit = unit;
+        r.legs = g.edgeCount();
+        r.stages = stages;
+        if (timeDependent)
+            r.checkStep_h = step_s / 3600.0;
+        const Closed& c = closed[i];
+        r.legsClosed = c.sometimes;
+        r.legsClosedAlways = c.always;
+        if (c.sometimes > 0) {
+            r.stageFrom = c.stageFrom;
+            r.stageTo = c.stageTo;
+            r.distanceFrom_nm = c.stageFrom * stage_nm;
+            r.distanceTo_nm = c.stageTo * stage_nm;
+            r.southLat_deg = c.south;
+            r.northLat_deg = c.north;
+            std::tie(r.westLon_deg, r.eastLon_deg) = eastwardSpan(c.lons);
+            if (timeDependent) {
+                r.fromHours = c.firstTime_s / 3600.0;
+                r.toHours = c.lastTime_s / 3600.0;
+            }
+        }
+        return r;
+    };
+    if (v.limits.maxBeaufort)
+        reports.push_back(report(0, "max_beaufort", *v.limits.maxBeaufort, "BN"));
+    if (v.limits.maxWaveHeight_m) {
+        reports.push_back(report(1, "max_wave_height_m", *v.limits.maxWaveHeight_m, "m"));
+        reports.back().dataPresent = waveHeightKnown;
+    }
+    return reports;
+}
+
+std::vector<std::string> limitNotes(const std::vector<LimitReport>& reports, const Voyage& v, bool timeDependent)
+{
+    std::vector<std::string> notes;
+    for (const LimitReport& r : reports) {
+        const std::string edges = " of " + std::to_string(r.legs) + " legs of the grid";
+        std::string note = "limit " + r.limit + " " + fixed(r.value, 1) + ": excludes " + std::to_string(r.legsClosed) + edges;
+        if (timeDependent)
+            note += " at some time within " + fixed(v.timeLimit_h, 0) + " h of departure (" +
+                    std::to_string(r.legsClosedAlways) + " at every time)";
+        if (r.legsClosed > 0) {
+            note += ", between stages " + std::to_string(r.stageFrom) + " and " + std::to_string(r.stageTo) + " of " +
+                    std::to_string(r.stages) + " (" + fixed(r.distanceFrom_nm, 0) + "–" + fixed(r.distanceTo_nm, 0) +
+                    " nm from departure along the great circle); leg midpoints " + latitudeText(r.southLat_deg) + "–" +
+                    latitudeText(r.northLat_deg) + ", " + longitudeText(r.westLon_deg) + "–" +
+                    longitudeText(r.eastLon_deg);
+            if (timeDependent)
+                note += "; closed from " + fixed(r.fromHours, 0) + " h to " + fixed(r.toHours, 0) +
+                        " h after departure (checked every " + fixed(r.checkStep_h, 0) + " h)";
+        }
+        notes.push_back(note);
+        if (!r.dataPresent)
+            notes.push_back("limit " + r.limit + " is set but the environment gives no wave height: it excludes nothing");
+    }
+    return notes;
+}
+
+} // namespace passage::core

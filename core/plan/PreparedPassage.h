@@ -1,0 +1,99 @@
+#pragma once
+
+#include "environment/Environment.h"
+#include "environment/UtcTime.h"
+#include "grid/RouteGrid.h"
+#include "land/LandMask.h"
+#include "plan/Plan.h"
+#include "search/RouteGraph.h"
+#include "voyage/Voyage.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace passage::core {
+
+/// Everything built from a voyage before any strategy is solved: the
+/// environment, the land mask, the grid, the two route graphs (the full
+/// grid, and the great circle alone) with their land-checked leg geometry,
+/// whether each joins departure to arrival, and the land note. Immutable and
+/// shared: `plan`, `sweep`, the window and the worker solve from one
+/// passage as often as they like, from any thread.
+///
+/// The graphs cache leg geometry only (positions, distances, courses of the
+/// sample points), which depends on the grid, the land and samples_per_leg;
+/// the costs, which depend on the departure time, the time limit and the
+/// sea, are computed by each solve. So a new departure time reuses the grid
+/// and the graphs, and a new time limit or strategy set reuses everything.
+class PreparedPassage {
+public:
+    /// Builds the voyage's environment (makeEnvironment), then the rest, with
+    /// progress: fraction 0 throughout, "reading the environment" then
+    /// "building the grid"; a callback returning false stops the build and
+    /// the result is null. Throws InputError for a bad input (a port on
+    /// land, a forecast that does not cover the corridor or the time window).
+    static std::shared_ptr<const PreparedPassage> prepare(const Voyage& voyage,
+                                                          const ProgressCallback& progress = nullptr);
+    /// The same over a given environment (tests, benchmarks, a sweep that
+    /// read its files once).
+    static std::shared_ptr<const PreparedPassage> prepare(const Voyage& voyage, EnvironmentPtr environment,
+                                                          const ProgressCallback& progress = nullptr);
+
+    /// The same passage departing at another time: grid and graphs are
+    /// shared, a forecast is seen from the new departure without reading its
+    /// files again. Throws InputError when the forecast does not cover the
+    /// voyage's time window from that departure.
+    std::shared_ptr<const PreparedPassage> withDepartureTime(UtcSeconds departure_utc) const;
+
+    /// Solves `strategies` (all five when empty) within `timeLimit_h`. The
+    /// plan's voyage is this passage's with those two replaced. Throws
+    /// InputError for inputs found bad only now (a time limit the forecast
+    /// does not cover); infeasibility is reported in the results, and a
+    /// progress callback returning false gives a plan marked cancelled.
+    Plan solve(const std::vector<std::string>& strategies, double timeLimit_h,
+               const ProgressCallback& progress = nullptr) const;
+    /// solve() with the voyage's own strategies and time limit.
+    Plan solve(const ProgressCallback& progress = nullptr) const;
+
+    const Voyage& voyage() const { return voyage_; }
+    const EnvironmentPtr& environment() const { return environment_; }
+    const std::shared_ptr<const RouteGrid>& grid() const { return grid_; }
+    const RouteGraph& routeGraph() const { return *full_; }
+    const RouteGraph& greatCircleGraph() const { return *centre_; }
+    /// Null when the voyage plans without land (land: "none").
+    const LandMaskPtr& land() const { return land_; }
+
+private:
+    PreparedPassage() = default;
+    /// Builds grid and graphs; false when the progress callback stopped it.
+    bool build(const ProgressCallback& progress);
+    std::shared_ptr<const RouteGraph> buildGraph(bool centreOnly, const ProgressCallback& progress, bool& stopped) const;
+    void requireEnvironmentCovers(double timeLimit_h) const;
+    /// Notes a plan carries before its results: the environment's, the land's.
+    std::vector<std::string> notesBeforeSolving() const;
+    /// Why a strategy cannot be solved on these graphs, empty when it can.
+    std::string unreachableReason(const std::string& strategy) const;
+
+    Voyage voyage_;
+    EnvironmentPtr environment_;
+    LandMaskPtr land_;
+    std::shared_ptr<const RouteGrid> grid_;
+    std::shared_ptr<const RouteGraph> full_;
+    std::shared_ptr<const RouteGraph> centre_;
+    bool fullOpen_ = false;
+    bool centreOpen_ = false;
+};
+
+using PreparedPassagePtr = std::shared_ptr<const PreparedPassage>;
+
+/// The environment a voyage asks for (paper analytic field, calm, files).
+EnvironmentPtr makeEnvironment(const Voyage& voyage);
+
+/// The environment seen from another departure time, without reading its
+/// files again; a field that does not change with time is the same at every
+/// departure.
+EnvironmentPtr environmentAtDeparture(const EnvironmentPtr& environment, UtcSeconds departure_utc);
+
+} // namespace passage::core

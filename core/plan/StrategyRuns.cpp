@@ -1,0 +1,164 @@
+#include "plan/StrategyRuns.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace passage::core {
+namespace {
+
+/// The solves of one plan: each strategy is an independent exact solve, so
+/// variable-rpm (the largest) runs on its own thread beside the others, its
+/// table spread over the cores too — on a forecast it is most of the time.
+class StrategySolves {
+public:
+    StrategySolves(const std::vector<std::string>& order, const std::vector<std::string>& unreachable,
+                   const StrategyContext& context, const ProgressCallback& progress)
+        : order_(order), unreachable_(unreachable), context_(context), progress_(progress),
+          fractions_(order.size(), 0.0), solved_(order.size())
+    {
+    }
+
+    std::optional<std::vector<StrategyResult>> run()
+    {
+        const int hardware = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 8U));
+        const bool parallel = hardware > 1 && order_.size() > 1 && order_.back() == "variable-rpm";
+        if (parallel) {
+            std::thread big([this, hardware] { solveOne(order_.size() - 1, hardware); });
+            for (size_t i = 0; i + 1 < order_.size() && !cancelled_.load(); ++i)
+                solveOne(i, 1);
+            big.join();
+        } else {
+            for (size_t i = 0; i < order_.size() && !cancelled_.load(); ++i)
+                solveOne(i, hardware);
+        }
+        if (failure_)
+            std::rethrow_exception(failure_);
+        if (cancelled_.load())
+            return std::nullopt;
+        return std::move(solved_);
+    }
+
+private:
+    void solveOne(size_t i, int threads)
+    {
+        const std::string& name = order_[i];
+        if (!unreachable_[i].empty()) {
+            solved_[i].strategy = name;
+            solved_[i].infeasibleReason = unreachable_[i];
+            return;
+        }
+        StrategyContext ctx = context_;
+        ctx.threads = threads;
+        ctx.progress = [this, i](double f) { return report(i, f); };
+        try {
+            solved_[i] = solveStrategy(name, ctx);
+            std::lock_guard<std::mutex> lock(mutex_);
+            fractions_[i] = 1.0;
+        } catch (const SolveCancelled&) {
+            cancelled_.store(true);
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            failure_ = std::current_exception();
+            cancelled_.store(true);
+        }
+    }
+
+    /// Strategy i is `fraction` done: tell the caller the mean over all.
+    bool report(size_t i, double fraction)
+    {
+        if (cancelled_.load())
+            return false;
+        if (!progress_)
+            return true;
+        std::lock_guard<std::mutex> lock(mutex_);
+        fractions_[i] = fraction;
+        double total = 0.0;
+        for (double x : fractions_)
+            total += x;
+        const bool go = progress_(total / static_cast<double>(order_.size()), order_[i]);
+        if (!go)
+            cancelled_.store(true);
+        return go;
+    }
+
+    const std::vector<std::string>& order_;
+    const std::vector<std::string>& unreachable_;
+    const StrategyContext& context_;
+    const ProgressCallback& progress_;
+    std::mutex mutex_;
+    std::vector<double> fractions_;
+    std::atomic<bool> cancelled_{false};
+    std::vector<StrategyResult> solved_;
+    std::exception_ptr failure_;
+};
+
+StrategyResult* findSolved(std::vector<StrategyResult>& solved, const std::string& name)
+{
+    for (auto& r : solved)
+        if (r.strategy == name)
+            return &r;
+    return nullptr;
+}
+
+} // namespace
+
+std::vector<std::string> solveOrder(const std::vector<std::string>& requested)
+{
+    std::vector<std::string> order;
+    for (const char* name : {"great-circle-fixed-rpm", "great-circle-fixed-speed", "fixed-rpm", "fixed-speed", "variable-rpm"})
+        if (name == std::string("great-circle-fixed-rpm") ||
+            std::find(requested.begin(), requested.end(), name) != requested.end())
+            order.emplace_back(name);
+    return order;
+}
+
+std::optional<std::vector<StrategyResult>> solveStrategies(const std::vector<std::string>& order,
+                                                           const std::vector<std::string>& unreachable,
+                                                           const StrategyContext& context,
+                                                           const ProgressCallback& progress)
+{
+    return StrategySolves(order, unreachable, context, progress).run();
+}
+
+void keepVariableRpmNoWorseThanFixedRpm(std::vector<StrategyResult>& solved)
+{
+    StrategyResult* vr = findSolved(solved, "variable-rpm");
+    const StrategyResult* fr = findSolved(solved, "fixed-rpm");
+    if (!vr || !fr || !fr->feasible || (vr->feasible && fr->fuel_t >= vr->fuel_t))
+        return;
+    const double bound = vr->lowerBoundFuel_t;
+    const long long expanded = vr->expandedNodes;
+    const double ms = vr->solve_ms;
+    *vr = *fr;
+    vr->strategy = "variable-rpm";
+    vr->rpm = kNaN;
+    vr->expandedNodes = expanded;
+    vr->solve_ms = ms;
+    if (std::isfinite(bound))
+        vr->lowerBoundFuel_t = std::min(bound, vr->fuel_t);
+    vr->gap_pct = 100.0 * (vr->fuel_t - vr->lowerBoundFuel_t) / vr->fuel_t;
+}
+
+void addRequestedResults(Plan& plan, std::vector<StrategyResult> solved, const std::vector<std::string>& requested)
+{
+    const StrategyResult* reference = findSolved(solved, "great-circle-fixed-rpm");
+    if (reference && !reference->feasible)
+        reference = nullptr;
+    for (const auto& name : requested) {
+        for (auto& r : solved) {
+            if (r.strategy != name)
+                continue;
+            if (reference && r.feasible)
+                r.relativeFuel_pct = 100.0 * r.fuel_t / reference->fuel_t;
+            plan.results.push_back(r);
+        }
+    }
+    if (!reference)
+        plan.notes.push_back("great-circle-fixed-rpm is infeasible, so relative fuel is not reported");
+}
+
+} // namespace passage::core
