@@ -62,7 +62,7 @@ bool OptimiseJob::start(const core::Voyage& voyage)
     connect(watcher, &Watcher::finished, this, [this, watcher, shared] { onRunDone(watcher, shared); });
     current_ = watcher;
     currentShared_ = shared;
-    watcher->setFuture(QtConcurrent::run([voyage, shared, self]() {
+    watcher->setFuture(QtConcurrent::run([voyage, shared, self, previous = lastPassage_]() {
         OptimiseOutcome out;
         QElapsedTimer timer;
         timer.start();
@@ -80,10 +80,14 @@ bool OptimiseJob::start(const core::Voyage& voyage)
             return !shared->cancel.load();
         };
         try {
-            auto planner = std::make_shared<const core::Planner>(voyage);
-            out.planner = planner;
-            if (!shared->cancel.load()) {
-                auto plan = std::make_shared<core::Plan>(planner->run(report));
+            // The passage is prepared here, on the worker, with the same
+            // progress and cancel as the solve: reading forecast files and
+            // checking every leg against the coast take a while. A voyage
+            // changed only in departure, time limit or strategies reuses
+            // the last run's.
+            if (const core::PreparedPassagePtr passage = core::PreparedPassage::reuseOrPrepare(voyage, previous, report)) {
+                out.planner = std::make_shared<const core::Planner>(passage);
+                auto plan = std::make_shared<core::Plan>(passage->solve(voyage.strategies, voyage.timeLimit_h, report));
                 if (!plan->cancelled)
                     out.plan = std::move(plan);
             }
@@ -179,6 +183,8 @@ void OptimiseJob::onRunDone(Watcher* watcher, const std::shared_ptr<Shared>& sha
     current_ = nullptr;
     currentShared_.reset();
     last_ = out;
+    if (out.ok())
+        lastPassage_ = out.planner->passage();
     emit finished(last_);
 }
 

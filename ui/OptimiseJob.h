@@ -16,7 +16,7 @@ namespace passage::ui {
 /// What one optimisation produced. Errors come back as values, never as
 /// exceptions across threads.
 struct OptimiseOutcome {
-    std::shared_ptr<const core::Planner> planner;  ///< environment and grid of the run
+    std::shared_ptr<const core::Planner> planner;  ///< the run's prepared passage (environment, grid)
     std::shared_ptr<const core::Plan> plan;        ///< null on error or cancel
     QString error;                                 ///< why it failed, empty on success
     bool cancelled = false;
@@ -34,10 +34,11 @@ struct EvaluationOutcome {
     bool ok() const { return result && error.isEmpty(); }
 };
 
-/// Runs core's Planner on a worker thread. The GUI hands over a Voyage
-/// (copied; the worker never sees a widget), gets progress through a
-/// signal, and may cancel: the planner's progress callback then returns
-/// false and the solve stops at its next check.
+/// Prepares the voyage's passage (core::PreparedPassage) and solves it on a
+/// worker thread. The GUI hands over a Voyage (copied; the worker never sees
+/// a widget), gets progress through a signal, and may cancel: the progress
+/// callback then returns false and the preparation or the solve stops at
+/// its next check.
 ///
 /// Cancel is immediate for the window: the run is detached at once (its
 /// result will be discarded) and finished() reports it cancelled, so the
@@ -91,6 +92,8 @@ private:
     Watcher* current_ = nullptr;
     std::shared_ptr<Shared> currentShared_;
     OptimiseOutcome last_;
+    /// The last successful run's passage, for the next run to reuse.
+    core::PreparedPassagePtr lastPassage_;
     double workerCancelLatency_s_ = 0.0;
 };
 

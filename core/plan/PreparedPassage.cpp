@@ -265,6 +265,32 @@ PreparedPassagePtr PreparedPassage::withDepartureTime(UtcSeconds departure_utc) 
     return passage;
 }
 
+bool PreparedPassage::preparedAlike(const Voyage& voyage) const
+{
+    // Both must give a departure, or both none: without one a forecast
+    // chooses its own.
+    const bool departuresGiven = !voyage.departureTime.empty() && !voyage_.departureTime.empty();
+    auto withoutSolveSettings = [departuresGiven](const Voyage& v) {
+        nlohmann::json j = voyageToJson(v);
+        j.erase("time_limit_h");
+        j.erase("strategies");
+        if (departuresGiven)
+            j.erase("departure_time");
+        return j;
+    };
+    return voyage.baseDirectory == voyage_.baseDirectory && withoutSolveSettings(voyage) == withoutSolveSettings(voyage_);
+}
+
+PreparedPassagePtr PreparedPassage::reuseOrPrepare(const Voyage& voyage, const PreparedPassagePtr& previous,
+                                                   const ProgressCallback& progress)
+{
+    if (!previous || !previous->preparedAlike(voyage))
+        return prepare(voyage, progress);
+    if (voyage.departureTime == previous->voyage_.departureTime)
+        return previous;
+    return previous->withDepartureTime(requireIsoUtc(voyage.departureTime, "departure_time"));
+}
+
 std::vector<std::string> PreparedPassage::notesBeforeSolving() const
 {
     std::vector<std::string> notes = environment_->notes();

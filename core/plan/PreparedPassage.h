@@ -47,6 +47,17 @@ public:
     /// voyage's time window from that departure.
     std::shared_ptr<const PreparedPassage> withDepartureTime(UtcSeconds departure_utc) const;
 
+    /// The passage for `voyage`, reusing `previous` when the two differ at
+    /// most in departure time, time limit and strategies (previous seen from
+    /// the new departure), else prepared anew as prepare() does, null when
+    /// cancelled. Solve it with the voyage's strategies and time limit.
+    static std::shared_ptr<const PreparedPassage> reuseOrPrepare(const Voyage& voyage,
+                                                                 const std::shared_ptr<const PreparedPassage>& previous,
+                                                                 const ProgressCallback& progress = nullptr);
+    /// True when `voyage` differs from this passage's voyage at most in
+    /// departure time, time limit and strategies.
+    bool preparedAlike(const Voyage& voyage) const;
+
     /// Solves `strategies` (all five when empty) within `timeLimit_h`. The
     /// plan's voyage is this passage's with those two replaced. Throws
     /// InputError for inputs found bad only now (a time limit the forecast
