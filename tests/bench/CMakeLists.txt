@@ -11,3 +11,8 @@ if(PASSAGE_BUILD_GUI)
   add_executable(bench_map bench_map.cpp)
   target_link_libraries(bench_map PRIVATE passage_ui passage_core benchmark::benchmark Qt6::Widgets)
 endif()
+
+add_executable(bench_sweep bench_sweep.cpp ${CMAKE_SOURCE_DIR}/tests/environment_data/SyntheticForecast.cpp)
+target_include_directories(bench_sweep PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)
+target_compile_definitions(bench_sweep PRIVATE PASSAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(bench_sweep PRIVATE passage_core benchmark::benchmark GDAL::GDAL)
