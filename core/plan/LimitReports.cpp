@@ -47,6 +47,123 @@ std::pair<double, double> eastwardSpan(std::vector<double> lons)
     return {lons[west], lons[(west + n - 1) % n]};
 }
 
+constexpr double kCheckStep_s = 3.0 * 3600.0;
+
+/// The times a limit is checked at: departure alone for a static sea, every
+/// 3 h up to the time limit for a time-dependent one.
+std::vector<double> checkTimes(const Voyage& v, bool timeDependent)
+{
+    if (!timeDependent)
+        return {0.0};
+    std::vector<double> times;
+    for (double t = 0.0; t <= v.timeLimit_h * 3600.0 + 1e-6; t += kCheckStep_s)
+        times.push_back(t);
+    return times;
+}
+
+/// The legs one limit closes, and where and when.
+struct ClosedLegs {
+    int always = 0;
+    int sometimes = 0;
+    int stageFrom = std::numeric_limits<int>::max();
+    int stageTo = -1;
+    double south = 90.0;
+    double north = -90.0;
+    std::vector<double> lons;
+    double firstTime_s = std::numeric_limits<double>::infinity();
+    double lastTime_s = -std::numeric_limits<double>::infinity();
+};
+
+/// Per limit (bit i of LegModel::limitsBroken), the legs it closes.
+struct LimitScan {
+    ClosedLegs closed[2];
+    bool waveHeightKnown = false;
+};
+
+/// Which limits leg e breaks at time t: any of its sample points.
+int limitsBrokenOnLeg(const LegModel& legs, const RouteGraph& g, const Environment& env, int e, double t, LimitScan& scan)
+{
+    int broken = 0;
+    for (const LegSample& s : g.geometry(e).samples) {
+        const Conditions c = env.at(s.midpoint, t);
+        scan.waveHeightKnown = scan.waveHeightKnown || !std::isnan(c.waveHeight_m);
+        broken |= legs.limitsBroken(c);
+    }
+    return broken;
+}
+
+void addClosedLeg(const RouteGraph& g, int e, int brokenSometimes, int brokenAlways, LimitScan& scan)
+{
+    const LegGeometry& geo = g.geometry(e);
+    const LatLon mid = geodesicInterpolate(geo.from, geo.to, 0.5);
+    const int stage = g.stageOf(g.edge(e).from);
+    for (int i = 0; i < 2; ++i) {
+        if (!((brokenSometimes >> i) & 1))
+            continue;
+        ClosedLegs& c = scan.closed[i];
+        c.sometimes += 1;
+        c.always += (brokenAlways >> i) & 1;
+        c.stageFrom = std::min(c.stageFrom, stage);
+        c.stageTo = std::max(c.stageTo, stage + 1);
+        c.south = std::min(c.south, mid.lat_deg);
+        c.north = std::max(c.north, mid.lat_deg);
+        c.lons.push_back(mid.lon_deg);
+    }
+}
+
+LimitScan scanLegs(const LegModel& legs, const RouteGraph& g, const Environment& env, const std::vector<double>& times)
+{
+    LimitScan scan;
+    for (int e = 0; e < g.edgeCount(); ++e) {
+        int brokenAlways = 3, brokenSometimes = 0;
+        for (double t : times) {
+            const int broken = limitsBrokenOnLeg(legs, g, env, e, t, scan);
+            brokenAlways &= broken;
+            brokenSometimes |= broken;
+            for (int i = 0; i < 2; ++i) {
+                if ((broken >> i) & 1) {
+                    scan.closed[i].firstTime_s = std::min(scan.closed[i].firstTime_s, t);
+                    scan.closed[i].lastTime_s = std::max(scan.closed[i].lastTime_s, t);
+                }
+            }
+        }
+        if (brokenSometimes != 0)
+            addClosedLeg(g, e, brokenSometimes, brokenAlways, scan);
+    }
+    return scan;
+}
+
+LimitReport reportOf(const ClosedLegs& c, const RouteGraph& g, bool timeDependent, const char* name, double value,
+                     const char* unit)
+{
+    const int stages = g.grid().stages();
+    const double stage_nm = g.grid().greatCircleDistance_m() / kMetresPerNauticalMile / stages;
+    LimitReport r;
+    r.limit = name;
+    r.value = value;
+    r.unit = unit;
+    r.legs = g.edgeCount();
+    r.stages = stages;
+    if (timeDependent)
+        r.checkStep_h = kCheckStep_s / 3600.0;
+    r.legsClosed = c.sometimes;
+    r.legsClosedAlways = c.always;
+    if (c.sometimes > 0) {
+        r.stageFrom = c.stageFrom;
+        r.stageTo = c.stageTo;
+        r.distanceFrom_nm = c.stageFrom * stage_nm;
+        r.distanceTo_nm = c.stageTo * stage_nm;
+        r.southLat_deg = c.south;
+        r.northLat_deg = c.north;
+        std::tie(r.westLon_deg, r.eastLon_deg) = eastwardSpan(c.lons);
+        if (timeDependent) {
+            r.fromHours = c.firstTime_s / 3600.0;
+            r.toHours = c.lastTime_s / 3600.0;
+        }
+    }
+    return r;
+}
+
 } // namespace
 
 std::vector<LimitReport> limitReports(const Voyage& v, const LegModel& legs, const RouteGraph& g, const Environment& env)
@@ -55,98 +172,13 @@ std::vector<LimitReport> limitReports(const Voyage& v, const LegModel& legs, con
     if (!v.limits.any())
         return reports;
     const bool timeDependent = env.timeDependent();
-    const double step_s = 3.0 * 3600.0;
-    std::vector<double> times{0.0};
-    if (timeDependent) {
-        times.clear();
-        for (double t = 0.0; t <= v.timeLimit_h * 3600.0 + 1e-6; t += step_s)
-            times.push_back(t);
-    }
-    // Per limit, bit i of LegModel::limitsBroken.
-    struct Closed {
-        int always = 0;
-        int sometimes = 0;
-        int stageFrom = std::numeric_limits<int>::max();
-        int stageTo = -1;
-        double south = 90.0;
-        double north = -90.0;
-        std::vector<double> lons;
-        double firstTime_s = std::numeric_limits<double>::infinity();
-        double lastTime_s = -std::numeric_limits<double>::infinity();
-    };
-    Closed closed[2];
-    bool waveHeightKnown = false;
-    for (int e = 0; e < g.edgeCount(); ++e) {
-        int brokenAlways = 3, brokenSometimes = 0;
-        for (double t : times) {
-            int broken = 0;
-            for (const LegSample& s : g.geometry(e).samples) {
-                const Conditions c = env.at(s.midpoint, t);
-                waveHeightKnown = waveHeightKnown || !std::isnan(c.waveHeight_m);
-                broken |= legs.limitsBroken(c);
-            }
-            brokenAlways &= broken;
-            brokenSometimes |= broken;
-            for (int i = 0; i < 2; ++i) {
-                if ((broken >> i) & 1) {
-                    closed[i].firstTime_s = std::min(closed[i].firstTime_s, t);
-                    closed[i].lastTime_s = std::max(closed[i].lastTime_s, t);
-                }
-            }
-        }
-        if (brokenSometimes == 0)
-            continue;
-        const LegGeometry& geo = g.geometry(e);
-        const LatLon mid = geodesicInterpolate(geo.from, geo.to, 0.5);
-        const int stage = g.stageOf(g.edge(e).from);
-        for (int i = 0; i < 2; ++i) {
-            if (!((brokenSometimes >> i) & 1))
-                continue;
-            Closed& c = closed[i];
-            c.sometimes += 1;
-            c.always += (brokenAlways >> i) & 1;
-            c.stageFrom = std::min(c.stageFrom, stage);
-            c.stageTo = std::max(c.stageTo, stage + 1);
-            c.south = std::min(c.south, mid.lat_deg);
-            c.north = std::max(c.north, mid.lat_deg);
-            c.lons.push_back(mid.lon_deg);
-        }
-    }
-
-    const int stages = g.grid().stages();
-    const double stage_nm = g.grid().greatCircleDistance_m() / kMetresPerNauticalMile / stages;
-    auto report = [&](int i, const char* name, double value, const char* unit) {
-        LimitReport r;
-        r.limit = name;
-        r.value = value;
-        r.unit = unit;
-        r.legs = g.edgeCount();
-        r.stages = stages;
-        if (timeDependent)
-            r.checkStep_h = step_s / 3600.0;
-        const Closed& c = closed[i];
-        r.legsClosed = c.sometimes;
-        r.legsClosedAlways = c.always;
-        if (c.sometimes > 0) {
-            r.stageFrom = c.stageFrom;
-            r.stageTo = c.stageTo;
-            r.distanceFrom_nm = c.stageFrom * stage_nm;
-            r.distanceTo_nm = c.stageTo * stage_nm;
-            r.southLat_deg = c.south;
-            r.northLat_deg = c.north;
-            std::tie(r.westLon_deg, r.eastLon_deg) = eastwardSpan(c.lons);
-            if (timeDependent) {
-                r.fromHours = c.firstTime_s / 3600.0;
-                r.toHours = c.lastTime_s / 3600.0;
-            }
-        }
-        return r;
-    };
+    const LimitScan scan = scanLegs(legs, g, env, checkTimes(v, timeDependent));
     if (v.limits.maxBeaufort)
-        reports.push_back(report(0, "max_beaufort", *v.limits.maxBeaufort, "BN"));
+        reports.push_back(reportOf(scan.closed[0], g, timeDependent, "max_beaufort", *v.limits.maxBeaufort, "BN"));
     if (v.limits.maxWaveHeight_m) {
-        reports.push_back(report(1, "max_wave_height_m", *v.limits.maxWaveHeight_m, "m"));
-        reports.back().dataPresent = waveHeightKnown;
+        reports.push_back(
+            reportOf(scan.closed[1], g, timeDependent, "max_wave_height_m", *v.limits.maxWaveHeight_m, "m"));
+        reports.back().dataPresent = scan.waveHeightKnown;
     }
     return reports;
 }
