@@ -24,3 +24,6 @@ passage_add_test(NAME test_ui_forecast
   SOURCES ForecastWindowTest.cpp QtTestMain.cpp ${CMAKE_SOURCE_DIR}/tests/environment_data/SyntheticForecast.cpp
   LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
 target_include_directories(test_ui_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)
+passage_add_test(NAME test_ui_optimise_job
+  SOURCES OptimiseJobTest.cpp QtTestMain.cpp
+  LIBS passage_ui Qt6::Test GUI)
