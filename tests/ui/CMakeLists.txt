@@ -29,3 +29,6 @@ target_include_directories(test_ui_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/en
 passage_add_test(NAME test_ui_planning_state
   SOURCES PlanningStateTest.cpp ${CMAKE_SOURCE_DIR}/ui/window/PlanningState.cpp)
 target_include_directories(test_ui_planning_state PRIVATE ${CMAKE_SOURCE_DIR}/ui)
+passage_add_test(NAME test_ui_optimise_job
+  SOURCES OptimiseJobTest.cpp QtTestMain.cpp
+  LIBS passage_ui Qt6::Test GUI)
