@@ -3,7 +3,6 @@
 #include "MapLegend.h"
 #include "MapStyle.h"
 #include "PositionEditor.h"
-#include "environment/GriddedEnvironment.h"
 #include "environment/UtcTime.h"
 #include "util/Error.h"
 
@@ -260,10 +259,9 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     const std::string key = environmentKey(v, true);
     if (key != previewEnvironmentKey_ || !previewEnvironment_) {
         try {
-            const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
             const auto departure = core::parseIsoUtc(v.departureTime);
-            setPreviewEnvironment(v, gridded && departure && environmentKey(v, false) == previewFilesKey_
-                                         ? gridded->withDepartureTime(*departure)
+            setPreviewEnvironment(v, previewEnvironment_ && departure && environmentKey(v, false) == previewFilesKey_
+                                         ? previewEnvironment_->atDeparture(*departure)
                                          : core::makeEnvironment(v));
         } catch (const std::exception& e) {
             environmentError = QString::fromStdString(e.what());
@@ -290,9 +288,8 @@ QString MainWindow::updatePreview(const core::Voyage& v)
 
 void MainWindow::checkForecastCoverage(const core::Voyage& v)
 {
-    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
     const auto& grid = map_->scene().grid;
-    if (!gridded || !grid)
+    if (!previewEnvironment_ || !grid)
         return;
     try {
         // The planner's own check, on the corridor it will use.
@@ -301,7 +298,7 @@ void MainWindow::checkForecastCoverage(const core::Voyage& v)
             for (int i = grid->minLateral(k); i <= grid->maxLateral(k); ++i)
                 if (!landMask_ || !landMask_->isLand(grid->node(k, i)))   // as the planner, sea nodes only
                     corridor.push_back(grid->node(k, i));
-        gridded->requireCoverage(corridor, 0.0, v.timeLimit_h * 3600.0);
+        previewEnvironment_->requireCoverage(corridor, 0.0, v.timeLimit_h * 3600.0);
     } catch (const std::exception& e) {
         const QString why = QString::fromStdString(e.what());
         voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1").arg(why), true);

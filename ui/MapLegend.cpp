@@ -1,8 +1,6 @@
 #include "MapLegend.h"
 
 #include "MapStyle.h"
-#include "environment/GriddedEnvironment.h"
-#include "environment/PaperEnvironment.h"
 #include "environment/UtcTime.h"
 
 #include <QFont>
@@ -107,18 +105,14 @@ std::optional<std::int64_t> MapLegend::departureUtc(const MapScene& scene)
     if (!scene.departureTime.empty())
         if (const auto t = core::parseIsoUtc(scene.departureTime))
             return *t;
-    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(scene.environment.get());
-    if (gridded && gridded->timeDependent())
-        return gridded->departureTime_utc();
+    if (scene.environment && scene.environment->timeDependent())
+        return scene.environment->departureTime_utc();
     return std::nullopt;
 }
 
 bool MapLegend::hasCurrents(const MapScene& scene)
 {
-    if (!scene.environment || dynamic_cast<const core::CalmEnvironment*>(scene.environment.get()))
-        return false;
-    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(scene.environment.get());
-    return !gridded || gridded->field(core::ForecastRole::CurrentU) || gridded->field(core::ForecastRole::CurrentV);
+    return scene.environment && scene.environment->hasCurrents();
 }
 
 namespace {

@@ -2,7 +2,6 @@
 // marks the departure that burns least, per strategy.
 #include "cli/Commands.h"
 
-#include "environment/GriddedEnvironment.h"
 #include "environment/UtcTime.h"
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
@@ -185,7 +184,6 @@ int runSweep(std::vector<std::string> args)
     // The files are read once; each departure sees the same fields from
     // another starting time.
     const EnvironmentPtr base = makeEnvironment(voyage);
-    const auto* gridded = dynamic_cast<const GriddedEnvironment*>(base.get());
 
     // Every departure is checked (coverage, land) before any is solved, so a
     // window the data do not cover fails at once and writes nothing.
@@ -195,7 +193,7 @@ int runSweep(std::vector<std::string> args)
         const UtcSeconds t = from + static_cast<UtcSeconds>(std::llround(static_cast<double>(i) * step_h * 3600.0));
         Voyage v = voyage;
         v.departureTime = formatIsoUtc(t);
-        EnvironmentPtr env = gridded ? EnvironmentPtr(gridded->withDepartureTime(t)) : base;
+        EnvironmentPtr env = base->atDeparture(t);
         try {
             planners.push_back(std::make_unique<Planner>(std::move(v), std::move(env)));
         } catch (const InputError& e) {

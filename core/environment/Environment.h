@@ -1,10 +1,14 @@
 #pragma once
 
+#include "environment/ForecastRole.h"
+#include "environment/GriddedField.h"
+#include "environment/UtcTime.h"
 #include "geo/LatLon.h"
 
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,9 +44,49 @@ struct DataSource {
     std::string lastValidTime;        ///< ISO 8601 UTC
 };
 
+/// When a forecast's data are valid, in UTC. A one-step forecast is valid at
+/// one time only (first == last).
+struct ValidTimes {
+    UtcSeconds first_utc = 0;
+    UtcSeconds last_utc = 0;
+    bool singleTime() const { return first_utc == last_utc; }
+    bool contains(double from_utc, double to_utc) const
+    {
+        return from_utc >= static_cast<double>(first_utc) && to_utc <= static_cast<double>(last_utc);
+    }
+};
+
+/// Whether an environment's data reach every place and time a voyage needs.
+struct Coverage {
+    bool ok = true;
+    /// When not ok: which field falls short, what it holds, what the voyage
+    /// needs, and how to fix it.
+    std::string reason;
+    /// When ok: what the plan's notes should say about it (a field held
+    /// outside its valid times).
+    std::vector<std::string> notes;
+};
+
+/// One field of data behind an environment, for legends and reports.
+struct EnvironmentField {
+    ForecastRole role;
+    std::string file;     ///< the path as given
+    std::string variable; ///< as the voyage file can name it ("UGRD@10-HTGL", "uo")
+    GeoExtent extent;
+    /// nullopt when the file gives no valid time (the field holds at all times).
+    std::optional<ValidTimes> validTimes;
+};
+
+class Environment;
+using EnvironmentPtr = std::shared_ptr<const Environment>;
+
 /// A field of weather and current over space and time. Implementations are
 /// immutable after construction and safe to query from several threads.
-class Environment {
+///
+/// Callers ask the interface for what they need (coverage, valid times, the
+/// field from another departure, the legend's facts); the defaults are those
+/// of an analytic field, which holds everywhere at all times.
+class Environment : public std::enable_shared_from_this<Environment> {
 public:
     virtual ~Environment() = default;
     /// Conditions at a position and a time (seconds since the voyage's
@@ -56,8 +100,32 @@ public:
     virtual std::vector<DataSource> sources() const { return {}; }
     /// Notes the result should carry (e.g. "no current data: still water").
     virtual std::vector<std::string> notes() const { return {}; }
-};
 
-using EnvironmentPtr = std::shared_ptr<const Environment>;
+    /// Whether the data hold every point of the corridor and the times
+    /// [fromTime_s, toTime_s] after departure. Analytic fields cover all.
+    virtual Coverage coverage(const std::vector<LatLon>& corridor, double fromTime_s, double toTime_s) const;
+    /// coverage(), throwing InputError with its reason when it fails;
+    /// returns the notes of a coverage that holds.
+    std::vector<std::string> requireCoverage(const std::vector<LatLon>& corridor, double fromTime_s,
+                                             double toTime_s) const;
+
+    /// When the time-dependent data are all valid (the single valid time of
+    /// a one-step forecast); nullopt for analytic fields and files that give
+    /// no time.
+    virtual std::optional<ValidTimes> validTimes() const { return std::nullopt; }
+    /// The UTC time that `at`'s time_s counts from, when the field has one.
+    virtual std::optional<UtcSeconds> departureTime_utc() const { return std::nullopt; }
+    /// The same field seen from another departure time, sharing what was
+    /// read. Analytic fields return themselves; the environment must be
+    /// owned by a shared_ptr.
+    virtual EnvironmentPtr atDeparture(UtcSeconds departure_utc) const;
+
+    /// The data fields behind the environment; empty for analytic fields.
+    virtual std::vector<EnvironmentField> fields() const { return {}; }
+    /// True when the sea is calm everywhere at all times: BN 0, no current.
+    virtual bool isCalm() const { return false; }
+    /// True when the field has a current (the paper's gyre, current files).
+    virtual bool hasCurrents() const { return !isCalm(); }
+};
 
 } // namespace passage::core

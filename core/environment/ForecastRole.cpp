@@ -1,5 +1,7 @@
 #include "environment/ForecastRole.h"
 
+#include "environment/ForecastFile.h"
+
 #include <algorithm>
 #include <cctype>
 #include <initializer_list>

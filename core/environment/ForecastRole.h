@@ -1,6 +1,6 @@
 #pragma once
 
-#include "environment/ForecastFile.h"
+#include "environment/GriddedField.h"
 
 #include <array>
 #include <optional>
@@ -8,6 +8,8 @@
 #include <string_view>
 
 namespace passage::core {
+
+struct ForecastVariable;
 
 /// What a forecast variable is used for.
 /// The values are indices into per-role arrays (kForecastRoleCount of them).

@@ -8,10 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <set>
+#include <tuple>
 
 namespace passage::core {
 
@@ -61,6 +64,7 @@ struct Choice {
     const ForecastVariable* variable = nullptr;
     int score = 0;
 };
+using ChoiceArray = std::array<Choice, kForecastRoleCount>;
 
 /// The best-scoring variable for a role in one file (lowest positive score).
 Choice bestIn(const std::vector<ForecastFile>& files, int f, ForecastRole role)
@@ -118,82 +122,98 @@ std::string holdings(const std::vector<ForecastFile>& files)
     return text;
 }
 
-} // namespace
-
-GriddedEnvironment::~GriddedEnvironment() = default;
-GriddedEnvironment::GriddedEnvironment(const GriddedEnvironment&) = default;
-
-std::shared_ptr<const GriddedEnvironment> GriddedEnvironment::withDepartureTime(UtcSeconds departure_utc) const
+std::vector<ForecastFile> openFiles(const std::vector<std::string>& paths)
 {
-    std::shared_ptr<GriddedEnvironment> copy(new GriddedEnvironment(*this));
-    copy->departure_utc_ = departure_utc;
-    const std::string defaulted = "no departure time given";
-    copy->notes_.erase(std::remove_if(copy->notes_.begin(), copy->notes_.end(),
-                                      [&](const std::string& n) { return n.rfind(defaulted, 0) == 0; }),
-                       copy->notes_.end());
-    return copy;
-}
-
-GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options) : scale_(options.beaufortScale)
-{
-    if (options.files.empty())
+    if (paths.empty())
         throw InputError("environment.files: no forecast file given; expected at least one GRIB or NetCDF file");
     std::vector<ForecastFile> files;
-    for (const std::string& path : options.files)
+    for (const std::string& path : paths)
         files.push_back(ForecastFile::open(path));
+    return files;
+}
 
-    Choice chosen[kForecastRoleCount];
-    for (const auto& [role, name] : options.variables) {
-        for (int f = 0; f < static_cast<int>(files.size()) && !chosen[roleIndex(role)].variable; ++f) {
+/// The variables environment.variables names, each from the first file that
+/// holds it.
+void chooseNamedVariables(const std::vector<ForecastFile>& files, const std::map<ForecastRole, std::string>& names,
+                          ChoiceArray& chosen)
+{
+    for (const auto& [role, name] : names) {
+        Choice& c = chosen[roleIndex(role)];
+        for (int f = 0; f < static_cast<int>(files.size()) && !c.variable; ++f) {
             if (const ForecastVariable* v = files[static_cast<std::size_t>(f)].find(name))
-                chosen[roleIndex(role)] = {f, v, 1};
+                c = {f, v, 1};
         }
-        if (!chosen[roleIndex(role)].variable)
+        if (!c.variable)
             throw InputError("environment.variables." + std::string(roleKey(role)) + ": no variable '" + name +
                              "' in the forecast files (" + holdings(files) + ")");
     }
-    auto isNamed = [&](ForecastRole r) { return options.variables.count(r) > 0; };
-    for (auto [u, v] : {std::pair{ForecastRole::WindU, ForecastRole::WindV},
-                        std::pair{ForecastRole::CurrentU, ForecastRole::CurrentV}}) {
-        if (!isNamed(u) && !isNamed(v)) {
-            // Both components from one file when any file has both; else
-            // each from wherever it is (e.g. u10.nc and v10.nc).
-            auto [cu, cv] = bestPair(files, u, v);
-            if (!cu.variable) {
-                cu = bestAnywhere(files, u);
-                cv = bestAnywhere(files, v);
-                if (cu.variable && cv.variable) {
-                    notes_.push_back(roleGroup(u) + ": " + cu.variable->name + " from " +
-                                     fileName(files[static_cast<std::size_t>(cu.file)].path()) + " and " +
-                                     cv.variable->name + " from " +
-                                     fileName(files[static_cast<std::size_t>(cv.file)].path()));
-                } else if (cu.variable || cv.variable) {
-                    notes_.push_back(roleGroup(u) + ": " + (cu.variable ? cu.variable->name : cv.variable->name) +
-                                     " found without its other component; not used");
-                    cu = cv = Choice{};
-                }
-            }
-            chosen[roleIndex(u)] = cu;
-            chosen[roleIndex(v)] = cv;
-        } else if (!isNamed(u)) {
-            chosen[roleIndex(u)] = bestAnywhere(files, u, chosen[roleIndex(v)].file);
-        } else if (!isNamed(v)) {
-            chosen[roleIndex(v)] = bestAnywhere(files, v, chosen[roleIndex(u)].file);
-        }
-        if (isNamed(u) != isNamed(v) && (!chosen[roleIndex(u)].variable || !chosen[roleIndex(v)].variable))
-            throw InputError("environment.variables: " + std::string(roleKey(isNamed(u) ? u : v)) +
-                             " is named but no file holds a matching " + std::string(roleKey(isNamed(u) ? v : u)) +
-                             "; name it too (" + holdings(files) + ")");
+}
+
+/// Both components from one file when any file has both; else each from
+/// wherever it is (e.g. u10.nc and v10.nc), and a lone component not at all.
+std::pair<Choice, Choice> recogniseUnnamedPair(const std::vector<ForecastFile>& files, ForecastRole u, ForecastRole v,
+                                               std::vector<std::string>& notes)
+{
+    auto [cu, cv] = bestPair(files, u, v);
+    if (cu.variable)
+        return {cu, cv};
+    cu = bestAnywhere(files, u);
+    cv = bestAnywhere(files, v);
+    if (cu.variable && cv.variable) {
+        notes.push_back(roleGroup(u) + ": " + cu.variable->name + " from " +
+                        fileName(files[static_cast<std::size_t>(cu.file)].path()) + " and " + cv.variable->name +
+                        " from " + fileName(files[static_cast<std::size_t>(cv.file)].path()));
+    } else if (cu.variable || cv.variable) {
+        notes.push_back(roleGroup(u) + ": " + (cu.variable ? cu.variable->name : cv.variable->name) +
+                        " found without its other component; not used");
+        return {};
     }
-    if (!isNamed(ForecastRole::WaveHeight))
+    return {cu, cv};
+}
+
+/// The U/V components of a vector (wind, current) that are not both named:
+/// recognised, preferring the named component's file.
+void recognisePair(const std::vector<ForecastFile>& files, const std::map<ForecastRole, std::string>& names,
+                   ForecastRole u, ForecastRole v, ChoiceArray& chosen, std::vector<std::string>& notes)
+{
+    const bool namedU = names.count(u) > 0, namedV = names.count(v) > 0;
+    if (!namedU && !namedV)
+        std::tie(chosen[roleIndex(u)], chosen[roleIndex(v)]) = recogniseUnnamedPair(files, u, v, notes);
+    else if (!namedU)
+        chosen[roleIndex(u)] = bestAnywhere(files, u, chosen[roleIndex(v)].file);
+    else if (!namedV)
+        chosen[roleIndex(v)] = bestAnywhere(files, v, chosen[roleIndex(u)].file);
+    if (namedU != namedV && (!chosen[roleIndex(u)].variable || !chosen[roleIndex(v)].variable))
+        throw InputError("environment.variables: " + std::string(roleKey(namedU ? u : v)) +
+                         " is named but no file holds a matching " + std::string(roleKey(namedU ? v : u)) +
+                         "; name it too (" + holdings(files) + ")");
+}
+
+/// A variable for every role the files provide: the named ones, then the
+/// recognised ones (ForecastRole.h). Notes say where a pair was split.
+ChoiceArray recogniseVariables(const std::vector<ForecastFile>& files, const std::map<ForecastRole, std::string>& names,
+                               std::vector<std::string>& notes)
+{
+    ChoiceArray chosen;
+    chooseNamedVariables(files, names, chosen);
+    recognisePair(files, names, ForecastRole::WindU, ForecastRole::WindV, chosen, notes);
+    recognisePair(files, names, ForecastRole::CurrentU, ForecastRole::CurrentV, chosen, notes);
+    if (!names.count(ForecastRole::WaveHeight))
         chosen[roleIndex(ForecastRole::WaveHeight)] = bestAnywhere(files, ForecastRole::WaveHeight);
     // Direction and period from the wave-height file when it has them: one
     // wave model's sea, not a mix.
     for (ForecastRole role : {ForecastRole::WaveDirection, ForecastRole::WavePeriod})
-        if (!isNamed(role))
+        if (!names.count(role))
             chosen[roleIndex(role)] = bestAnywhere(files, role, chosen[roleIndex(ForecastRole::WaveHeight)].file);
+    return chosen;
+}
 
-    // A file that contributes nothing is most likely a mistake in the list.
+/// The files that provide a variable. A file that contributes nothing is
+/// most likely a mistake in the list: refused when nothing in it was
+/// recognised, noted when others matched better.
+std::set<int> requireEveryFileUseful(const std::vector<ForecastFile>& files, const ChoiceArray& chosen,
+                                     std::vector<std::string>& notes)
+{
     std::set<int> usedFiles;
     for (const Choice& c : chosen)
         if (c.variable)
@@ -209,12 +229,77 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
             throw InputError(file.path() + ": no wind, wave or current variable recognised (holds " +
                              file.variableList() + "); name the ones to use under environment.variables (" +
                              allRoleKeys() + ")");
-        notes_.push_back(file.path() + ": not used; what it holds is taken from other files that match better, "
-                                       "or lacks its other component");
+        notes.push_back(file.path() + ": not used; what it holds is taken from other files that match better, "
+                                      "or lacks its other component");
     }
+    return usedFiles;
+}
 
+/// The span of valid times a forecast variable gives, nullopt without one.
+std::optional<ValidTimes> validTimesOf(const ForecastVariable& v)
+{
+    if (v.validTimes.empty())
+        return std::nullopt;
+    return ValidTimes{v.validTimes.front(), v.validTimes.back()};
+}
+
+/// "wind (gfs.grib2, UGRD@10-HTGL)"
+std::string describeField(ForecastRole role, const std::string& file, const std::string& variable)
+{
+    return roleGroup(role) + " (" + file + ", " + variable + ")";
+}
+
+/// "2026-01-01T00:00:00Z .. 2026-01-11T00:00:00Z": whole seconds, widened.
+std::string voyageWindow(double from_utc, double to_utc, const char* separator)
+{
+    return formatIsoUtc(static_cast<UtcSeconds>(std::floor(from_utc))) + separator +
+           formatIsoUtc(static_cast<UtcSeconds>(std::ceil(to_utc)));
+}
+
+std::string describeValidity(const ValidTimes& valid)
+{
+    return valid.singleTime() ? "is valid " + formatIsoUtc(valid.first_utc) + " only"
+                              : "holds valid times " + formatIsoUtc(valid.first_utc) + " .. " +
+                                    formatIsoUtc(valid.last_utc);
+}
+
+} // namespace
+
+struct GriddedEnvironment::Choices {
+    ChoiceArray byRole;
+};
+
+GriddedEnvironment::~GriddedEnvironment() = default;
+GriddedEnvironment::GriddedEnvironment(const GriddedEnvironment&) = default;
+
+std::shared_ptr<const GriddedEnvironment> GriddedEnvironment::withDepartureTime(UtcSeconds departure_utc) const
+{
+    std::shared_ptr<GriddedEnvironment> copy(new GriddedEnvironment(*this));
+    copy->departure_utc_ = departure_utc;
+    const std::string defaulted = "no departure time given";
+    copy->notes_.erase(std::remove_if(copy->notes_.begin(), copy->notes_.end(),
+                                      [&](const std::string& n) { return n.rfind(defaulted, 0) == 0; }),
+                       copy->notes_.end());
+    return copy;
+}
+
+GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
+    : scale_(options.beaufortScale), outsideForecast_(options.outsideForecast)
+{
+    const std::vector<ForecastFile> files = openFiles(options.files);
+    const Choices chosen{recogniseVariables(files, options.variables, notes_)};
+    const std::set<int> usedFiles = requireEveryFileUseful(files, chosen.byRole, notes_);
+    loadFields(files, chosen);
+    chooseBeaufortSource(options.bnFrom);
+    noteWhatTheFieldsGive(options.bnFrom);
+    chooseDeparture(options.departureTime_utc);
+    describeSources(files, usedFiles);
+}
+
+void GriddedEnvironment::loadFields(const std::vector<ForecastFile>& files, const Choices& chosen)
+{
     for (ForecastRole role : kAllForecastRoles) {
-        const Choice& c = chosen[roleIndex(role)];
+        const Choice& c = chosen.byRole[roleIndex(role)];
         if (!c.variable)
             continue;
         const ForecastFile& file = files[static_cast<std::size_t>(c.file)];
@@ -225,11 +310,13 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
         loaded_.push_back(std::make_shared<const Loaded>(Loaded{role, file.path(), *c.variable, std::move(field)}));
         byRole_[roleIndex(role)] = loaded_.back().get();
     }
+}
 
+void GriddedEnvironment::chooseBeaufortSource(BeaufortSource requested)
+{
     const bool hasWind = field(ForecastRole::WindU) && field(ForecastRole::WindV);
     const bool hasWaves = field(ForecastRole::WaveHeight) != nullptr;
-    const bool hasCurrent = field(ForecastRole::CurrentU) && field(ForecastRole::CurrentV);
-    switch (options.bnFrom) {
+    switch (requested) {
     case BeaufortSource::Auto:
         bnSource_ = hasWind ? BeaufortSource::Wind : hasWaves ? BeaufortSource::Waves : BeaufortSource::None;
         break;
@@ -247,6 +334,10 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
         bnSource_ = BeaufortSource::None;
         break;
     }
+}
+
+void GriddedEnvironment::noteWhatTheFieldsGive(BeaufortSource requested)
+{
     const std::string scaleText = scale_ == BeaufortScale::Band ? "WMO bands" : "continuous";
     if (bnSource_ == BeaufortSource::Wind)
         notes_.push_back("BN and weather direction from 10 m wind (" + byRole_[0]->variable.name + "/" +
@@ -255,28 +346,30 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
         notes_.push_back("BN from significant wave height (" + byRole_[2]->variable.name + " in " +
                          fileName(byRole_[2]->file) + ", WMO table inverted), " + scaleText + "; weather direction " +
                          (byRole_[3] ? "from " + byRole_[3]->variable.name : std::string("not in the data")));
-    else if (options.bnFrom == BeaufortSource::Auto)
+    else if (requested == BeaufortSource::Auto)
         notes_.push_back("no wind or wave data: calm, BN 0");
-    if (!hasWaves)
+    if (!field(ForecastRole::WaveHeight))
         notes_.push_back("no wave data: significant wave height unknown");
-    if (!hasCurrent)
+    if (!hasCurrents())
         notes_.push_back("no current data: still water");
+}
 
-    if (options.departureTime_utc) {
-        departure_utc_ = *options.departureTime_utc;
-    } else {
-        bool found = false;
-        for (const auto& l : loaded_) {
-            if (l->field.timeDependent() && (!found || l->field.validTimes().front() > departure_utc_)) {
-                departure_utc_ = l->field.validTimes().front();
-                found = true;
-            }
-        }
-        if (found)
-            notes_.push_back("no departure time given: departing at the start of the forecast, " +
-                             formatIsoUtc(departure_utc_));
+void GriddedEnvironment::chooseDeparture(std::optional<UtcSeconds> departure_utc)
+{
+    if (departure_utc) {
+        departure_utc_ = *departure_utc;
+        return;
     }
+    // The start of the time-dependent data, or a one-step forecast's time.
+    if (const std::optional<ValidTimes> valid = validTimes()) {
+        departure_utc_ = valid->first_utc;
+        notes_.push_back("no departure time given: departing at the start of the forecast, " +
+                         formatIsoUtc(departure_utc_));
+    }
+}
 
+void GriddedEnvironment::describeSources(const std::vector<ForecastFile>& files, const std::set<int>& usedFiles)
+{
     for (int f : usedFiles) {
         const ForecastFile& file = files[static_cast<std::size_t>(f)];
         DataSource source;
@@ -294,9 +387,9 @@ GriddedEnvironment::GriddedEnvironment(const GriddedEnvironmentOptions& options)
                 source.variables += " (" + l->variable.level + ")";
             if (l->variable.referenceTime && (!reference || *l->variable.referenceTime < *reference))
                 reference = l->variable.referenceTime;
-            if (!l->variable.validTimes.empty()) {
-                first = std::min(first.value_or(l->variable.validTimes.front()), l->variable.validTimes.front());
-                last = std::max(last.value_or(l->variable.validTimes.back()), l->variable.validTimes.back());
+            if (const auto valid = validTimesOf(l->variable)) {
+                first = std::min(first.value_or(valid->first_utc), valid->first_utc);
+                last = std::max(last.value_or(valid->last_utc), valid->last_utc);
             }
         }
         source.referenceTime = reference ? formatIsoUtc(*reference) : "";
@@ -312,15 +405,24 @@ const GriddedField* GriddedEnvironment::field(ForecastRole role) const
     return l ? &l->field : nullptr;
 }
 
+double GriddedEnvironment::sample(const Loaded& l, const LatLon& position, double time_utc) const
+{
+    if (outsideForecast_ == OutsideForecast::Hold) {
+        const std::vector<UtcSeconds>& times = l.field.validTimes();
+        time_utc = std::clamp(time_utc, static_cast<double>(times.front()), static_cast<double>(times.back()));
+    }
+    return l.field.valueAt(position, time_utc);
+}
+
 BeaufortDetail GriddedEnvironment::beaufortAt(const LatLon& position, double time_s) const
 {
     const double t = static_cast<double>(departure_utc_) + time_s;
     if (bnSource_ == BeaufortSource::Wind) {
-        const double speed = std::hypot(byRole_[0]->field.valueAt(position, t), byRole_[1]->field.valueAt(position, t));
+        const double speed = std::hypot(sample(*byRole_[0], position, t), sample(*byRole_[1], position, t));
         return {beaufortFromWindSpeed(speed), beaufortBandFromWindSpeed(speed)};
     }
     if (bnSource_ == BeaufortSource::Waves) {
-        const double hs = byRole_[2]->field.valueAt(position, t);
+        const double hs = sample(*byRole_[2], position, t);
         return {beaufortFromWaveHeight(hs), beaufortBandFromWaveHeight(hs)};
     }
     return {0.0, 0.0};
@@ -331,24 +433,24 @@ Conditions GriddedEnvironment::at(const LatLon& position, double time_s) const
     const double t = static_cast<double>(departure_utc_) + time_s;
     Conditions c;
     if (bnSource_ == BeaufortSource::Wind) {
-        const double u = byRole_[0]->field.valueAt(position, t);
-        const double v = byRole_[1]->field.valueAt(position, t);
+        const double u = sample(*byRole_[0], position, t);
+        const double v = sample(*byRole_[1], position, t);
         const double speed = std::hypot(u, v);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWindSpeed(speed) : beaufortFromWindSpeed(speed);
         // Meteorological convention: the bearing the wind blows from.
         c.weatherFrom_deg = std::isnan(speed) ? kNaN : normaliseBearing(std::atan2(-u, -v) * kRadToDeg);
     } else if (bnSource_ == BeaufortSource::Waves) {
-        const double hs = byRole_[2]->field.valueAt(position, t);
+        const double hs = sample(*byRole_[2], position, t);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWaveHeight(hs) : beaufortFromWaveHeight(hs);
-        c.weatherFrom_deg = byRole_[3] ? byRole_[3]->field.valueAt(position, t) : kNaN;
+        c.weatherFrom_deg = byRole_[3] ? sample(*byRole_[3], position, t) : kNaN;
     }
     if (byRole_[2])
-        c.waveHeight_m = byRole_[2]->field.valueAt(position, t);
+        c.waveHeight_m = sample(*byRole_[2], position, t);
     if (const Loaded* period = byRole_[roleIndex(ForecastRole::WavePeriod)])
-        c.wavePeriod_s = period->field.valueAt(position, t);
+        c.wavePeriod_s = sample(*period, position, t);
     if (byRole_[4] && byRole_[5]) {
-        c.currentEast_mps = byRole_[4]->field.valueAt(position, t);
-        c.currentNorth_mps = byRole_[5]->field.valueAt(position, t);
+        c.currentEast_mps = sample(*byRole_[4], position, t);
+        c.currentNorth_mps = sample(*byRole_[5], position, t);
     }
     return c;
 }
@@ -390,18 +492,37 @@ std::string GriddedEnvironment::describe() const
 
 std::vector<DataSource> GriddedEnvironment::sources() const { return sources_; }
 
-std::vector<GriddedEnvironment::FieldInfo> GriddedEnvironment::fields() const
+std::vector<EnvironmentField> GriddedEnvironment::fields() const
 {
-    std::vector<FieldInfo> out;
-    for (const auto& l : loaded_) {
-        FieldInfo info{l->role, l->file, l->variable.name, l->field.extent(), std::nullopt, std::nullopt};
-        if (l->field.timeDependent()) {
-            info.firstValid_utc = l->field.validTimes().front();
-            info.lastValid_utc = l->field.validTimes().back();
-        }
-        out.push_back(info);
-    }
+    std::vector<EnvironmentField> out;
+    for (const auto& l : loaded_)
+        out.push_back({l->role, l->file, l->variable.name, l->field.extent(), validTimesOf(l->variable)});
     return out;
+}
+
+bool GriddedEnvironment::hasCurrents() const
+{
+    return byRole_[roleIndex(ForecastRole::CurrentU)] && byRole_[roleIndex(ForecastRole::CurrentV)];
+}
+
+std::optional<ValidTimes> GriddedEnvironment::validTimes() const
+{
+    std::optional<ValidTimes> steps, oneStep;
+    for (const auto& l : loaded_) {
+        const std::optional<ValidTimes> valid = validTimesOf(l->variable);
+        if (!valid)
+            continue;
+        if (valid->singleTime()) {
+            if (!oneStep || valid->first_utc > oneStep->first_utc)
+                oneStep = valid;
+        } else if (!steps) {
+            steps = valid;
+        } else {
+            steps->first_utc = std::max(steps->first_utc, valid->first_utc);
+            steps->last_utc = std::min(steps->last_utc, valid->last_utc);
+        }
+    }
+    return steps ? steps : oneStep;
 }
 
 bool GriddedEnvironment::covers(const LatLon& position) const
@@ -415,7 +536,25 @@ bool GriddedEnvironment::coversTime(double time_s) const
     return std::all_of(loaded_.begin(), loaded_.end(), [&](const auto& l) { return l->field.coversTime(t); });
 }
 
-void GriddedEnvironment::requireCoverage(const std::vector<LatLon>& corridor, double fromTime_s, double toTime_s) const
+Coverage GriddedEnvironment::coverage(const std::vector<LatLon>& corridor, double fromTime_s, double toTime_s) const
+{
+    Coverage result;
+    if (std::optional<std::string> shortfall = corridorShortfall(corridor))
+        return {false, std::move(*shortfall), {}};
+    for (const auto& l : loaded_) {
+        if (outsideForecast_ == OutsideForecast::Error) {
+            if (std::optional<std::string> shortfall = timeShortfall(*l, fromTime_s, toTime_s))
+                return {false, std::move(*shortfall), {}};
+        } else if (std::optional<std::string> note = holdNote(*l, fromTime_s, toTime_s)) {
+            // One note per file: u and v of one message are held together.
+            if (std::find(result.notes.begin(), result.notes.end(), *note) == result.notes.end())
+                result.notes.push_back(std::move(*note));
+        }
+    }
+    return result;
+}
+
+std::optional<std::string> GriddedEnvironment::corridorShortfall(const std::vector<LatLon>& corridor) const
 {
     // The corridor's extent, unwrapping longitudes along it so that a
     // corridor across 180° reads e.g. 140.20E..122.70W.
@@ -427,9 +566,6 @@ void GriddedEnvironment::requireCoverage(const std::vector<LatLon>& corridor, do
         lonMin = std::min(lonMin, lon);
         lonMax = std::max(lonMax, lon);
     }
-    auto describeField = [](const Loaded& l) {
-        return roleGroup(l.role) + " (" + l.file + ", " + l.variable.name + ")";
-    };
     for (const auto& l : loaded_) {
         for (std::size_t i = 0; i < corridor.size(); ++i) {
             if (l->field.covers(corridor[i]))
@@ -437,29 +573,104 @@ void GriddedEnvironment::requireCoverage(const std::vector<LatLon>& corridor, do
             const GeoExtent e = l->field.extent();
             const std::string holds = e.global ? "all longitudes"
                                                : "lon " + formatDegrees(e.west_deg) + ".." + formatDegrees(e.east_deg);
-            throw InputError("forecast data do not cover the voyage: " + describeField(*l) + " holds " + holds +
-                             ", lat " + formatDegrees(e.south_deg) + ".." + formatDegrees(e.north_deg) +
-                             "; the voyage needs lon " + formatDegrees(lonMin) + ".." + formatDegrees(lonMax) +
-                             ", lat " + formatDegrees(latMin) + ".." + formatDegrees(latMax) + " (point " +
-                             std::to_string(i + 1) + " of the corridor, " + formatLatLon(corridor[i]) +
-                             ", is outside)");
-        }
-        if (!l->field.timeDependent())
-            continue;
-        const double t0 = static_cast<double>(departure_utc_) + fromTime_s;
-        const double t1 = static_cast<double>(departure_utc_) + toTime_s;
-        if (!l->field.coversTime(t0) || !l->field.coversTime(t1)) {
-            char hours[96];
-            std::snprintf(hours, sizeof hours, " (departure + %.1f h .. + %.1f h)", fromTime_s / 3600.0,
-                          toTime_s / 3600.0);
-            throw InputError("forecast data do not cover the voyage's time: " + describeField(*l) +
-                             " holds valid times " + formatIsoUtc(l->field.validTimes().front()) + " .. " +
-                             formatIsoUtc(l->field.validTimes().back()) + "; the voyage needs " +
-                             formatIsoUtc(static_cast<UtcSeconds>(std::floor(t0))) + " .. " +
-                             formatIsoUtc(static_cast<UtcSeconds>(std::ceil(t1))) + hours);
+            return "forecast data do not cover the voyage: " + describeField(l->role, l->file, l->variable.name) + " holds " + holds + ", lat " +
+                   formatDegrees(e.south_deg) + ".." + formatDegrees(e.north_deg) + "; the voyage needs lon " +
+                   formatDegrees(lonMin) + ".." + formatDegrees(lonMax) + ", lat " + formatDegrees(latMin) + ".." +
+                   formatDegrees(latMax) + " (point " + std::to_string(i + 1) + " of the corridor, " +
+                   formatLatLon(corridor[i]) + ", is outside)";
         }
     }
+    return std::nullopt;
 }
+
+std::optional<std::string> GriddedEnvironment::timeShortfall(const Loaded& l, double fromTime_s, double toTime_s) const
+{
+    const std::optional<ValidTimes> valid = validTimesOf(l.variable);
+    const double t0 = static_cast<double>(departure_utc_) + fromTime_s;
+    const double t1 = static_cast<double>(departure_utc_) + toTime_s;
+    if (!valid || valid->contains(t0, t1))
+        return std::nullopt;
+    char hours[96];
+    std::snprintf(hours, sizeof hours, " (departure + %.1f h .. + %.1f h)", fromTime_s / 3600.0, toTime_s / 3600.0);
+    const std::string fix =
+        valid->singleTime()
+            ? "; a one-step forecast is valid at its one time only: set environment.outside_forecast: \"hold\" to "
+              "hold it for the voyage"
+            : "; give a departure_time and time_limit_h within them, or set environment.outside_forecast: \"hold\" "
+              "to hold each field at its nearest valid time";
+    return "forecast data do not cover the voyage's time: " + describeField(l.role, l.file, l.variable.name) + " " +
+           describeValidity(*valid) + "; the voyage needs " + voyageWindow(t0, t1, " .. ") + hours + fix;
+}
+
+std::optional<std::string> GriddedEnvironment::holdNote(const Loaded& l, double fromTime_s, double toTime_s) const
+{
+    const std::optional<ValidTimes> valid = validTimesOf(l.variable);
+    const double t0 = static_cast<double>(departure_utc_) + fromTime_s;
+    const double t1 = static_cast<double>(departure_utc_) + toTime_s;
+    if (!valid || valid->contains(t0, t1))
+        return std::nullopt;
+    const std::string validity = valid->singleTime() ? "is valid " + formatIsoUtc(valid->first_utc) + " only; held"
+                                                     : "is valid " + formatIsoUtc(valid->first_utc) + " to " +
+                                                           formatIsoUtc(valid->last_utc) +
+                                                           "; held at its nearest valid time";
+    return fileName(l.file) + ": the forecast " + validity + " for the voyage " + voyageWindow(t0, t1, "–") +
+           " (environment.outside_forecast: \"hold\")";
+}
+
+namespace {
+
+std::vector<std::string> readFileList(const nlohmann::json& environment, const std::string& baseDirectory)
+{
+    const auto files = environment.find("files");
+    if (files == environment.end() || !files->is_array() || files->empty())
+        throw InputError("environment.files: expected a non-empty list of forecast file names");
+    std::vector<std::string> paths;
+    for (const auto& f : *files) {
+        if (!f.is_string())
+            throw InputError("environment.files: expected file names (strings), found " + f.dump());
+        std::filesystem::path path(f.get<std::string>());
+        if (path.is_relative() && !baseDirectory.empty())
+            path = std::filesystem::path(baseDirectory) / path;
+        paths.push_back(path.lexically_normal().string());
+    }
+    return paths;
+}
+
+std::map<ForecastRole, std::string> readVariableNames(const nlohmann::json& environment)
+{
+    std::map<ForecastRole, std::string> names;
+    const auto vars = environment.find("variables");
+    if (vars == environment.end())
+        return names;
+    if (!vars->is_object())
+        throw InputError("environment.variables: expected an object such as {\"wind_u\": \"UGRD\"}");
+    for (const auto& [key, value] : vars->items()) {
+        const auto role = roleFromKey(key);
+        if (!role)
+            throw InputError("environment.variables." + key + ": unknown key; expected one of " + allRoleKeys());
+        if (!value.is_string() || value.get<std::string>().empty())
+            throw InputError("environment.variables." + key + ": expected a variable name (string)");
+        names[*role] = value.get<std::string>();
+    }
+    return names;
+}
+
+/// The value of one of a few words under `key`, `fallback` when absent.
+template <typename Choice>
+Choice readChoice(const nlohmann::json& environment, const std::string& key,
+                  std::initializer_list<std::pair<const char*, Choice>> words, Choice fallback, const char* expected)
+{
+    const auto found = environment.find(key);
+    if (found == environment.end())
+        return fallback;
+    const std::string text = found->is_string() ? found->get<std::string>() : found->dump();
+    for (const auto& [word, choice] : words)
+        if (text == word)
+            return choice;
+    throw InputError("environment." + key + ": '" + text + "'; expected " + expected);
+}
+
+} // namespace
 
 GriddedEnvironmentOptions GriddedEnvironmentOptions::fromJson(const nlohmann::json& environment,
                                                               const std::string& baseDirectory,
@@ -468,49 +679,18 @@ GriddedEnvironmentOptions GriddedEnvironmentOptions::fromJson(const nlohmann::js
     if (!environment.is_object())
         throw InputError("environment: expected an object with \"files\"");
     GriddedEnvironmentOptions options;
-    const auto files = environment.find("files");
-    if (files == environment.end() || !files->is_array() || files->empty())
-        throw InputError("environment.files: expected a non-empty list of forecast file names");
-    for (const auto& f : *files) {
-        if (!f.is_string())
-            throw InputError("environment.files: expected file names (strings), found " + f.dump());
-        std::filesystem::path path(f.get<std::string>());
-        if (path.is_relative() && !baseDirectory.empty())
-            path = std::filesystem::path(baseDirectory) / path;
-        options.files.push_back(path.lexically_normal().string());
-    }
-    if (const auto vars = environment.find("variables"); vars != environment.end()) {
-        if (!vars->is_object())
-            throw InputError("environment.variables: expected an object such as {\"wind_u\": \"UGRD\"}");
-        for (const auto& [key, value] : vars->items()) {
-            const auto role = roleFromKey(key);
-            if (!role)
-                throw InputError("environment.variables." + key + ": unknown key; expected one of " + allRoleKeys());
-            if (!value.is_string() || value.get<std::string>().empty())
-                throw InputError("environment.variables." + key + ": expected a variable name (string)");
-            options.variables[*role] = value.get<std::string>();
-        }
-    }
-    if (const auto bn = environment.find("bn_from"); bn != environment.end()) {
-        const std::string text = bn->is_string() ? bn->get<std::string>() : bn->dump();
-        if (text == "wind")
-            options.bnFrom = BeaufortSource::Wind;
-        else if (text == "waves")
-            options.bnFrom = BeaufortSource::Waves;
-        else if (text == "auto")
-            options.bnFrom = BeaufortSource::Auto;
-        else
-            throw InputError("environment.bn_from: '" + text + "'; expected \"wind\", \"waves\" or \"auto\"");
-    }
-    if (const auto scale = environment.find("beaufort_scale"); scale != environment.end()) {
-        const std::string text = scale->is_string() ? scale->get<std::string>() : scale->dump();
-        if (text == "band")
-            options.beaufortScale = BeaufortScale::Band;
-        else if (text == "continuous")
-            options.beaufortScale = BeaufortScale::Continuous;
-        else
-            throw InputError("environment.beaufort_scale: '" + text + "'; expected \"band\" or \"continuous\"");
-    }
+    options.files = readFileList(environment, baseDirectory);
+    options.variables = readVariableNames(environment);
+    options.bnFrom = readChoice(environment, "bn_from",
+                                {{"wind", BeaufortSource::Wind}, {"waves", BeaufortSource::Waves},
+                                 {"auto", BeaufortSource::Auto}},
+                                options.bnFrom, "\"wind\", \"waves\" or \"auto\"");
+    options.beaufortScale = readChoice(environment, "beaufort_scale",
+                                       {{"band", BeaufortScale::Band}, {"continuous", BeaufortScale::Continuous}},
+                                       options.beaufortScale, "\"band\" or \"continuous\"");
+    options.outsideForecast = readChoice(environment, "outside_forecast",
+                                         {{"error", OutsideForecast::Error}, {"hold", OutsideForecast::Hold}},
+                                         options.outsideForecast, "\"error\" or \"hold\"");
     if (const auto dep = environment.find("departure_time"); dep != environment.end() && !departureTime) {
         if (!dep->is_string())
             throw InputError("environment.departure_time: expected an ISO 8601 UTC time string");

@@ -10,10 +10,13 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace passage::core {
+
+class ForecastFile;
 
 /// Which data give the Beaufort number and the weather direction.
 enum class BeaufortSource {
@@ -29,6 +32,12 @@ enum class BeaufortScale {
     Continuous ///< (U / 0.836)^(2/3), or the piecewise-linear inverse of the wave table
 };
 
+/// What a voyage outside the forecast's valid times gets.
+enum class OutsideForecast {
+    Error, ///< the coverage check fails: the plan is refused (the default)
+    Hold   ///< each field holds its nearest valid time, and the notes say so
+};
+
 /// Settings of a GriddedEnvironment, as the voyage file gives them:
 ///
 ///     "departure_time": "2026-06-01T00:00:00Z",
@@ -37,10 +46,15 @@ enum class BeaufortScale {
 ///         "files": ["gfs.grib2", "waves.grib2", "currents.nc"],
 ///         "variables": {"wind_u": "UGRD@10-HTGL", "current_u": "uo"},
 ///         "bn_from": "wind",
-///         "beaufort_scale": "band"
+///         "beaufort_scale": "band",
+///         "outside_forecast": "error"
 ///     }
 ///
-/// Only "files" is required. "bn_from" is "wind", "waves" or "auto" (the
+/// Only "files" is required. "outside_forecast" is "error" (the default: a
+/// voyage window [departure, departure + time limit] not within the files'
+/// valid times is refused; a one-step file is valid at its one time only) or
+/// "hold" (each field is held at its nearest valid time, and the plan's
+/// notes say so). "bn_from" is "wind", "waves" or "auto" (the
 /// default: wind when present, else waves). "variables" maps a role (wind_u, wind_v,
 /// wave_height, wave_direction, wave_period, current_u, current_v) to a variable name
 /// where the automatic recognition (ForecastRole.h) does not find it; a name
@@ -52,8 +66,9 @@ struct GriddedEnvironmentOptions {
     std::map<ForecastRole, std::string> variables;
     BeaufortSource bnFrom = BeaufortSource::Auto;
     BeaufortScale beaufortScale = BeaufortScale::Band;
+    OutsideForecast outsideForecast = OutsideForecast::Error;
     /// The voyage's departure; when absent, the latest first valid time of
-    /// the time-dependent fields (so that all hold data at departure).
+    /// the fields (so that all hold data at departure).
     std::optional<UtcSeconds> departureTime_utc;
 
     /// From the "environment" object. Relative file names are taken relative
@@ -88,7 +103,9 @@ struct BeaufortDetail {
 /// A component no file provides is calm (BN 0, no direction) or still water
 /// (0 m/s), and notes() says so. Where a field exists but has no value
 /// (land, ice, masked, outside its grid or its time window) the result is
-/// NaN, never 0: check covers()/requireCoverage() before planning.
+/// NaN, never 0: check coverage()/requireCoverage() before planning. With
+/// OutsideForecast::Hold a time outside a field's valid times reads its
+/// nearest valid time instead; a one-step field holds at all times anyway.
 ///
 /// Immutable after construction; thread-safe to query.
 class GriddedEnvironment : public Environment {
@@ -106,6 +123,24 @@ public:
     std::vector<DataSource> sources() const override;
     std::vector<std::string> notes() const override { return notes_; }
 
+    /// Fails unless every point of the corridor lies in every field's grid
+    /// and, with OutsideForecast::Error, [fromTime_s, toTime_s] (seconds
+    /// after departure) lies within every field's valid times (a one-step
+    /// field: its one time). The reason says which field falls short, what
+    /// it holds, what the voyage needs and how to fix it. With Hold, the
+    /// notes say which fields are held.
+    Coverage coverage(const std::vector<LatLon>& corridor, double fromTime_s, double toTime_s) const override;
+    /// The times at which every field that gives a time is valid: from the
+    /// latest first to the earliest last valid time of the time-dependent
+    /// fields, or the (latest) time of one-step fields when there are only
+    /// those. nullopt when no file gives a time.
+    std::optional<ValidTimes> validTimes() const override;
+    std::optional<UtcSeconds> departureTime_utc() const override { return departure_utc_; }
+    EnvironmentPtr atDeparture(UtcSeconds departure_utc) const override { return withDepartureTime(departure_utc); }
+    std::vector<EnvironmentField> fields() const override;
+    bool isCalm() const override { return bnSource_ == BeaufortSource::None && !hasCurrents(); }
+    bool hasCurrents() const override;
+
     /// The same fields seen from another departure time, without reading the
     /// files again (the fields are shared): for sweeping departure times.
     std::shared_ptr<const GriddedEnvironment> withDepartureTime(UtcSeconds departure_utc) const;
@@ -113,18 +148,8 @@ public:
     BeaufortDetail beaufortAt(const LatLon& position, double time_s) const;
     /// What BN actually comes from (never Auto).
     BeaufortSource beaufortSource() const { return bnSource_; }
-    UtcSeconds departureTime_utc() const { return departure_utc_; }
+    OutsideForecast outsideForecast() const { return outsideForecast_; }
 
-    /// One loaded field and where it came from.
-    struct FieldInfo {
-        ForecastRole role;
-        std::string file;
-        std::string variable;
-        GeoExtent extent;
-        std::optional<UtcSeconds> firstValid_utc; ///< nullopt: one step, holds at all times
-        std::optional<UtcSeconds> lastValid_utc;
-    };
-    std::vector<FieldInfo> fields() const;
     /// The field for a role, nullptr when no file provides it.
     const GriddedField* field(ForecastRole role) const;
 
@@ -132,20 +157,32 @@ public:
     bool covers(const LatLon& position) const;
     /// True when every time-dependent field holds data at departure + time_s.
     bool coversTime(double time_s) const;
-    /// Throws InputError unless every point of the corridor lies in every
-    /// field's grid and [fromTime_s, toTime_s] (seconds after departure) lies
-    /// within every time-dependent field's valid times. The message says which
-    /// field falls short, what it holds and what the voyage needs.
-    void requireCoverage(const std::vector<LatLon>& corridor, double fromTime_s, double toTime_s) const;
 
 private:
     GriddedEnvironment(const GriddedEnvironment&);
 
     struct Loaded;
+    struct Choices; ///< the variable chosen for each role, and its file
+
+    // The constructor's steps that set members, in order.
+    void loadFields(const std::vector<ForecastFile>& files, const Choices& chosen);
+    void chooseBeaufortSource(BeaufortSource requested);
+    void noteWhatTheFieldsGive(BeaufortSource requested);
+    void chooseDeparture(std::optional<UtcSeconds> departure_utc);
+    void describeSources(const std::vector<ForecastFile>& files, const std::set<int>& usedFiles);
+
+    /// A field's value at a UTC time, held at its nearest valid time when
+    /// outsideForecast_ is Hold.
+    double sample(const Loaded& l, const LatLon& position, double time_utc) const;
+    std::optional<std::string> corridorShortfall(const std::vector<LatLon>& corridor) const;
+    std::optional<std::string> timeShortfall(const Loaded& l, double fromTime_s, double toTime_s) const;
+    std::optional<std::string> holdNote(const Loaded& l, double fromTime_s, double toTime_s) const;
+
     std::vector<std::shared_ptr<const Loaded>> loaded_;
     const Loaded* byRole_[kForecastRoleCount] = {};
     BeaufortSource bnSource_ = BeaufortSource::None;
     BeaufortScale scale_ = BeaufortScale::Band;
+    OutsideForecast outsideForecast_ = OutsideForecast::Error;
     UtcSeconds departure_utc_ = 0;
     std::vector<std::string> notes_;
     std::vector<DataSource> sources_;

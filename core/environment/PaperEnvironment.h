@@ -22,6 +22,7 @@ public:
 
     Conditions at(const LatLon& position, double time_s) const override;
     std::string describe() const override;
+    bool hasCurrents() const override { return settings_.currentSpeed_mps != 0.0; }
 
     /// The Beaufort number alone (integer valued, clamped to 0…12).
     double beaufort(const LatLon& position) const;
@@ -35,6 +36,7 @@ class CalmEnvironment final : public Environment {
 public:
     Conditions at(const LatLon&, double) const override { return {}; }
     std::string describe() const override { return "calm sea: BN 0, no current"; }
+    bool isCalm() const override { return true; }
 };
 
 } // namespace passage::core

@@ -352,17 +352,15 @@ Planner::Planner(Voyage voyage, EnvironmentPtr environment)
         usable = [&](const LatLon& p) { return nodeAtSea(*land, voyage_, p); };
     }
     grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
-    if (const auto* gridded = dynamic_cast<const GriddedEnvironment*>(environment_.get())) {
-        // The data must hold every node a route may pass and the whole time
-        // window, or legs would silently meet NaN and look unusable. Nodes on
-        // land are left out: a regional sea model need not reach inland.
-        std::vector<LatLon> corridor;
-        for (int k = 0; k <= grid_->stages(); ++k)
-            for (int i = grid_->minLateral(k); i <= grid_->maxLateral(k); ++i)
-                if (grid_->usable(k, i))
-                    corridor.push_back(grid_->node(k, i));
-        gridded->requireCoverage(corridor, 0.0, voyage_.timeLimit_h * 3600.0);
-    }
+    // The data must hold every node a route may pass and the whole time
+    // window, or legs would silently meet NaN and look unusable. Nodes on
+    // land are left out: a regional sea model need not reach inland.
+    std::vector<LatLon> corridor;
+    for (int k = 0; k <= grid_->stages(); ++k)
+        for (int i = grid_->minLateral(k); i <= grid_->maxLateral(k); ++i)
+            if (grid_->usable(k, i))
+                corridor.push_back(grid_->node(k, i));
+    coverageNotes_ = environment_->requireCoverage(corridor, 0.0, voyage_.timeLimit_h * 3600.0);
 }
 
 Plan Planner::run(const ProgressCallback& progress) const
@@ -373,6 +371,7 @@ Plan Planner::run(const ProgressCallback& progress) const
     plan.environmentDescription = environment_->describe();
     plan.sources = environment_->sources();
     plan.notes = environment_->notes();
+    plan.notes.insert(plan.notes.end(), coverageNotes_.begin(), coverageNotes_.end());
 
     const LegModel legs(voyage_, environment_);
     const LandMaskPtr land = landFor(voyage_);

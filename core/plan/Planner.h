@@ -54,6 +54,7 @@ private:
     Voyage voyage_;
     EnvironmentPtr environment_;
     std::shared_ptr<const RouteGrid> grid_;
+    std::vector<std::string> coverageNotes_; ///< what the environment's coverage check said
 };
 
 /// The environment a voyage asks for (paper analytic field, calm, files).

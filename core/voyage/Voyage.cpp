@@ -273,7 +273,7 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
             g.finish();
         }
         v.environment.samplesPerLeg = e.integer("samples_per_leg", v.environment.samplesPerLeg, 1, 50);
-        for (const char* key : {"files", "variables", "bn_from", "beaufort_scale"})
+        for (const char* key : {"files", "variables", "bn_from", "beaufort_scale", "outside_forecast"})
             if (e.has(key))
                 v.environment.extra[key] = e.raw(key);
         if (v.environment.source == "files" && !v.environment.extra.contains("files"))

@@ -57,7 +57,7 @@ struct EnvironmentSettings {
     double gyreSemiAxisLat_deg = 15.0;
     int samplesPerLeg = 1;
     /// Keys of file-based environments ("files", "variables", "bn_from",
-    /// "beaufort_scale"), passed as they are to GriddedEnvironmentOptions.
+    /// "beaufort_scale", "outside_forecast"), passed as they are to GriddedEnvironmentOptions.
     nlohmann::json extra;
 };
 

@@ -398,6 +398,7 @@ TEST(RealForecast, CoverageOfATransPacificCorridor)
     const std::vector<LatLon> corridor = {{34.80, 140.20}, {45.0, 180.0}, {37.75, -122.70}};
     GriddedEnvironmentOptions gfs = optionsFor({kGfs});
     gfs.departureTime_utc = 1295092800;
+    gfs.outsideForecast = OutsideForecast::Hold; // one step, held for the passage
     EXPECT_NO_THROW(GriddedEnvironment(gfs).requireCoverage(corridor, 0.0, 10 * 86400.0));
 
     const GriddedEnvironment baltic(optionsFor({kBaltic}));
@@ -414,8 +415,8 @@ TEST(RealForecast, CoverageOfATransPacificCorridor)
     EXPECT_NE(late.find("holds valid times 2023-07-20T10:00:00Z .. 2023-07-21T13:00:00Z"), std::string::npos) << late;
     EXPECT_NE(late.find("(departure + 0.0 h .. + 30.0 h)"), std::string::npos) << late;
     for (const auto& field : baltic.fields()) {
-        ASSERT_TRUE(field.firstValid_utc.has_value());
-        EXPECT_EQ(*field.firstValid_utc, 1689847200);
-        EXPECT_EQ(*field.lastValid_utc, 1689847200 + 27 * 3600);
+        ASSERT_TRUE(field.validTimes.has_value());
+        EXPECT_EQ(field.validTimes->first_utc, 1689847200);
+        EXPECT_EQ(field.validTimes->last_utc, 1689847200 + 27 * 3600);
     }
 }

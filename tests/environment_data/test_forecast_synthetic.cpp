@@ -166,6 +166,7 @@ TEST(SyntheticForecast, Grib2Across180ReadAt179_9EastAndWest)
                [](double lon, double lat, int band) { return band == 0 ? analytic(lon, lat, 0.0) : -0.25; });
     GriddedEnvironmentOptions o;
     o.files = {path};
+    o.outsideForecast = OutsideForecast::Hold; // one step: a steady current
     const GriddedEnvironment env(o);
     ASSERT_NE(env.field(ForecastRole::CurrentU), nullptr);
     EXPECT_NEAR(env.at({45.0, 179.9}, 0.0).currentEast_mps, analytic(179.9, 45.0, 0.0), kTol);
@@ -332,7 +333,7 @@ TEST(SyntheticForecast, NetcdfCfMeanPeriodByStandardNameWithMissingValues)
 namespace {
 
 /// 28.5N 159.5W eastwards to `arrivalLat` 156.5W in three great-circle legs
-/// at fixed rpm, over one forecast file, land off.
+/// at fixed rpm, over one one-step forecast file held as a steady sea, land off.
 nlohmann::json threeLegVoyage(const std::string& file, double arrivalLat)
 {
     return {{"departure", {{"name", "A"}, {"lat", 28.5}, {"lon", -159.5}}},
@@ -341,7 +342,7 @@ nlohmann::json threeLegVoyage(const std::string& file, double arrivalLat)
             {"strategies", {"fixed-rpm"}},
             {"land", "none"},
             {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
-            {"environment", {{"source", "files"}, {"files", {file}}}}};
+            {"environment", {{"source", "files"}, {"files", {file}}, {"outside_forecast", "hold"}}}};
 }
 
 } // namespace

@@ -155,6 +155,8 @@ TEST(ForecastRouting, TimeDependentSearchMatchesTheStaticOneWhenTheSeaHoldsStill
         j["rpm"] = {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}};
         j["grid"] = {{"stages", 8}, {"lateral_nodes", 3}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}};
         j["environment"]["beaufort_scale"] = "continuous";
+        if (std::string(kind) == "static")
+            j["environment"]["outside_forecast"] = "hold"; // the single step holds the sea still
         const Planner planner(voyageFromJson(j, kind));
         EXPECT_EQ(planner.environment()->timeDependent(), std::string(kind) == "dynamic");
         const Plan plan = planner.run();

@@ -63,7 +63,8 @@ std::vector<std::string> writeSea(const std::string& name, bool withWaves = true
 }
 
 /// 10 stages of 52 nm; 6 nodes a side 15 nm apart, one node sideways per
-/// stage: room to pass the patch 60 nm off at stage 5 and come back.
+/// stage: room to pass the patch 60 nm off at stage 5 and come back. The
+/// one-step files are a steady sea: held for the voyage.
 nlohmann::json voyageOver(const std::vector<std::string>& files)
 {
     return {{"departure", {{"name", "A"}, {"lat", kDeparture.lat_deg}, {"lon", kDeparture.lon_deg}}},
@@ -71,7 +72,8 @@ nlohmann::json voyageOver(const std::vector<std::string>& files)
             {"time_limit_h", 48.0},
             {"land", "none"},
             {"grid", {{"stages", 10}, {"lateral_nodes", 6}, {"lateral_spacing_nm", 15.0}, {"max_lateral_step", 1}}},
-            {"environment", {{"source", "files"}, {"files", files}, {"samples_per_leg", kSamplesPerLeg}}},
+            {"environment",
+             {{"source", "files"}, {"files", files}, {"samples_per_leg", kSamplesPerLeg}, {"outside_forecast", "hold"}}},
             {"departure_time", "2026-06-01T00:00:00Z"}};
 }
 
