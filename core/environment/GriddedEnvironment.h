@@ -32,11 +32,10 @@ enum class BeaufortScale {
     Continuous ///< (U / 0.836)^(2/3), or the piecewise-linear inverse of the wave table
 };
 
-/// What a voyage outside the forecast's valid times gets.
-enum class OutsideForecast {
-    Error, ///< the coverage check fails: the plan is refused (the default)
-    Hold   ///< each field holds its nearest valid time, and the notes say so
-};
+/// What a voyage outside the forecast's valid times gets: Error (the
+/// default), the coverage check fails and the plan is refused; Hold, each
+/// field holds its nearest valid time and the notes say so.
+enum class OutsideForecast { Error, Hold };
 
 /// Settings of a GriddedEnvironment, as the voyage file gives them:
 ///
