@@ -133,14 +133,6 @@ bool connected(const RouteGraph& g)
     return false;
 }
 
-/// Throws InputError unless the environment holds every corridor node over
-/// the first `toTime_s` after departure. Only forecast fields can fall short.
-void requireCoverage(const Environment& environment, const std::vector<LatLon>& corridor, double toTime_s)
-{
-    if (const auto* gridded = dynamic_cast<const GriddedEnvironment*>(&environment))
-        gridded->requireCoverage(corridor, 0.0, toTime_s);
-}
-
 int landNodeCount(const RouteGrid& grid)
 {
     int count = 0;
@@ -154,9 +146,7 @@ int landNodeCount(const RouteGrid& grid)
 
 EnvironmentPtr environmentAtDeparture(const EnvironmentPtr& environment, UtcSeconds departure_utc)
 {
-    if (const auto* gridded = dynamic_cast<const GriddedEnvironment*>(environment.get()))
-        return gridded->withDepartureTime(departure_utc);
-    return environment;
+    return environment->atDeparture(departure_utc);
 }
 
 EnvironmentPtr makeEnvironment(const Voyage& v)
@@ -214,7 +204,7 @@ bool PreparedPassage::build(const ProgressCallback& progress)
     grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
     // The data must hold every node a route may pass and the whole time
     // window, or legs would silently meet NaN and look unusable.
-    requireEnvironmentCovers(voyage_.timeLimit_h);
+    coverageNotes_ = requireEnvironmentCovers(voyage_.timeLimit_h);
     bool stopped = false;
     full_ = buildGraph(false, progress, stopped);
     centre_ = buildGraph(true, progress, stopped);
@@ -241,9 +231,9 @@ std::shared_ptr<const RouteGraph> PreparedPassage::buildGraph(bool centreOnly, c
     return std::make_shared<const RouteGraph>(*grid_, voyage_.environment.samplesPerLeg, centreOnly, atSea);
 }
 
-void PreparedPassage::requireEnvironmentCovers(double timeLimit_h) const
+std::vector<std::string> PreparedPassage::requireEnvironmentCovers(double timeLimit_h) const
 {
-    requireCoverage(*environment_, seaCorridor(*grid_), timeLimit_h * 3600.0);
+    return environment_->requireCoverage(seaCorridor(*grid_), 0.0, timeLimit_h * 3600.0);
 }
 
 PreparedPassagePtr PreparedPassage::withDepartureTime(UtcSeconds departure_utc) const
@@ -251,7 +241,7 @@ PreparedPassagePtr PreparedPassage::withDepartureTime(UtcSeconds departure_utc) 
     std::shared_ptr<PreparedPassage> passage(new PreparedPassage(*this));
     passage->voyage_.departureTime = formatIsoUtc(departure_utc);
     passage->environment_ = environmentAtDeparture(environment_, departure_utc);
-    passage->requireEnvironmentCovers(voyage_.timeLimit_h);
+    passage->coverageNotes_ = passage->requireEnvironmentCovers(voyage_.timeLimit_h);
     return passage;
 }
 
@@ -281,9 +271,10 @@ PreparedPassagePtr PreparedPassage::reuseOrPrepare(const Voyage& voyage, const P
     return previous->withDepartureTime(requireIsoUtc(voyage.departureTime, "departure_time"));
 }
 
-std::vector<std::string> PreparedPassage::notesBeforeSolving() const
+std::vector<std::string> PreparedPassage::notesBeforeSolving(const std::vector<std::string>& coverageNotes) const
 {
     std::vector<std::string> notes = environment_->notes();
+    notes.insert(notes.end(), coverageNotes.begin(), coverageNotes.end());
     if (land_)
         notes.push_back("land: " + land_->sourceName() + "; " + std::to_string(landNodeCount(*grid_)) + " of " +
                         std::to_string(grid_->nodeCount()) + " grid nodes on land or within the safety distance" +
@@ -312,8 +303,8 @@ Plan PreparedPassage::solve(const ProgressCallback& progress) const
 Plan PreparedPassage::solve(const std::vector<std::string>& strategies, double timeLimit_h,
                             const ProgressCallback& progress) const
 {
-    if (timeLimit_h != voyage_.timeLimit_h)
-        requireEnvironmentCovers(timeLimit_h);
+    const std::vector<std::string> coverageNotes =
+        timeLimit_h != voyage_.timeLimit_h ? requireEnvironmentCovers(timeLimit_h) : coverageNotes_;
     Plan plan;
     plan.voyage = voyage_;
     plan.voyage.strategies = strategies;
@@ -321,7 +312,7 @@ Plan PreparedPassage::solve(const std::vector<std::string>& strategies, double t
     plan.greatCircle = grid_->greatCircle();
     plan.environmentDescription = environment_->describe();
     plan.sources = environment_->sources();
-    plan.notes = notesBeforeSolving();
+    plan.notes = notesBeforeSolving(coverageNotes);
     // The plan shares the graph it was solved on, and with it the grid the
     // graph points into.
     plan.graph = std::shared_ptr<const RouteGraph>(full_.get(), [graph = full_, grid = grid_](const RouteGraph*) {});

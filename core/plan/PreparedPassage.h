@@ -81,9 +81,13 @@ private:
     /// Builds grid and graphs; false when the progress callback stopped it.
     bool build(const ProgressCallback& progress);
     std::shared_ptr<const RouteGraph> buildGraph(bool centreOnly, const ProgressCallback& progress, bool& stopped) const;
-    void requireEnvironmentCovers(double timeLimit_h) const;
-    /// Notes a plan carries before its results: the environment's, the land's.
-    std::vector<std::string> notesBeforeSolving() const;
+    /// Throws InputError unless the environment holds every corridor node over
+    /// the time limit; returns what the check notes (a forecast held outside
+    /// its valid times).
+    std::vector<std::string> requireEnvironmentCovers(double timeLimit_h) const;
+    /// Notes a plan carries before its results: the environment's, its
+    /// coverage's, the land's.
+    std::vector<std::string> notesBeforeSolving(const std::vector<std::string>& coverageNotes) const;
     /// Why a strategy cannot be solved on these graphs, empty when it can.
     std::string unreachableReason(const std::string& strategy) const;
 
@@ -95,6 +99,7 @@ private:
     std::shared_ptr<const RouteGraph> centre_;
     bool fullOpen_ = false;
     bool centreOpen_ = false;
+    std::vector<std::string> coverageNotes_; ///< of the voyage's own time limit
 };
 
 using PreparedPassagePtr = std::shared_ptr<const PreparedPassage>;

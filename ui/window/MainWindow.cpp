@@ -1,6 +1,5 @@
 #include "window/MainWindow.h"
 
-#include "environment/GriddedEnvironment.h"
 #include "environment/UtcTime.h"
 #include "map/MapLegend.h"
 #include "map/MapStyle.h"
@@ -247,10 +246,9 @@ core::EnvironmentPtr MainWindow::previewEnvironmentFor(const core::Voyage& v) co
     const PlanningState::EnvironmentChange change = state_.environmentChange(v);
     if (change == PlanningState::EnvironmentChange::None)
         return state_.previewEnvironment();
-    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(state_.previewEnvironment().get());
     const auto departure = core::parseIsoUtc(v.departureTime);
-    if (change == PlanningState::EnvironmentChange::DepartureOnly && gridded && departure)
-        return gridded->withDepartureTime(*departure);
+    if (change == PlanningState::EnvironmentChange::DepartureOnly && state_.previewEnvironment() && departure)
+        return state_.previewEnvironment()->atDeparture(*departure);
     return core::makeEnvironment(v);
 }
 
@@ -290,13 +288,12 @@ QString MainWindow::updatePreview(const core::Voyage& v)
 
 void MainWindow::checkForecastCoverage(const core::Voyage& v)
 {
-    const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(state_.previewEnvironment().get());
     const auto& grid = map_->scene().grid;
-    if (!gridded || !grid)
+    if (!state_.previewEnvironment() || !grid)
         return;
     try {
         // The planner's own check, on the corridor it will use (sea nodes only).
-        gridded->requireCoverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0);
+        state_.previewEnvironment()->requireCoverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0);
     } catch (const std::exception& e) {
         const QString why = QString::fromStdString(e.what());
         voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1").arg(why), true);
