@@ -5,6 +5,7 @@
 #include "PositionEditor.h"
 #include "environment/GriddedEnvironment.h"
 #include "environment/UtcTime.h"
+#include "routefiles/RouteFormat.h"
 #include "util/Error.h"
 
 #include <QActionGroup>
@@ -384,12 +385,9 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
 
 bool MainWindow::openDroppedFiles(const QStringList& paths)
 {
-    static const QStringList routeSuffixes = {QStringLiteral("rtz"), QStringLiteral("rtzp"), QStringLiteral("gpx"),
-                                              QStringLiteral("geojson"), QStringLiteral("kml"), QStringLiteral("csv")};
     QStringList forecasts;
     for (const QString& path : paths) {
-        const QString suffix = QFileInfo(path).suffix().toLower();
-        if (isForecastFile(path) || suffix == QLatin1String("json") || routeSuffixes.contains(suffix))
+        if (isForecastFile(path) || core::routeFormatForPath(path.toStdString()))
             continue;
         showError(QStringLiteral("Open dropped files"),
                   QStringLiteral("%1: not a file Passage opens; expected a forecast (.grib2, .grb2, .grib, .grb, "

@@ -23,24 +23,62 @@ std::string trimmed(const std::string& s)
     return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
+/// The one table of route formats: the names parseRouteFormat reads (the
+/// first is the one routeFormatName writes; the last ones, without a dot,
+/// are accepted but not listed in messages), the extension written, and the
+/// extensions routeFormatForPath recognises.
+struct FormatEntry {
+    RouteFormat format;
+    std::vector<std::string> names;
+    std::size_t listedNames;
+    std::string extension;
+    std::vector<std::string> pathExtensions;
+};
+
+const std::vector<FormatEntry>& formatTable()
+{
+    static const std::vector<FormatEntry> table{
+        {RouteFormat::Rtz11, {"rtz", "rtz1.1", "rtz11"}, 2, "rtz", {".rtz", ".rtzp"}},
+        {RouteFormat::Rtz10, {"rtz1.0", "rtz10"}, 1, "rtz", {}},
+        {RouteFormat::Gpx, {"gpx"}, 1, "gpx", {".gpx"}},
+        {RouteFormat::GeoJson, {"geojson"}, 1, "geojson", {".geojson", ".json"}},
+        {RouteFormat::Kml, {"kml"}, 1, "kml", {".kml"}},
+        {RouteFormat::Csv, {"csv"}, 1, "csv", {".csv"}},
+    };
+    return table;
+}
+
+const FormatEntry& entryFor(RouteFormat format)
+{
+    for (const FormatEntry& e : formatTable())
+        if (e.format == format)
+            return e;
+    return formatTable().front();
+}
+
+std::string listedFormatNames()
+{
+    std::string list;
+    for (const FormatEntry& e : formatTable())
+        for (std::size_t i = 0; i < e.listedNames; ++i)
+            list += (list.empty() ? "" : ", ") + e.names[i];
+    return list;
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name)
+{
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 } // namespace
 
 RouteFormat parseRouteFormat(const std::string& name)
 {
     const std::string n = lower(trimmed(name));
-    if (n == "rtz" || n == "rtz1.1" || n == "rtz11")
-        return RouteFormat::Rtz11;
-    if (n == "rtz1.0" || n == "rtz10")
-        return RouteFormat::Rtz10;
-    if (n == "gpx")
-        return RouteFormat::Gpx;
-    if (n == "geojson")
-        return RouteFormat::GeoJson;
-    if (n == "kml")
-        return RouteFormat::Kml;
-    if (n == "csv")
-        return RouteFormat::Csv;
-    throw InputError("route format '" + name + "': unknown, expected one of rtz, rtz1.0, rtz1.1, gpx, geojson, kml, csv");
+    for (const FormatEntry& e : formatTable())
+        if (contains(e.names, n))
+            return e.format;
+    throw InputError("route format '" + name + "': unknown, expected one of " + listedFormatNames());
 }
 
 std::vector<RouteFormat> parseRouteFormats(const std::string& commaSeparatedNames)
@@ -63,45 +101,16 @@ std::vector<RouteFormat> parseRouteFormats(const std::string& commaSeparatedName
     return formats;
 }
 
-std::string routeFormatName(RouteFormat format)
-{
-    switch (format) {
-    case RouteFormat::Rtz10: return "rtz1.0";
-    case RouteFormat::Rtz11: return "rtz";
-    case RouteFormat::Gpx: return "gpx";
-    case RouteFormat::GeoJson: return "geojson";
-    case RouteFormat::Kml: return "kml";
-    case RouteFormat::Csv: return "csv";
-    }
-    return "rtz";
-}
+std::string routeFormatName(RouteFormat format) { return entryFor(format).names.front(); }
 
-std::string routeFormatExtension(RouteFormat format)
-{
-    switch (format) {
-    case RouteFormat::Rtz10:
-    case RouteFormat::Rtz11: return "rtz";
-    case RouteFormat::Gpx: return "gpx";
-    case RouteFormat::GeoJson: return "geojson";
-    case RouteFormat::Kml: return "kml";
-    case RouteFormat::Csv: return "csv";
-    }
-    return "rtz";
-}
+std::string routeFormatExtension(RouteFormat format) { return entryFor(format).extension; }
 
 std::optional<RouteFormat> routeFormatForPath(const std::string& path)
 {
     const std::string ext = lower(std::filesystem::path(path).extension().string());
-    if (ext == ".rtz" || ext == ".rtzp")
-        return RouteFormat::Rtz11;
-    if (ext == ".gpx")
-        return RouteFormat::Gpx;
-    if (ext == ".geojson" || ext == ".json")
-        return RouteFormat::GeoJson;
-    if (ext == ".kml")
-        return RouteFormat::Kml;
-    if (ext == ".csv")
-        return RouteFormat::Csv;
+    for (const FormatEntry& e : formatTable())
+        if (contains(e.pathExtensions, ext))
+            return e.format;
     return std::nullopt;
 }
 
