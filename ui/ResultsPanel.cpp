@@ -3,6 +3,7 @@
 #include "MapStyle.h"
 #include "PositionEditor.h"
 #include "plan/ShipPosition.h"
+#include "util/NumberFormat.h"
 
 #include <QHeaderView>
 #include <QSignalBlocker>
@@ -16,9 +17,7 @@ namespace passage::ui {
 
 QString formatNumber(double value, int decimals)
 {
-    if (!std::isfinite(value))
-        return QStringLiteral("—");
-    return QString::number(value, 'f', decimals);
+    return QString::fromStdString(core::fixedTextOr(value, decimals, "—"));
 }
 
 namespace {

@@ -8,9 +8,9 @@
 #include "plan/Planner.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -29,15 +29,6 @@ struct SweepRow {
     UtcSeconds departure_utc = 0;
     Plan plan;
 };
-
-std::string fixed(double v, int decimals)
-{
-    if (!std::isfinite(v))
-        return "-";
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
 
 /// Index of the feasible row with least fuel for a strategy, -1 if none.
 int bestRow(const std::vector<SweepRow>& rows, const std::string& strategy)
@@ -72,7 +63,7 @@ std::string sweepTable(const std::vector<SweepRow>& rows, const std::vector<std:
             if (!r || !r->feasible)
                 out << "infeasible";
             else
-                out << fixed(r->fuel_t, 1) << " t, " << fixed(r->eta_h, 1) << " h"
+                out << fixedTextOr(r->fuel_t, 1, "-") << " t, " << fixedTextOr(r->eta_h, 1, "-") << " h"
                     << (best[k] == static_cast<int>(i) ? "  <- best" : "");
         }
         out << "\n";

@@ -4,12 +4,12 @@
 #include "environment/ForecastFile.h"
 #include "environment/Sha256.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -27,22 +27,6 @@ namespace {
 std::size_t roleIndex(ForecastRole role) { return static_cast<std::size_t>(role); }
 
 std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
-std::string formatLatLon(const LatLon& p)
-{
-    char text[64];
-    const double lon = normaliseLongitude(p.lon_deg);
-    std::snprintf(text, sizeof text, "%.2f%c %.2f%c", std::abs(p.lat_deg), p.lat_deg >= 0 ? 'N' : 'S', std::abs(lon),
-                  lon >= 0 ? 'E' : 'W');
-    return text;
-}
-
-std::string formatDegrees(double v)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", v);
-    return text;
-}
 
 std::string roleGroup(ForecastRole role)
 {
@@ -436,12 +420,12 @@ void GriddedEnvironment::requireCoverage(const std::vector<LatLon>& corridor, do
                 continue;
             const GeoExtent e = l->field.extent();
             const std::string holds = e.global ? "all longitudes"
-                                               : "lon " + formatDegrees(e.west_deg) + ".." + formatDegrees(e.east_deg);
+                                               : "lon " + fixedText(e.west_deg, 2) + ".." + fixedText(e.east_deg, 2);
             throw InputError("forecast data do not cover the voyage: " + describeField(*l) + " holds " + holds +
-                             ", lat " + formatDegrees(e.south_deg) + ".." + formatDegrees(e.north_deg) +
-                             "; the voyage needs lon " + formatDegrees(lonMin) + ".." + formatDegrees(lonMax) +
-                             ", lat " + formatDegrees(latMin) + ".." + formatDegrees(latMax) + " (point " +
-                             std::to_string(i + 1) + " of the corridor, " + formatLatLon(corridor[i]) +
+                             ", lat " + fixedText(e.south_deg, 2) + ".." + fixedText(e.north_deg, 2) +
+                             "; the voyage needs lon " + fixedText(lonMin, 2) + ".." + fixedText(lonMax, 2) +
+                             ", lat " + fixedText(latMin, 2) + ".." + fixedText(latMax, 2) + " (point " +
+                             std::to_string(i + 1) + " of the corridor, " + positionText(corridor[i], 2) +
                              ", is outside)");
         }
         if (!l->field.timeDependent())
@@ -449,9 +433,8 @@ void GriddedEnvironment::requireCoverage(const std::vector<LatLon>& corridor, do
         const double t0 = static_cast<double>(departure_utc_) + fromTime_s;
         const double t1 = static_cast<double>(departure_utc_) + toTime_s;
         if (!l->field.coversTime(t0) || !l->field.coversTime(t1)) {
-            char hours[96];
-            std::snprintf(hours, sizeof hours, " (departure + %.1f h .. + %.1f h)", fromTime_s / 3600.0,
-                          toTime_s / 3600.0);
+            const std::string hours = " (departure + " + fixedText(fromTime_s / 3600.0, 1) + " h .. + " +
+                                      fixedText(toTime_s / 3600.0, 1) + " h)";
             throw InputError("forecast data do not cover the voyage's time: " + describeField(*l) +
                              " holds valid times " + formatIsoUtc(l->field.validTimes().front()) + " .. " +
                              formatIsoUtc(l->field.validTimes().back()) + "; the voyage needs " +

@@ -1,5 +1,8 @@
 #include "plan/PlanJson.h"
 
+#include "util/NumberFormat.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -12,14 +15,11 @@ nlohmann::json numberOrNull(double v)
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
+/// The number right-aligned in `width` columns, "-" when there is none.
 std::string cell(double v, int decimals, int width)
 {
-    char buf[64];
-    if (!std::isfinite(v))
-        std::snprintf(buf, sizeof buf, "%*s", width, "-");
-    else
-        std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
-    return buf;
+    const std::string text = fixedTextOr(v, decimals, "-");
+    return std::string(static_cast<size_t>(std::max(0, width - static_cast<int>(text.size()))), ' ') + text;
 }
 
 /// [a, b], or null when a is not a number (nothing to report).

@@ -8,11 +8,11 @@
 #include "strategy/LegModel.h"
 #include "strategy/StrategySolver.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <limits>
@@ -26,19 +26,6 @@
 
 namespace passage::core {
 namespace {
-
-std::string fixed(double v, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
-
-std::string describePosition(const LatLon& p)
-{
-    return fixed(std::fabs(p.lat_deg), 3) + (p.lat_deg < 0 ? "S " : "N ") + fixed(std::fabs(p.lon_deg), 3) +
-           (p.lon_deg < 0 ? "W" : "E");
-}
 
 /// The land file a voyage names, resolved against its folder; empty for none.
 std::string landPath(const Voyage& v)
@@ -76,7 +63,7 @@ void requirePortAtSea(const LandMask& land, const Port& port, const char* which)
 {
     if (land.isLand(port.position))
         throw InputError(std::string(which) + " " + (port.name.empty() ? "" : "'" + port.name + "' ") + "at " +
-                         describePosition(port.position) + " is on land (" + land.sourceName() +
+                         positionText(port.position, 3) + " is on land (" + land.sourceName() +
                          "); expected a position at sea, e.g. off the port's entrance");
 }
 
@@ -137,14 +124,6 @@ bool connected(const RouteGraph& g)
         }
     }
     return false;
-}
-
-std::string latitudeText(double lat_deg) { return fixed(std::fabs(lat_deg), 1) + "°" + (lat_deg < 0.0 ? "S" : "N"); }
-
-std::string longitudeText(double lon_deg)
-{
-    const double lon = normaliseLongitude(lon_deg);
-    return fixed(std::fabs(lon), 1) + "°" + (lon < 0.0 ? "W" : "E");
 }
 
 /// The narrowest span running eastwards from west to east that holds every
@@ -283,19 +262,19 @@ std::vector<std::string> limitNotes(const std::vector<LimitReport>& reports, con
     std::vector<std::string> notes;
     for (const LimitReport& r : reports) {
         const std::string edges = " of " + std::to_string(r.legs) + " legs of the grid";
-        std::string note = "limit " + r.limit + " " + fixed(r.value, 1) + ": excludes " + std::to_string(r.legsClosed) + edges;
+        std::string note = "limit " + r.limit + " " + fixedText(r.value, 1) + ": excludes " + std::to_string(r.legsClosed) + edges;
         if (timeDependent)
-            note += " at some time within " + fixed(v.timeLimit_h, 0) + " h of departure (" +
+            note += " at some time within " + fixedText(v.timeLimit_h, 0) + " h of departure (" +
                     std::to_string(r.legsClosedAlways) + " at every time)";
         if (r.legsClosed > 0) {
             note += ", between stages " + std::to_string(r.stageFrom) + " and " + std::to_string(r.stageTo) + " of " +
-                    std::to_string(r.stages) + " (" + fixed(r.distanceFrom_nm, 0) + "–" + fixed(r.distanceTo_nm, 0) +
-                    " nm from departure along the great circle); leg midpoints " + latitudeText(r.southLat_deg) + "–" +
-                    latitudeText(r.northLat_deg) + ", " + longitudeText(r.westLon_deg) + "–" +
-                    longitudeText(r.eastLon_deg);
+                    std::to_string(r.stages) + " (" + fixedText(r.distanceFrom_nm, 0) + "–" + fixedText(r.distanceTo_nm, 0) +
+                    " nm from departure along the great circle); leg midpoints " + latitudeText(r.southLat_deg, 1, "°") + "–" +
+                    latitudeText(r.northLat_deg, 1, "°") + ", " + longitudeText(r.westLon_deg, 1, "°") + "–" +
+                    longitudeText(r.eastLon_deg, 1, "°");
             if (timeDependent)
-                note += "; closed from " + fixed(r.fromHours, 0) + " h to " + fixed(r.toHours, 0) +
-                        " h after departure (checked every " + fixed(r.checkStep_h, 0) + " h)";
+                note += "; closed from " + fixedText(r.fromHours, 0) + " h to " + fixedText(r.toHours, 0) +
+                        " h after departure (checked every " + fixedText(r.checkStep_h, 0) + " h)";
         }
         notes.push_back(note);
         if (!r.dataPresent)
@@ -396,9 +375,9 @@ Plan Planner::run(const ProgressCallback& progress) const
     const bool fullOpen = connected(full);
     const bool centreOpen = connected(centre);
     const std::string safety =
-        voyage_.landSafetyDistance_nm > 0.0 ? " keeping " + fixed(voyage_.landSafetyDistance_nm, 1) + " nm off the coast" : "";
+        voyage_.landSafetyDistance_nm > 0.0 ? " keeping " + fixedText(voyage_.landSafetyDistance_nm, 1) + " nm off the coast" : "";
     const std::string noSeaRoute =
-        "no sea route within ±" + fixed(voyage_.grid.lateralNodes * voyage_.grid.lateralSpacing_nm, 0) +
+        "no sea route within ±" + fixedText(voyage_.grid.lateralNodes * voyage_.grid.lateralSpacing_nm, 0) +
         " nm of the great circle" + safety + "; widen grid.lateral_nodes or grid.lateral_spacing_nm";
     const std::string greatCircleBlocked = "the great circle crosses land" + safety + " (" +
                                            (land ? land->sourceName() : std::string()) + ")";

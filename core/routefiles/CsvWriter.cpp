@@ -21,7 +21,7 @@ std::string csvField(const std::string& text)
 
 std::string cell(const std::optional<double>& value)
 {
-    return value ? formatNumber(*value) : std::string();
+    return value ? trimmedFixedText(*value) : std::string();
 }
 
 } // namespace
@@ -36,13 +36,13 @@ std::string csvText(const Route& route)
     for (std::size_t i = 0; i < wps.size(); ++i) {
         const RouteWaypoint& wp = wps[i];
         const bool hasLeg = i + 1 < wps.size();
-        std::string row = std::to_string(i) + "," + csvField(wp.name) + "," + formatNumber(wp.position.lat_deg) + ","
-                          + longitudeText(wp.position.lon_deg) + "," + cell(wp.eta_h) + ","
+        std::string row = std::to_string(i) + "," + csvField(wp.name) + "," + trimmedFixedText(wp.position.lat_deg) + ","
+                          + schemaLongitudeText(wp.position.lon_deg) + "," + cell(wp.eta_h) + ","
                           + csvField(absoluteEta(route, i).value_or("")) + ",";
         if (hasLeg) {
             const GeodesicInverse g = geodesicInverse(wp.position, wps[i + 1].position);
             row += std::string(wp.geometryToNext == LegLineType::Orthodrome ? "Orthodrome" : "Loxodrome") + ","
-                   + formatNumber(g.initialBearing_deg, 3) + "," + formatNumber(g.distance_m / kMetresPerNauticalMile, 6)
+                   + trimmedFixedText(g.initialBearing_deg, 3) + "," + trimmedFixedText(g.distance_m / kMetresPerNauticalMile, 6)
                    + "," + cell(wp.speedMin_kn) + "," + cell(wp.speedMax_kn) + "," + cell(wp.rpm) + ","
                    + cell(wp.stw_kn) + "," + cell(wp.speed_kn) + "," + cell(wp.power_kw) + "," + cell(wp.fuel_t);
         } else {

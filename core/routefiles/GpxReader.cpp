@@ -1,6 +1,7 @@
 #include "routefiles/FormatReaders.h"
 #include "routefiles/IsoTime.h"
 #include "routefiles/PassageNamespace.h"
+#include "routefiles/PassagePlanExtension.h"
 #include "routefiles/XmlDocument.h"
 #include "util/Error.h"
 
@@ -70,14 +71,7 @@ Route gpxRouteFromText(const std::string& text, const std::string& where)
     if (const xmlNode* rte = firstChildElement(root, "rte")) {
         if (const xmlNode* name = firstChildElement(rte, "name"))
             route.name = elementText(name);
-        for (const xmlNode* plan : descendantsInNamespace(firstChildElement(rte, "extensions"), kPassageNamespace, "plan")) {
-            route.strategy = attributeText(plan, "strategy").value_or("");
-            route.ship = attributeText(plan, "ship").value_or("");
-            route.departureTimeIso = attributeText(plan, "departureTime").value_or("");
-            for (const xmlNode* p : childElements(plan, "provenance"))
-                route.provenance.emplace_back(attributeText(p, "key").value_or(""),
-                                              attributeText(p, "value").value_or(""));
-        }
+        readPassagePlan(doc, firstChildElement(rte, "extensions"), route);
         for (const xmlNode* pt : childElements(rte, "rtept"))
             points.push_back(pt);
     } else if (const xmlNode* trk = firstChildElement(root, "trk")) {

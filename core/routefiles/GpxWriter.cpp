@@ -1,20 +1,16 @@
 #include "routefiles/NumberText.h"
 #include "routefiles/PassageNamespace.h"
+#include "routefiles/PassagePlanExtension.h"
 #include "routefiles/RouteWriter.h"
 #include "routefiles/XmlWriter.h"
 
 namespace passage::core {
 namespace {
 
-std::string passageName(const char* local)
-{
-    return std::string(kPassagePrefix) + ":" + local;
-}
-
 void optionalValue(XmlWriter& w, const char* name, const std::optional<double>& value)
 {
     if (value)
-        w.textElement(passageName(name), formatNumber(*value));
+        w.textElement(passageName(name), trimmedFixedText(*value));
 }
 
 } // namespace
@@ -41,20 +37,7 @@ std::string gpxText(const Route& route)
     if (!route.strategy.empty())
         w.textElement("desc", "Planned by passage, strategy " + route.strategy);
     w.startElement("extensions");
-    w.startElement(passageName("plan"));
-    if (!route.strategy.empty())
-        w.attribute("strategy", route.strategy);
-    if (!route.ship.empty())
-        w.attribute("ship", route.ship);
-    if (!route.departureTimeIso.empty())
-        w.attribute("departureTime", route.departureTimeIso);
-    for (const auto& [key, value] : route.provenance) {
-        w.startElement(passageName("provenance"));
-        w.attribute("key", key);
-        w.attribute("value", value);
-        w.endElement();
-    }
-    w.endElement();
+    writePassagePlan(w, route);
     w.endElement();
 
     // GPX has no leg element: a rtept carries the values of the leg that
@@ -62,8 +45,8 @@ std::string gpxText(const Route& route)
     for (std::size_t i = 0; i < route.waypoints.size(); ++i) {
         const RouteWaypoint& wp = route.waypoints[i];
         w.startElement("rtept");
-        w.attribute("lat", formatNumber(wp.position.lat_deg));
-        w.attribute("lon", longitudeText(wp.position.lon_deg));
+        w.attribute("lat", trimmedFixedText(wp.position.lat_deg));
+        w.attribute("lon", schemaLongitudeText(wp.position.lon_deg));
         if (const std::optional<std::string> when = absoluteEta(route, i))
             w.textElement("time", *when);
         if (!wp.name.empty())

@@ -17,7 +17,7 @@ void data(XmlWriter& w, const std::string& name, const std::string& value)
 void optionalData(XmlWriter& w, const char* name, const std::optional<double>& value)
 {
     if (value)
-        data(w, name, formatNumber(*value));
+        data(w, name, trimmedFixedText(*value));
 }
 
 std::string coordinates(const std::vector<LatLon>& points)
@@ -26,9 +26,9 @@ std::string coordinates(const std::vector<LatLon>& points)
     for (const LatLon& p : points) {
         if (!text.empty())
             text += ' ';
-        text += formatNumber(p.lon_deg);
+        text += trimmedFixedText(p.lon_deg);
         text += ',';
-        text += formatNumber(p.lat_deg);
+        text += trimmedFixedText(p.lat_deg);
     }
     return text;
 }
@@ -83,7 +83,7 @@ void writeWaypoint(XmlWriter& w, const Route& route, std::size_t i)
     }
     w.endElement();
     w.startElement("Point");
-    w.textElement("coordinates", longitudeText(wp.position.lon_deg) + "," + formatNumber(wp.position.lat_deg));
+    w.textElement("coordinates", schemaLongitudeText(wp.position.lon_deg) + "," + trimmedFixedText(wp.position.lat_deg));
     w.endElement();
     w.endElement();
 }

@@ -2,6 +2,7 @@
 #include "routefiles/IsoTime.h"
 #include "routefiles/NumberText.h"
 #include "routefiles/PassageNamespace.h"
+#include "routefiles/PassagePlanExtension.h"
 #include "routefiles/XmlDocument.h"
 #include "util/Error.h"
 
@@ -51,15 +52,7 @@ void readRouteInfo(const XmlDocument& doc, const xmlNode* info, Route& route)
     route.name = attributeText(info, "routeName").value_or("");
     route.ship = attributeText(info, "vesselName").value_or("");
     route.strategy = attributeText(info, "optimizationMethod").value_or("");
-    for (const xmlNode* plan : descendantsInNamespace(info, kPassageNamespace, "plan")) {
-        route.strategy = attributeText(plan, "strategy").value_or(route.strategy);
-        route.ship = attributeText(plan, "ship").value_or(route.ship);
-        // Kept as written (it may carry a zone offset); checked to be a time.
-        if (timeAttribute(doc, plan, "departureTime", "passage plan extension"))
-            route.departureTimeIso = *attributeText(plan, "departureTime");
-        for (const xmlNode* p : childElements(plan, "provenance"))
-            route.provenance.emplace_back(attributeText(p, "key").value_or(""), attributeText(p, "value").value_or(""));
-    }
+    readPassagePlan(doc, info, route);
 }
 
 /// Reads the leg attributes of an RTZ <leg> (the leg ending at waypoint

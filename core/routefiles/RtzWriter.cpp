@@ -1,6 +1,7 @@
 #include "routefiles/IsoTime.h"
 #include "routefiles/NumberText.h"
 #include "routefiles/PassageNamespace.h"
+#include "routefiles/PassagePlanExtension.h"
 #include "routefiles/RouteWriter.h"
 #include "routefiles/XmlWriter.h"
 
@@ -11,11 +12,6 @@ namespace {
 
 constexpr const char* kRtz10Namespace = "http://www.cirm.org/RTZ/1/0";
 constexpr const char* kRtz11Namespace = "http://www.cirm.org/RTZ/1/1";
-
-std::string passageName(const char* local)
-{
-    return std::string(kPassagePrefix) + ":" + local;
-}
 
 /// RTZ 1.0's <extensions> takes any element directly; 1.1 wants each inside
 /// an <extension manufacturer= name=> wrapper, whose content is lax.
@@ -56,22 +52,7 @@ void writeRouteInfo(XmlWriter& w, const Route& route, bool rtz10)
         w.attribute("vesselName", route.ship);
     if (!route.strategy.empty())
         w.attribute("optimizationMethod", route.strategy);
-    writeExtension(w, rtz10, "plan", [&] {
-        w.startElement(passageName("plan"));
-        if (!route.strategy.empty())
-            w.attribute("strategy", route.strategy);
-        if (!route.ship.empty())
-            w.attribute("ship", route.ship);
-        if (!route.departureTimeIso.empty())
-            w.attribute("departureTime", route.departureTimeIso);
-        for (const auto& [key, value] : route.provenance) {
-            w.startElement(passageName("provenance"));
-            w.attribute("key", key);
-            w.attribute("value", value);
-            w.endElement();
-        }
-        w.endElement();
-    });
+    writeExtension(w, rtz10, "plan", [&] { writePassagePlan(w, route); });
     w.endElement();
 }
 
@@ -111,8 +92,8 @@ void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10)
         if (!wps[i].name.empty())
             w.attribute("name", wps[i].name);
         w.startElement("position");
-        w.attribute("lat", formatNumber(wps[i].position.lat_deg));
-        w.attribute("lon", longitudeText(wps[i].position.lon_deg));
+        w.attribute("lat", trimmedFixedText(wps[i].position.lat_deg));
+        w.attribute("lon", schemaLongitudeText(wps[i].position.lon_deg));
         w.endElement();
         // RTZ puts a leg's attributes on the waypoint that ends it; the first
         // waypoint has none.

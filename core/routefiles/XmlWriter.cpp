@@ -59,7 +59,7 @@ void XmlWriter::attribute(const std::string& name, const std::string& value)
 
 void XmlWriter::attribute(const std::string& name, double value, int decimals)
 {
-    attribute(name, formatNumber(value, decimals));
+    attribute(name, trimmedFixedText(value, decimals));
 }
 
 void XmlWriter::text(const std::string& value)

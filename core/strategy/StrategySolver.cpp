@@ -5,12 +5,12 @@
 #include "search/LabelSearch.h"
 #include "search/LagrangianBound.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <sstream>
 
 namespace passage::core {
 namespace {
@@ -34,15 +34,6 @@ std::vector<double> boundSampleTimes(const Voyage& v, const Environment& env)
     for (double s = 0.0; s <= v.timeLimit_h * 3600.0 + step_s; s += step_s)
         t.push_back(s);
     return t;
-}
-
-std::string formatNumber(double v, int decimals)
-{
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(decimals);
-    s << v;
-    return s.str();
 }
 
 /// The rpm levels whose calm-water speed lies in the voyage's speed range.
@@ -149,7 +140,7 @@ public:
             lowerBound = incumbent;
         }
         if (!best) {
-            r.infeasibleReason = "no path meets the time limit of " + formatNumber(v_.timeLimit_h, 1) +
+            r.infeasibleReason = "no path meets the time limit of " + fixedText(v_.timeLimit_h, 1) +
                                  " h with the sea met on the way";
             return r;
         }
@@ -172,8 +163,8 @@ public:
         StrategyResult r = emptyResult();
         const std::vector<double> levels = usableRpmLevels(v_);
         if (levels.empty()) {
-            r.infeasibleReason = "no rpm level between " + formatNumber(v_.rpm.min, 1) + " and " +
-                                 formatNumber(v_.rpm.max, 1) + " rpm gives a calm-water speed within the speed range";
+            r.infeasibleReason = "no rpm level between " + fixedText(v_.rpm.min, 1) + " and " +
+                                 fixedText(v_.rpm.max, 1) + " rpm gives a calm-water speed within the speed range";
             return r;
         }
         report(0.0);
@@ -241,8 +232,8 @@ public:
         }
         if (incumbent == kInfinity) {
             r.infeasibleReason = exhausted_ ? "the search stopped at its label limit before finding a path that meets "
-                                              "the time limit of " + formatNumber(v_.timeLimit_h, 1) + " h"
-                                            : "no path meets the time limit of " + formatNumber(v_.timeLimit_h, 1) + " h";
+                                              "the time limit of " + fixedText(v_.timeLimit_h, 1) + " h"
+                                            : "no path meets the time limit of " + fixedText(v_.timeLimit_h, 1) + " h";
             return r;
         }
         fill(r, *costs, bestPath, bound.lowerBound_kg);
@@ -407,16 +398,16 @@ private:
         if (b.leastTime_s == kInfinity) {
             std::string limits;
             if (v_.limits.maxBeaufort)
-                limits += "max_beaufort " + formatNumber(*v_.limits.maxBeaufort, 1);
+                limits += "max_beaufort " + fixedText(*v_.limits.maxBeaufort, 1);
             if (v_.limits.maxWaveHeight_m)
                 limits += (limits.empty() ? "" : ", ") + std::string("max_wave_height_m ") +
-                          formatNumber(*v_.limits.maxWaveHeight_m, 1);
+                          fixedText(*v_.limits.maxWaveHeight_m, 1);
             // Say so when the hard limits are set: they are the usual reason.
-            return "no route can be sailed at " + formatNumber(top, 1) + unit + " with the sea met on the way" +
+            return "no route can be sailed at " + fixedText(top, 1) + unit + " with the sea met on the way" +
                    (limits.empty() ? "" : " within the limits (" + limits + ")");
         }
-        return "time limit " + formatNumber(v_.timeLimit_h, 1) + " h cannot be met: the least time reachable at " +
-               formatNumber(top, 1) + unit + " is " + formatNumber(b.leastTime_s / 3600.0, 1) + " h";
+        return "time limit " + fixedText(v_.timeLimit_h, 1) + " h cannot be met: the least time reachable at " +
+               fixedText(top, 1) + unit + " is " + fixedText(b.leastTime_s / 3600.0, 1) + " h";
     }
 
     void fill(StrategyResult& r, const ArcCosts& costs, const std::vector<PathStep>& path, double lowerBound_kg)
@@ -456,7 +447,7 @@ private:
         if (exhausted_)
             r.notes.push_back("the search stopped at its label limit before proving this optimal; the answer is the best found");
         if (!r.feasible)
-            r.infeasibleReason = "the best path found takes " + formatNumber(t / 3600.0, 2) + " h";
+            r.infeasibleReason = "the best path found takes " + fixedText(t / 3600.0, 2) + " h";
         r.fuel_t = fuel / 1000.0;
         r.co2_t = kCo2PerFuel * r.fuel_t;
         r.eta_h = t / 3600.0;

@@ -145,14 +145,14 @@ TEST(AntimeridianSplit, WestboundAndOnTheMeridianAndNoCrossing)
 
 TEST(NumberText, LocaleFreeFixedTextAndStrictParsing)
 {
-    EXPECT_EQ(formatNumber(140.2), "140.2");
-    EXPECT_EQ(formatNumber(-1e-10), "0");
-    EXPECT_EQ(formatNumber(12.0), "12");
-    EXPECT_EQ(formatNumber(1e300).size(), 301u);
-    EXPECT_EQ(longitudeText(179.9999999999), "-180");
-    EXPECT_EQ(longitudeText(180.0), "-180");
-    EXPECT_EQ(longitudeText(-122.7), "-122.7");
-    EXPECT_EQ(longitudeText(237.3), "-122.7");
+    EXPECT_EQ(trimmedFixedText(140.2), "140.2");
+    EXPECT_EQ(trimmedFixedText(-1e-10), "0");
+    EXPECT_EQ(trimmedFixedText(12.0), "12");
+    EXPECT_EQ(trimmedFixedText(1e300).size(), 301u);
+    EXPECT_EQ(schemaLongitudeText(179.9999999999), "-180");
+    EXPECT_EQ(schemaLongitudeText(180.0), "-180");
+    EXPECT_EQ(schemaLongitudeText(-122.7), "-122.7");
+    EXPECT_EQ(schemaLongitudeText(237.3), "-122.7");
     EXPECT_DOUBLE_EQ(*parseNumber(" +12.5 "), 12.5);
     EXPECT_DOUBLE_EQ(*parseNumber("-4e2"), -400.0);
     EXPECT_FALSE(parseNumber("12.5x"));
