@@ -352,6 +352,8 @@ Plan Planner::run(const ProgressCallback& progress) const
     plan.environmentDescription = environment_->describe();
     plan.sources = environment_->sources();
     plan.notes = environment_->notes();
+    for (auto& note : extrapolationNotes(voyage_.ship, shipDuty(voyage_)))
+        plan.notes.push_back(note);
 
     const LegModel legs(voyage_, environment_);
     const LandMaskPtr land = landFor(voyage_);

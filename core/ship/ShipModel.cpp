@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 
 namespace passage::core {
@@ -89,7 +90,9 @@ ShipModel shipPreset(const std::string& name)
 
 namespace {
 
-Cubic cubicFromJson(const nlohmann::json& j, const std::string& where)
+/// A curve as [a3, a2, a1, a0] or fitted to {"points": [[x, y], ...]}; for
+/// points, `pointsRange` becomes the range of their x.
+Cubic cubicFromJson(const nlohmann::json& j, const std::string& where, std::optional<Interval>& pointsRange)
 {
     if (j.is_array()) {
         if (j.size() != 4 || !std::all_of(j.begin(), j.end(), [](const auto& v) { return v.is_number(); }))
@@ -108,10 +111,24 @@ Cubic cubicFromJson(const nlohmann::json& j, const std::string& where)
             xs.push_back(p[0].get<double>());
             ys.push_back(p[1].get<double>());
         }
-        return fitCubic(xs, ys, where + ".points");
+        const Cubic fitted = fitCubic(xs, ys, where + ".points");
+        const auto [lo, hi] = std::minmax_element(xs.begin(), xs.end());
+        pointsRange = Interval{*lo, *hi};
+        return fitted;
     }
     throw InputError(where + ": expected [a3, a2, a1, a0] or {\"points\": [[x, y], ...]}");
 }
+
+/// "fitted_rpm": [min, max] and the like: two positive numbers, min < max.
+Interval rangeFromJson(const nlohmann::json& j, const std::string& where)
+{
+    if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number() || !(j[0].get<double>() > 0.0) ||
+        !(j[1].get<double>() > j[0].get<double>()))
+        throw InputError(where + ": expected [min, max], two positive numbers with min < max, got " + j.dump());
+    return {j[0].get<double>(), j[1].get<double>()};
+}
+
+nlohmann::json rangeToJson(const Interval& r) { return nlohmann::json::array({r.min, r.max}); }
 
 nlohmann::json cubicToJson(const Cubic& c) { return nlohmann::json::array({c.a3, c.a2, c.a1, c.a0}); }
 
@@ -125,22 +142,8 @@ double positive(const nlohmann::json& j, const std::string& key, double fallback
     return v.get<double>();
 }
 
-} // namespace
-
-ShipModel shipFromJson(const nlohmann::json& j, const std::string& where)
+void readParticulars(const nlohmann::json& j, const std::string& where, ShipModel& s)
 {
-    if (j.is_string())
-        return shipPreset(j.get<std::string>());
-    if (!j.is_object())
-        throw InputError(where + ": expected a preset name or an object");
-    static const std::set<std::string> known{
-        "preset", "name", "lpp_m", "beam_m", "depth_m", "draught_m", "block_coefficient", "midship_coefficient",
-        "displacement_m3", "propeller_diameter_m", "pitch_ratio", "propeller_blades", "wake_fraction",
-        "water_density_kgpm3", "kq_coefficients", "calm_speed_mps_coefficients", "delivered_power_kw_coefficients"};
-    for (const auto& [key, value] : j.items())
-        if (!known.count(key))
-            throw InputError(where + ": unknown key '" + key + "'");
-    ShipModel s = j.contains("preset") ? shipPreset(j.at("preset").get<std::string>()) : ShipModel{};
     if (j.contains("name")) {
         if (!j.at("name").is_string())
             throw InputError(where + ".name: expected a string");
@@ -165,12 +168,55 @@ ShipModel shipFromJson(const nlohmann::json& j, const std::string& where)
     }
     if (s.blockCoefficient >= 1.0)
         throw InputError(where + ".block_coefficient: expected a number in (0, 1), got " + std::to_string(s.blockCoefficient));
+}
+
+/// The three curves and the ranges they were fitted over: a curve fitted to
+/// points takes the points' range, an explicit "fitted_rpm" or
+/// "fitted_speed_mps" wins over both.
+void readCurves(const nlohmann::json& j, const std::string& where, ShipModel& s)
+{
+    std::optional<Interval> kqJ, calmRps, powerSpeed;
     if (j.contains("kq_coefficients"))
-        s.torqueCoefficient = cubicFromJson(j.at("kq_coefficients"), where + ".kq_coefficients");
+        s.torqueCoefficient = cubicFromJson(j.at("kq_coefficients"), where + ".kq_coefficients", kqJ);
     if (j.contains("calm_speed_mps_coefficients"))
-        s.calmSpeed = cubicFromJson(j.at("calm_speed_mps_coefficients"), where + ".calm_speed_mps_coefficients");
+        s.calmSpeed = cubicFromJson(j.at("calm_speed_mps_coefficients"), where + ".calm_speed_mps_coefficients", calmRps);
     if (j.contains("delivered_power_kw_coefficients"))
-        s.deliveredPower = cubicFromJson(j.at("delivered_power_kw_coefficients"), where + ".delivered_power_kw_coefficients");
+        s.deliveredPower =
+            cubicFromJson(j.at("delivered_power_kw_coefficients"), where + ".delivered_power_kw_coefficients", powerSpeed);
+    if (calmRps)
+        s.fittedRpm = {calmRps->min * 60.0, calmRps->max * 60.0};
+    if (powerSpeed)
+        s.fittedSpeed_mps = *powerSpeed;
+    if (j.contains("fitted_rpm"))
+        s.fittedRpm = rangeFromJson(j.at("fitted_rpm"), where + ".fitted_rpm");
+    if (j.contains("fitted_speed_mps"))
+        s.fittedSpeed_mps = rangeFromJson(j.at("fitted_speed_mps"), where + ".fitted_speed_mps");
+}
+
+} // namespace
+
+ShipModel shipFromJson(const nlohmann::json& j, const std::string& where)
+{
+    if (j.is_string())
+        return shipPreset(j.get<std::string>());
+    if (!j.is_object())
+        throw InputError(where + ": expected a preset name or an object");
+    static const std::set<std::string> known{
+        "preset", "name", "lpp_m", "beam_m", "depth_m", "draught_m", "block_coefficient", "midship_coefficient",
+        "displacement_m3", "propeller_diameter_m", "pitch_ratio", "propeller_blades", "wake_fraction",
+        "water_density_kgpm3", "kq_coefficients", "calm_speed_mps_coefficients", "delivered_power_kw_coefficients",
+        "fitted_rpm", "fitted_speed_mps", "extrapolate"};
+    for (const auto& [key, value] : j.items())
+        if (!known.count(key))
+            throw InputError(where + ": unknown key '" + key + "'");
+    ShipModel s = j.contains("preset") ? shipPreset(j.at("preset").get<std::string>()) : ShipModel{};
+    readParticulars(j, where, s);
+    readCurves(j, where, s);
+    if (j.contains("extrapolate")) {
+        if (!j.at("extrapolate").is_boolean())
+            throw InputError(where + ".extrapolate: expected true or false, got " + j.at("extrapolate").dump());
+        s.extrapolate = j.at("extrapolate").get<bool>();
+    }
     return s;
 }
 
@@ -191,7 +237,10 @@ nlohmann::json shipToJson(const ShipModel& s)
             {"water_density_kgpm3", s.waterDensity_kgpm3},
             {"kq_coefficients", cubicToJson(s.torqueCoefficient)},
             {"calm_speed_mps_coefficients", cubicToJson(s.calmSpeed)},
-            {"delivered_power_kw_coefficients", cubicToJson(s.deliveredPower)}};
+            {"delivered_power_kw_coefficients", cubicToJson(s.deliveredPower)},
+            {"fitted_rpm", rangeToJson(s.fittedRpm)},
+            {"fitted_speed_mps", rangeToJson(s.fittedSpeed_mps)},
+            {"extrapolate", s.extrapolate}};
 }
 
 } // namespace passage::core

@@ -21,6 +21,24 @@ struct Cubic {
 /// points with distinct x. Throws InputError otherwise.
 Cubic fitCubic(const std::vector<double>& x, const std::vector<double>& y, const std::string& what);
 
+/// A closed interval [min, max]: the range a curve was fitted over, or the
+/// range a voyage asks of it.
+struct Interval {
+    double min = 0.0;
+    double max = 0.0;
+    bool contains(double x) const { return x >= min && x <= max; }
+};
+
+/// The paper's ship was fitted to sea-trial records the paper does not
+/// list. Its section 5.2 gives the speeds the ship can make as 17-25 kn
+/// (model.md §2 "Limits"), and eq. 26 and 27 are fitted to the same trials
+/// (its 2.1, 2.2): P_D(V) is taken as fitted over 17-25 kn, and V_calm(n)
+/// and K_Q(J) over the rpm eq. 26 needs for those speeds in calm water,
+/// 62.7625-98.4150 rpm (here rounded outwards). The paper's own per-leg rpm
+/// (Fig. 8: 65-92 rpm) and its limits (65-90 rpm) lie inside.
+inline constexpr Interval kPaperFittedRpm{62.76, 98.42};
+inline constexpr Interval kPaperFittedSpeed_mps{17.0 * kMpsPerKnot, 25.0 * kMpsPerKnot};
+
 /// Ship particulars and propulsion (paper Table 3, eq. 25-27), SI units.
 struct ShipModel {
     std::string name = "7000teu-paper";
@@ -39,6 +57,14 @@ struct ShipModel {
     Cubic torqueCoefficient{0.0143, -0.039, -0.0359, 0.0656};   ///< K_Q(J)
     Cubic calmSpeed{0.0, -3.5878, 16.564, -4.6553};            ///< V_calm(n) [m/s], n [rps]
     Cubic deliveredPower{258.11, -7236.4, 72472.0, -242966.0}; ///< P_D(V) [kW], V [m/s]
+    /// The rpm V_calm(n) and K_Q(J) were fitted over: a curve given by
+    /// points, the points' range; by coefficients, "fitted_rpm" or the preset's.
+    Interval fittedRpm = kPaperFittedRpm;
+    /// The speed through water P_D(V) was fitted over, likewise.
+    Interval fittedSpeed_mps = kPaperFittedSpeed_mps;
+    /// Plan a voyage whose rpm or speeds leave the fitted ranges, the
+    /// curves extrapolated (the plan's notes say so); false refuses it.
+    bool extrapolate = false;
 
     /// Calm-water speed through water at n revolutions per second.
     double calmSpeed_mps(double n_rps) const { return calmSpeed(n_rps); }

@@ -322,7 +322,15 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
         if (!(v.ship.calmSpeed_mps(rpm / 60.0) > 0.0))
             throw InputError(where + ": rpm: the ship's calm-water speed at " + Reader::fmt(rpm) +
                              " rpm is not positive; expected an rpm range where the ship moves");
+    requireFittedRanges(v.ship, shipDuty(v), where);
     return v;
+}
+
+ShipDuty shipDuty(const Voyage& v)
+{
+    return {{v.rpm.min, v.rpm.max},
+            {v.speed_kn.min * kMpsPerKnot, v.speed_kn.max * kMpsPerKnot},
+            v.powerModel == PowerModel::Paper};
 }
 
 nlohmann::json voyageToJson(const Voyage& v)

@@ -2,6 +2,7 @@
 
 #include "environment/Environment.h"
 #include "geo/LatLon.h"
+#include "ship/FittedRangeCheck.h"
 #include "ship/ShipModel.h"
 
 #include <nlohmann/json.hpp>
@@ -127,6 +128,9 @@ nlohmann::json voyagePresetJson(const std::string& name);
 Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where);
 /// The effective voyage as JSON (the same keys voyageFromJson reads).
 nlohmann::json voyageToJson(const Voyage& voyage);
+
+/// What the voyage asks of its ship's curves (rpm and speed ranges, power model).
+ShipDuty shipDuty(const Voyage& voyage);
 
 /// Reads a voyage file (JSON). Throws InputError with the file, line and column.
 nlohmann::json readVoyageFile(const std::string& path);

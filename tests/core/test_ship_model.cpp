@@ -1,3 +1,4 @@
+#include "ship/FittedRangeCheck.h"
 #include "ship/ShipModel.h"
 #include "util/Error.h"
 
@@ -83,4 +84,72 @@ TEST(ShipModel, ShipFromJsonFitsPointsAndRejectsUnknownKeys)
     }
     EXPECT_THROW(shipFromJson(nlohmann::json{{"wake_fraction", 1.5}}, "ship"), InputError);
     EXPECT_THROW(shipPreset("titanic"), InputError);
+}
+
+TEST(ShipModel, FittedRangesComeFromPointsThenFromExplicitKeys)
+{
+    nlohmann::json j = {
+        {"calm_speed_mps_coefficients", {{"points", {{1.0, 8.0}, {1.2, 10.0}, {1.4, 11.5}, {1.6, 12.5}}}}},
+        {"delivered_power_kw_coefficients", {{"points", {{8.0, 9000.0}, {9.0, 12000.0}, {10.0, 16000.0}, {12.0, 28000.0}}}}}};
+    ShipModel s = shipFromJson(j, "ship");
+    EXPECT_DOUBLE_EQ(s.fittedRpm.min, 60.0);
+    EXPECT_DOUBLE_EQ(s.fittedRpm.max, 96.0);
+    EXPECT_DOUBLE_EQ(s.fittedSpeed_mps.min, 8.0);
+    EXPECT_DOUBLE_EQ(s.fittedSpeed_mps.max, 12.0);
+    EXPECT_FALSE(s.extrapolate);
+
+    // Coefficients alone keep the preset's ranges; "fitted_rpm" replaces them.
+    const ShipModel raw = shipFromJson({{"calm_speed_mps_coefficients", {0.0, -3.0, 16.0, -4.0}}}, "ship");
+    EXPECT_DOUBLE_EQ(raw.fittedRpm.min, kPaperFittedRpm.min);
+    EXPECT_DOUBLE_EQ(raw.fittedRpm.max, kPaperFittedRpm.max);
+    j["fitted_rpm"] = {55.0, 110.0};
+    j["extrapolate"] = true;
+    s = shipFromJson(j, "ship");
+    EXPECT_DOUBLE_EQ(s.fittedRpm.min, 55.0);
+    EXPECT_DOUBLE_EQ(s.fittedRpm.max, 110.0);
+    EXPECT_TRUE(s.extrapolate);
+    EXPECT_EQ(shipFromJson(shipToJson(s), "ship").fittedRpm.max, 110.0);
+
+    for (const nlohmann::json& bad : {nlohmann::json{90.0, 60.0}, nlohmann::json{60.0}, nlohmann::json("60-90")}) {
+        try {
+            shipFromJson({{"fitted_rpm", bad}}, "ship");
+            FAIL() << bad.dump();
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("ship.fitted_rpm: expected [min, max]"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_THROW(shipFromJson({{"extrapolate", "yes"}}, "ship"), InputError);
+}
+
+TEST(ShipModel, FittedRangeExcessesNameTheVoyageKey)
+{
+    const ShipModel paper = shipPreset("7000teu-paper");
+    const double kn = kMpsPerKnot;
+    // The paper's voyage, with either power model: inside every range.
+    EXPECT_TRUE(fittedRangeExcesses(paper, {{65.0, 90.0}, {17.0 * kn, 25.0 * kn}, false}).empty());
+    EXPECT_TRUE(fittedRangeExcesses(paper, {{65.0, 90.0}, {17.0 * kn, 25.0 * kn}, true}).empty());
+
+    const auto low = fittedRangeExcesses(paper, {{40.0, 90.0}, {17.0 * kn, 25.0 * kn}, false});
+    ASSERT_EQ(low.size(), 1U);
+    EXPECT_EQ(low[0].key, "rpm.min");
+    EXPECT_NE(low[0].error.find("40 rpm is below"), std::string::npos) << low[0].error;
+
+    // 30 kn needs more rpm in calm water than the ship was tried at.
+    const auto fast = fittedRangeExcesses(paper, {{65.0, 90.0}, {17.0 * kn, 30.0 * kn}, false});
+    ASSERT_EQ(fast.size(), 1U);
+    EXPECT_EQ(fast[0].key, "speed_kn.max");
+    EXPECT_NE(fast[0].note.find("speed 17–30 kn: needs rpm outside"), std::string::npos) << fast[0].note;
+
+    // P_D(V) read at V_calm(98 rpm) = 24.96 kn is inside; at 62.76 rpm, 16.89 kn is not.
+    const auto power = fittedRangeExcesses(paper, {{62.76, 98.0}, {17.0 * kn, 25.0 * kn}, true});
+    ASSERT_EQ(power.size(), 1U);
+    EXPECT_EQ(power[0].key, "rpm.min");
+    EXPECT_NE(power[0].error.find("P_D(V)"), std::string::npos) << power[0].error;
+
+    ShipModel extrapolating = paper;
+    EXPECT_THROW(requireFittedRanges(paper, {{65.0, 200.0}, {17.0 * kn, 25.0 * kn}, false}, "voyage"), InputError);
+    extrapolating.extrapolate = true;
+    EXPECT_NO_THROW(requireFittedRanges(extrapolating, {{65.0, 200.0}, {17.0 * kn, 25.0 * kn}, false}, "voyage"));
+    EXPECT_EQ(extrapolationNotes(extrapolating, {{65.0, 200.0}, {17.0 * kn, 25.0 * kn}, false}).size(), 1U);
+    EXPECT_TRUE(extrapolationNotes(paper, {{65.0, 200.0}, {17.0 * kn, 25.0 * kn}, false}).empty());
 }

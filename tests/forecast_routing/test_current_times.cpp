@@ -44,6 +44,8 @@ nlohmann::json equatorVoyage(const std::vector<std::string>& files)
             {"strategies", {"fixed-rpm"}},
             {"rpm", {{"min", kRpm}, {"max", kRpm}, {"step", 0.5}}},
             {"speed_kn", {{"min", 5.0}, {"max", 30.0}, {"step", 0.1}}},
+            // Speed limits wide enough never to bind, beyond the ship's fitted rpm.
+            {"ship", {{"preset", "7000teu-paper"}, {"extrapolate", true}}},
             {"grid", {{"stages", 4}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
             {"environment", {{"source", "files"}, {"files", files}}},
             {"departure_time", "2026-06-01T00:00:00Z"}};
