@@ -7,7 +7,6 @@
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 
-#include <filesystem>
 #include <iostream>
 
 namespace passage::cli {
@@ -34,8 +33,8 @@ int runPlan(std::vector<std::string> args)
     }
     const std::vector<RouteFormat> exportFormats = parseRouteFormats(formats);
     const Voyage voyage = loadVoyage(va);
-    if (!exportDir.empty() && !std::filesystem::is_directory(exportDir))
-        throw InputError("--export-dir '" + exportDir + "': not a directory");
+    if (!exportDir.empty())
+        createExportDirectory(exportDir, "--export-dir");
 
     const Planner planner(voyage);
     const Plan plan = planner.run();

@@ -30,6 +30,27 @@ void writeRoute(const Route& route, RouteFormat format, const std::string& path)
     writeFileAtomically(path, text);
 }
 
+void createExportDirectory(const std::string& directory, const std::string& what)
+{
+    namespace fs = std::filesystem;
+    const std::string prefix = what + " '" + directory + "': ";
+    fs::path part;
+    for (const fs::path& element : fs::path(directory)) {
+        part /= element;
+        std::error_code ec;
+        const fs::file_status status = fs::status(part, ec);
+        if (fs::exists(status) && !fs::is_directory(status))
+            throw InputError(prefix + "'" + part.string() + "' is a file, not a directory; expected a directory, or "
+                             "a path where one can be created");
+    }
+    std::error_code ec;
+    fs::create_directories(directory, ec);
+    if (ec)
+        throw InputError(prefix + "cannot create the directory: " + ec.message());
+    if (!fs::is_directory(directory, ec))
+        throw InputError(prefix + "is not a directory after creating it; expected a directory");
+}
+
 std::vector<std::string> exportResult(const StrategyResult& result, const std::vector<RouteFormat>& formats,
                                       const std::string& directory, const ExportOptions& options)
 {

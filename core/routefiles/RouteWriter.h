@@ -52,6 +52,11 @@ struct ExportOptions {
     std::vector<std::pair<std::string, std::string>> provenance;
 };
 
+/// Makes `directory` and any missing parents, as `mkdir -p` does. Throws
+/// InputError "<what> '<directory>': ..." naming a part of the path that is
+/// a file, or the system's reason (no permission) when it cannot.
+void createExportDirectory(const std::string& directory, const std::string& what);
+
 /// Writes DIR/<strategy>.<ext> for each format and returns the paths
 /// written, in the order of `formats`. RTZ 1.0 and 1.1 both use .rtz: two
 /// formats with one extension are an InputError. All texts are made before
