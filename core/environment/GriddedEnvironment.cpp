@@ -4,13 +4,13 @@
 #include "environment/ForecastFile.h"
 #include "environment/Sha256.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 #include <set>
@@ -30,22 +30,6 @@ namespace {
 std::size_t roleIndex(ForecastRole role) { return static_cast<std::size_t>(role); }
 
 std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
-std::string formatLatLon(const LatLon& p)
-{
-    char text[64];
-    const double lon = normaliseLongitude(p.lon_deg);
-    std::snprintf(text, sizeof text, "%.2f%c %.2f%c", std::abs(p.lat_deg), p.lat_deg >= 0 ? 'N' : 'S', std::abs(lon),
-                  lon >= 0 ? 'E' : 'W');
-    return text;
-}
-
-std::string formatDegrees(double v)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", v);
-    return text;
-}
 
 std::string roleGroup(ForecastRole role)
 {
@@ -572,12 +556,13 @@ std::optional<std::string> GriddedEnvironment::corridorShortfall(const std::vect
                 continue;
             const GeoExtent e = l->field.extent();
             const std::string holds = e.global ? "all longitudes"
-                                               : "lon " + formatDegrees(e.west_deg) + ".." + formatDegrees(e.east_deg);
-            return "forecast data do not cover the voyage: " + describeField(l->role, l->file, l->variable.name) + " holds " + holds + ", lat " +
-                   formatDegrees(e.south_deg) + ".." + formatDegrees(e.north_deg) + "; the voyage needs lon " +
-                   formatDegrees(lonMin) + ".." + formatDegrees(lonMax) + ", lat " + formatDegrees(latMin) + ".." +
-                   formatDegrees(latMax) + " (point " + std::to_string(i + 1) + " of the corridor, " +
-                   formatLatLon(corridor[i]) + ", is outside)";
+                                               : "lon " + fixedText(e.west_deg, 2) + ".." + fixedText(e.east_deg, 2);
+            return "forecast data do not cover the voyage: " + describeField(l->role, l->file, l->variable.name) + " holds " + holds +
+                   ", lat " +
+                   fixedText(e.south_deg, 2) + ".." + fixedText(e.north_deg, 2) + "; the voyage needs lon " +
+                   fixedText(lonMin, 2) + ".." + fixedText(lonMax, 2) + ", lat " + fixedText(latMin, 2) + ".." +
+                   fixedText(latMax, 2) + " (point " + std::to_string(i + 1) + " of the corridor, " +
+                   positionText(corridor[i], 2) + ", is outside)";
         }
     }
     return std::nullopt;
@@ -590,8 +575,8 @@ std::optional<std::string> GriddedEnvironment::timeShortfall(const Loaded& l, do
     const double t1 = static_cast<double>(departure_utc_) + toTime_s;
     if (!valid || valid->contains(t0, t1))
         return std::nullopt;
-    char hours[96];
-    std::snprintf(hours, sizeof hours, " (departure + %.1f h .. + %.1f h)", fromTime_s / 3600.0, toTime_s / 3600.0);
+    const std::string hours =
+        " (departure + " + fixedText(fromTime_s / 3600.0, 1) + " h .. + " + fixedText(toTime_s / 3600.0, 1) + " h)";
     const std::string fix =
         valid->singleTime()
             ? "; a one-step forecast is valid at its one time only: set environment.outside_forecast: \"hold\" to "

@@ -1,30 +1,15 @@
 #include "plan/LimitReports.h"
 
 #include "geo/Geodesy.h"
+#include "util/NumberFormat.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <tuple>
 
 namespace passage::core {
 namespace {
-
-std::string fixed(double v, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
-
-std::string latitudeText(double lat_deg) { return fixed(std::fabs(lat_deg), 1) + "°" + (lat_deg < 0.0 ? "S" : "N"); }
-
-std::string longitudeText(double lon_deg)
-{
-    const double lon = normaliseLongitude(lon_deg);
-    return fixed(std::fabs(lon), 1) + "°" + (lon < 0.0 ? "W" : "E");
-}
 
 /// The narrowest span running eastwards from west to east that holds every
 /// longitude: the whole circle less the widest gap between neighbours. Min
@@ -188,19 +173,19 @@ std::vector<std::string> limitNotes(const std::vector<LimitReport>& reports, con
     std::vector<std::string> notes;
     for (const LimitReport& r : reports) {
         const std::string edges = " of " + std::to_string(r.legs) + " legs of the grid";
-        std::string note = "limit " + r.limit + " " + fixed(r.value, 1) + ": excludes " + std::to_string(r.legsClosed) + edges;
+        std::string note = "limit " + r.limit + " " + fixedText(r.value, 1) + ": excludes " + std::to_string(r.legsClosed) + edges;
         if (timeDependent)
-            note += " at some time within " + fixed(v.timeLimit_h, 0) + " h of departure (" +
+            note += " at some time within " + fixedText(v.timeLimit_h, 0) + " h of departure (" +
                     std::to_string(r.legsClosedAlways) + " at every time)";
         if (r.legsClosed > 0) {
             note += ", between stages " + std::to_string(r.stageFrom) + " and " + std::to_string(r.stageTo) + " of " +
-                    std::to_string(r.stages) + " (" + fixed(r.distanceFrom_nm, 0) + "–" + fixed(r.distanceTo_nm, 0) +
-                    " nm from departure along the great circle); leg midpoints " + latitudeText(r.southLat_deg) + "–" +
-                    latitudeText(r.northLat_deg) + ", " + longitudeText(r.westLon_deg) + "–" +
-                    longitudeText(r.eastLon_deg);
+                    std::to_string(r.stages) + " (" + fixedText(r.distanceFrom_nm, 0) + "–" + fixedText(r.distanceTo_nm, 0) +
+                    " nm from departure along the great circle); leg midpoints " + latitudeText(r.southLat_deg, 1, "°") + "–" +
+                    latitudeText(r.northLat_deg, 1, "°") + ", " + longitudeText(r.westLon_deg, 1, "°") + "–" +
+                    longitudeText(r.eastLon_deg, 1, "°");
             if (timeDependent)
-                note += "; closed from " + fixed(r.fromHours, 0) + " h to " + fixed(r.toHours, 0) +
-                        " h after departure (checked every " + fixed(r.checkStep_h, 0) + " h)";
+                note += "; closed from " + fixedText(r.fromHours, 0) + " h to " + fixedText(r.toHours, 0) +
+                        " h after departure (checked every " + fixedText(r.checkStep_h, 0) + " h)";
         }
         notes.push_back(note);
         if (!r.dataPresent)

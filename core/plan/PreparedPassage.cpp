@@ -7,11 +7,12 @@
 #include "geo/Geodesy.h"
 #include "plan/LimitReports.h"
 #include "plan/StrategyRuns.h"
+#include "ship/FittedRangeCheck.h"
 #include "strategy/LegModel.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -20,19 +21,6 @@
 
 namespace passage::core {
 namespace {
-
-std::string fixed(double v, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
-
-std::string describePosition(const LatLon& p)
-{
-    return fixed(std::fabs(p.lat_deg), 3) + (p.lat_deg < 0 ? "S " : "N ") + fixed(std::fabs(p.lon_deg), 3) +
-           (p.lon_deg < 0 ? "W" : "E");
-}
 
 /// The land file a voyage names, resolved against its folder; empty for none.
 std::string landPath(const Voyage& v)
@@ -70,7 +58,7 @@ void requirePortAtSea(const LandMask& land, const Port& port, const char* which)
 {
     if (land.isLand(port.position))
         throw InputError(std::string(which) + " " + (port.name.empty() ? "" : "'" + port.name + "' ") + "at " +
-                         describePosition(port.position) + " is on land (" + land.sourceName() +
+                         positionText(port.position, 3) + " is on land (" + land.sourceName() +
                          "); expected a position at sea, e.g. off the port's entrance");
 }
 
@@ -275,6 +263,8 @@ std::vector<std::string> PreparedPassage::notesBeforeSolving(const std::vector<s
 {
     std::vector<std::string> notes = environment_->notes();
     notes.insert(notes.end(), coverageNotes.begin(), coverageNotes.end());
+    for (auto& note : extrapolationNotes(voyage_.ship, shipDuty(voyage_)))
+        notes.push_back(note);
     if (land_)
         notes.push_back("land: " + land_->sourceName() + "; " + std::to_string(landNodeCount(*grid_)) + " of " +
                         std::to_string(grid_->nodeCount()) + " grid nodes on land or within the safety distance" +
@@ -285,10 +275,10 @@ std::vector<std::string> PreparedPassage::notesBeforeSolving(const std::vector<s
 std::string PreparedPassage::unreachableReason(const std::string& strategy) const
 {
     const std::string safety = voyage_.landSafetyDistance_nm > 0.0
-                                   ? " keeping " + fixed(voyage_.landSafetyDistance_nm, 1) + " nm off the coast"
+                                   ? " keeping " + fixedText(voyage_.landSafetyDistance_nm, 1) + " nm off the coast"
                                    : "";
     if (!fullOpen_)
-        return "no sea route within ±" + fixed(voyage_.grid.lateralNodes * voyage_.grid.lateralSpacing_nm, 0) +
+        return "no sea route within ±" + fixedText(voyage_.grid.lateralNodes * voyage_.grid.lateralSpacing_nm, 0) +
                " nm of the great circle" + safety + "; widen grid.lateral_nodes or grid.lateral_spacing_nm";
     if (strategy.rfind("great-circle", 0) == 0 && !centreOpen_)
         return "the great circle crosses land" + safety + " (" + (land_ ? land_->sourceName() : std::string()) + ")";

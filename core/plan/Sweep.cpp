@@ -2,23 +2,14 @@
 
 #include "plan/PlanJson.h"
 #include "util/Error.h"
+#include "util/NumberFormat.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 
 namespace passage::core {
 namespace {
-
-std::string fixed(double v, int decimals)
-{
-    if (!std::isfinite(v))
-        return "-";
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
 
 /// Runs `step`, naming the departure in the InputError it may throw.
 template <typename Step>
@@ -167,7 +158,7 @@ std::string sweepTable(const Sweep& sweep)
             if (!r || !r->feasible)
                 out << "infeasible";
             else
-                out << fixed(r->fuel_t, 1) << " t, " << fixed(r->eta_h, 1) << " h"
+                out << fixedTextOr(r->fuel_t, 1, "-") << " t, " << fixedTextOr(r->eta_h, 1, "-") << " h"
                     << (best[k] == static_cast<int>(i) ? "  <- best" : "");
         }
         out << "\n";
