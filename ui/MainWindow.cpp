@@ -4,7 +4,7 @@
 #include "MapStyle.h"
 #include "PositionEditor.h"
 #include "environment/GriddedEnvironment.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "util/Error.h"
 
 #include <QActionGroup>
@@ -236,7 +236,7 @@ std::string MainWindow::environmentKey(const core::Voyage& v, bool withDeparture
     // Everything makeEnvironment() reads: the environment object, the
     // folder relative file names start from and the departure time.
     return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.baseDirectory +
-           (withDeparture ? "|" + v.departureTime : std::string());
+           (withDeparture ? "|" + v.departureTimeText() : std::string());
 }
 
 void MainWindow::setPreviewEnvironment(const core::Voyage& v, core::EnvironmentPtr environment)
@@ -250,7 +250,7 @@ void MainWindow::setPreviewEnvironment(const core::Voyage& v, core::EnvironmentP
 QString MainWindow::updatePreview(const core::Voyage& v)
 {
     map_->setEndpoints(v.departure, v.arrival);
-    map_->setDepartureTime(v.departureTime);
+    map_->setDepartureTime(v.departureTimeText());
     map_->setLimits(v.limits, v.environment.samplesPerLeg);
     previewTimeLimit_h_ = v.timeLimit_h;
     QString environmentError;
@@ -261,7 +261,7 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     if (key != previewEnvironmentKey_ || !previewEnvironment_) {
         try {
             const auto* gridded = dynamic_cast<const core::GriddedEnvironment*>(previewEnvironment_.get());
-            const auto departure = core::parseIsoUtc(v.departureTime);
+            const std::optional<core::UtcSeconds> departure = v.departureTime ? std::optional(v.departureTime->wholeSeconds()) : std::nullopt;
             setPreviewEnvironment(v, gridded && departure && environmentKey(v, false) == previewFilesKey_
                                          ? gridded->withDepartureTime(*departure)
                                          : core::makeEnvironment(v));
@@ -509,7 +509,7 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     map_->setEnvironment(planner_->environment());
     map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner_, &planner_->grid()));
     map_->setGreatCircle(plan_->greatCircle.size() >= 2 ? plan_->greatCircle : planner_->grid().greatCircle());
-    map_->setDepartureTime(plan_->voyage.departureTime);
+    map_->setDepartureTime(plan_->voyage.departureTimeText());
     map_->setLimits(plan_->voyage.limits, plan_->voyage.environment.samplesPerLeg);
     showPlan();
     setStale(false);

@@ -152,7 +152,7 @@ bool MainWindow::exportRoute(const QString& path)
         return false;
     }
     try {
-        core::Route route = core::routeFromResult(*r, r->strategy, shownPlan_->voyage.departureTime);
+        core::Route route = core::routeFromResult(*r, r->strategy, shownPlan_->voyage.departureTimeText());
         route.ship = shownPlan_->voyage.ship.name;
         // A bridge (ECDIS) wants few waypoints; the analysis formats keep every leg.
         const bool bridge = *format == core::RouteFormat::Rtz10 || *format == core::RouteFormat::Rtz11

@@ -3,7 +3,7 @@
 #include "MapStyle.h"
 #include "environment/GriddedEnvironment.h"
 #include "environment/PaperEnvironment.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 
 #include <QFont>
 #include <QFontMetricsF>

@@ -2,7 +2,7 @@
 
 #include "MapStyle.h"
 #include "geo/Geodesy.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "util/Error.h"
 
 #include <QDir>
@@ -475,29 +475,26 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     field(QStringLiteral("Lateral nodes"))->setValue(v.grid.lateralNodes);
     field(QStringLiteral("Lateral spacing"))->setValue(v.grid.lateralSpacing_nm);
     field(QStringLiteral("Max lateral step"))->setValue(v.grid.maxLateralStep);
-    const int source = environmentSource_->findData(QString::fromStdString(v.environment.source));
+    const int source = environmentSource_->findData(QString::fromStdString(std::string(v.environment.sourceName())));
     environmentSource_->setCurrentIndex(std::max(0, source));
     // Files as absolute paths (relative ones are relative to the voyage
     // file's folder), so that saving the voyage elsewhere keeps them.
     forecastFiles_->clear();
+    const core::ForecastFilesSettings* forecast = v.environment.files();
     QStringList files;
-    const nlohmann::json& extra = v.environment.extra;
-    if (extra.is_object() && extra.contains("files") && extra["files"].is_array())
-        for (const auto& f : extra["files"])
-            if (f.is_string())
-                files << QDir(QString::fromStdString(v.baseDirectory)).absoluteFilePath(QString::fromStdString(f.get<std::string>()));
+    if (forecast)
+        for (const std::string& f : forecast->files)
+            files << QDir(QString::fromStdString(v.baseDirectory)).absoluteFilePath(QString::fromStdString(f));
     for (const QString& path : files) {
         auto* item = new QListWidgetItem(QFileInfo(path).fileName(), forecastFiles_);
         item->setData(Qt::UserRole, QDir::cleanPath(path));
         item->setToolTip(QDir::toNativeSeparators(QDir::cleanPath(path)));
     }
-    const std::string bnFrom = extra.is_object() && extra.contains("bn_from") && extra["bn_from"].is_string()
-        ? extra["bn_from"].get<std::string>()
-        : "auto";
+    const std::string bnFrom(core::beaufortSourceName(forecast ? forecast->bnFrom : core::BeaufortSource::Auto));
     bnFrom_->setCurrentIndex(std::max(0, bnFrom_->findData(QString::fromStdString(bnFrom))));
-    const auto departure = core::parseIsoUtc(v.departureTime);
+    const std::optional<core::UtcTime> departure = v.departureTime;
     departureTimeSet_->setChecked(departure.has_value());
-    departureTime_->setDateTime(departure ? QDateTime::fromSecsSinceEpoch(*departure, Qt::UTC)
+    departureTime_->setDateTime(departure ? QDateTime::fromSecsSinceEpoch(departure->wholeSeconds(), Qt::UTC)
                                           : QDateTime(QDate(2026, 1, 1), QTime(0, 0), Qt::UTC));
     // A land file of the voyage's own is offered beside the two built-in choices.
     while (land_->count() > 2)
@@ -508,13 +505,14 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     field(QStringLiteral("Distance off the coast"))->setValue(v.landSafetyDistance_nm);
     field(QStringLiteral("Max Beaufort"))->setOptionalValue(v.limits.maxBeaufort);
     field(QStringLiteral("Max wave height"))->setOptionalValue(v.limits.maxWaveHeight_m);
-    selectData(angleUnit_, v.environment.bnAngleUnit);
+    const core::PaperFieldSettings paper = v.environment.paper() ? *v.environment.paper() : core::PaperFieldSettings{};
+    selectData(angleUnit_, paper.bnAngleUnit);
     field(QStringLiteral("C_form K"))->setValue(v.speedLoss.cformK);
     selectData(weatherDirection_, v.speedLoss.weatherDirection);
     clipGain_->setChecked(v.speedLoss.clipGain);
-    field(QStringLiteral("Current speed"))->setValue(v.environment.currentSpeed_mps);
-    field(QStringLiteral("Gyre semi-axis lon"))->setValue(v.environment.gyreSemiAxisLon_deg);
-    field(QStringLiteral("Gyre semi-axis lat"))->setValue(v.environment.gyreSemiAxisLat_deg);
+    field(QStringLiteral("Current speed"))->setValue(paper.currentSpeed_mps);
+    field(QStringLiteral("Gyre semi-axis lon"))->setValue(paper.gyreSemiAxisLon_deg);
+    field(QStringLiteral("Gyre semi-axis lat"))->setValue(paper.gyreSemiAxisLat_deg);
     field(QStringLiteral("Samples per leg"))->setValue(v.environment.samplesPerLeg);
     selectData(currentModel_, v.currentModel);
     selectData(powerModel_, v.powerModel);
@@ -597,8 +595,8 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.grid.lateralNodes = int(num("Lateral nodes"));
     v.grid.lateralSpacing_nm = num("Lateral spacing");
     v.grid.maxLateralStep = int(num("Max lateral step"));
-    v.environment.source = environmentSource_->currentData().toString().toStdString();
-    if (v.environment.source == "files") {
+    const std::string source = environmentSource_->currentData().toString().toStdString();
+    if (source == "files") {
         const QStringList files = forecastFiles();
         if (files.isEmpty()) {
             if (problemsOut)
@@ -607,28 +605,33 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
                     "another environment")};
             return std::nullopt;
         }
-        if (!v.environment.extra.is_object())
-            v.environment.extra = nlohmann::json::object();
-        nlohmann::json list = nlohmann::json::array();
+        core::ForecastFilesSettings forecast = v.environment.files() ? *v.environment.files() : core::ForecastFilesSettings{};
+        forecast.files.clear();
         for (const QString& f : files)
-            list.push_back(f.toStdString());
-        v.environment.extra["files"] = list;
-        v.environment.extra["bn_from"] = bnFrom_->currentData().toString().toStdString();
+            forecast.files.push_back(f.toStdString());
+        forecast.bnFrom = core::beaufortSourceFromName(bnFrom_->currentData().toString().toStdString())
+                              .value_or(core::BeaufortSource::Auto);
+        v.environment.field = forecast;
+    } else if (source == "calm") {
+        v.environment.field = core::CalmSettings{};
+    } else {
+        core::PaperFieldSettings paper = v.environment.paper() ? *v.environment.paper() : core::PaperFieldSettings{};
+        paper.bnAngleUnit = dataOf<core::AngleUnit>(angleUnit_);
+        paper.currentSpeed_mps = num("Current speed");
+        paper.gyreSemiAxisLon_deg = num("Gyre semi-axis lon");
+        paper.gyreSemiAxisLat_deg = num("Gyre semi-axis lat");
+        v.environment.field = paper;
     }
     v.departureTime = departureTimeSet_->isChecked()
-        ? core::formatIsoUtc(departureTime_->dateTime().toSecsSinceEpoch())
-        : std::string();
+        ? std::optional(core::UtcTime::fromEpochSeconds(double(departureTime_->dateTime().toSecsSinceEpoch())))
+        : std::nullopt;
     v.land = land_->currentData().toString().toStdString();
     v.landSafetyDistance_nm = num("Distance off the coast");
     v.limits.maxBeaufort = field(QStringLiteral("Max Beaufort"))->value();
     v.limits.maxWaveHeight_m = field(QStringLiteral("Max wave height"))->value();
-    v.environment.bnAngleUnit = dataOf<core::AngleUnit>(angleUnit_);
     v.speedLoss.cformK = num("C_form K");
     v.speedLoss.weatherDirection = dataOf<core::WeatherDirection>(weatherDirection_);
     v.speedLoss.clipGain = clipGain_->isChecked();
-    v.environment.currentSpeed_mps = num("Current speed");
-    v.environment.gyreSemiAxisLon_deg = num("Gyre semi-axis lon");
-    v.environment.gyreSemiAxisLat_deg = num("Gyre semi-axis lat");
     v.environment.samplesPerLeg = int(num("Samples per leg"));
     v.currentModel = dataOf<core::CurrentModel>(currentModel_);
     v.powerModel = dataOf<core::PowerModel>(powerModel_);

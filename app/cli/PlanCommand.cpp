@@ -45,7 +45,7 @@ int runPlan(std::vector<std::string> args)
         writeFileAtomically(jsonOut, planToJson(plan).dump(2) + "\n");
     if (!exportDir.empty()) {
         ExportOptions options;
-        options.departureTimeIso = voyage.departureTime;
+        options.departureTimeIso = voyage.departureTimeText();
         options.shipName = voyage.ship.name;
         options.provenance = planProvenance(plan);
         for (const auto& r : plan.results)

@@ -3,7 +3,7 @@
 #include "cli/Commands.h"
 
 #include "environment/GriddedEnvironment.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
 #include "util/AtomicFile.h"
@@ -194,7 +194,7 @@ int runSweep(std::vector<std::string> args)
     for (long i = 0; i < count; ++i) {
         const UtcSeconds t = from + static_cast<UtcSeconds>(std::llround(static_cast<double>(i) * step_h * 3600.0));
         Voyage v = voyage;
-        v.departureTime = formatIsoUtc(t);
+        v.departureTime = UtcTime::fromEpochSeconds(static_cast<double>(t));
         EnvironmentPtr env = gridded ? EnvironmentPtr(gridded->withDepartureTime(t)) : base;
         try {
             planners.push_back(std::make_unique<Planner>(std::move(v), std::move(env)));

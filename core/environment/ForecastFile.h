@@ -1,7 +1,7 @@
 #pragma once
 
 #include "environment/GriddedField.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 
 #include <memory>
 #include <optional>

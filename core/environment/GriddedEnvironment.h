@@ -3,7 +3,7 @@
 #include "environment/Environment.h"
 #include "environment/ForecastRole.h"
 #include "environment/GriddedField.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -28,6 +28,8 @@ enum class BeaufortScale {
     Band,      ///< the WMO band, a whole number 0..12 (default; the paper's BN)
     Continuous ///< (U / 0.836)^(2/3), or the piecewise-linear inverse of the wave table
 };
+
+enum class OutsideForecast { Error, Hold };
 
 /// Settings of a GriddedEnvironment, as the voyage file gives them:
 ///
@@ -55,6 +57,7 @@ struct GriddedEnvironmentOptions {
     /// The voyage's departure; when absent, the latest first valid time of
     /// the time-dependent fields (so that all hold data at departure).
     std::optional<UtcSeconds> departureTime_utc;
+    OutsideForecast outsideForecast = OutsideForecast::Error;
 
     /// From the "environment" object. Relative file names are taken relative
     /// to baseDirectory (the voyage file's folder). "departure_time" is read

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "geo/LatLon.h"
 
 #include <string>

@@ -304,6 +304,26 @@ std::vector<std::string> limitNotes(const std::vector<LimitReport>& reports, con
     return notes;
 }
 
+/// The forecast files' settings as GriddedEnvironment takes them: file
+/// names relative to the voyage file's folder, the voyage's departure.
+GriddedEnvironmentOptions griddedOptions(const ForecastFilesSettings& f, const Voyage& v)
+{
+    GriddedEnvironmentOptions options;
+    for (const std::string& name : f.files) {
+        std::filesystem::path path(name);
+        if (path.is_relative() && !v.baseDirectory.empty())
+            path = std::filesystem::path(v.baseDirectory) / path;
+        options.files.push_back(path.lexically_normal().string());
+    }
+    options.variables = f.variables;
+    options.bnFrom = f.bnFrom;
+    options.beaufortScale = f.beaufortScale;
+    options.outsideForecast = f.outsideForecast;
+    if (v.departureTime)
+        options.departureTime_utc = v.departureTime->wholeSeconds();
+    return options;
+}
+
 } // namespace
 
 const StrategyResult* Plan::find(const std::string& strategy) const
@@ -316,27 +336,26 @@ const StrategyResult* Plan::find(const std::string& strategy) const
 
 EnvironmentPtr makeEnvironment(const Voyage& v)
 {
-    if (v.environment.source == "calm")
-        return std::make_shared<CalmEnvironment>();
-    if (v.environment.source == "paper") {
-        PaperEnvironment::Settings s;
-        s.anglesInRadians = v.environment.bnAngleUnit == AngleUnit::Radians;
-        s.currentSpeed_mps = v.environment.currentSpeed_mps;
-        s.centreLat_deg = v.environment.gyreCentreLat_deg;
-        s.centreLon_deg = v.environment.gyreCentreLon_deg;
-        s.semiAxisLon_deg = v.environment.gyreSemiAxisLon_deg;
-        s.semiAxisLat_deg = v.environment.gyreSemiAxisLat_deg;
-        return std::make_shared<PaperEnvironment>(s);
-    }
-    if (v.environment.source == "files") {
-        nlohmann::json e = v.environment.extra.is_object() ? v.environment.extra : nlohmann::json::object();
-        std::optional<std::string> departure;
-        if (!v.departureTime.empty())
-            departure = v.departureTime;
-        return std::make_shared<GriddedEnvironment>(
-            GriddedEnvironmentOptions::fromJson(e, v.baseDirectory, departure));
-    }
-    throw InputError("environment.source: \"" + v.environment.source + "\" is not supported by this build");
+    struct Make {
+        const Voyage& voyage;
+        EnvironmentPtr operator()(const CalmSettings&) const { return std::make_shared<CalmEnvironment>(); }
+        EnvironmentPtr operator()(const PaperFieldSettings& p) const
+        {
+            PaperEnvironment::Settings s;
+            s.anglesInRadians = p.bnAngleUnit == AngleUnit::Radians;
+            s.currentSpeed_mps = p.currentSpeed_mps;
+            s.centreLat_deg = p.gyreCentreLat_deg;
+            s.centreLon_deg = p.gyreCentreLon_deg;
+            s.semiAxisLon_deg = p.gyreSemiAxisLon_deg;
+            s.semiAxisLat_deg = p.gyreSemiAxisLat_deg;
+            return std::make_shared<PaperEnvironment>(s);
+        }
+        EnvironmentPtr operator()(const ForecastFilesSettings& f) const
+        {
+            return std::make_shared<GriddedEnvironment>(griddedOptions(f, voyage));
+        }
+    };
+    return std::visit(Make{v}, v.environment.field);
 }
 
 Planner::Planner(Voyage voyage) : Planner(voyage, makeEnvironment(voyage)) {}

@@ -1,5 +1,5 @@
 #include "routefiles/FormatReaders.h"
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "routefiles/PassageNamespace.h"
 #include "routefiles/XmlDocument.h"
 #include "util/Error.h"
@@ -31,11 +31,11 @@ RouteWaypoint readPoint(const XmlDocument& doc, const xmlNode* pt, std::size_t i
         wp.name = elementText(name);
     if (const xmlNode* time = firstChildElement(pt, "time")) {
         const std::string text = elementText(time);
-        const std::optional<double> t_s = parseIsoTime_s(text);
+        const std::optional<UtcTime> t_s = parseUtcTime(text);
         if (!t_s)
             throw InputError(doc.place(time) + what + ": <time> '" + text
                              + "', expected an ISO 8601 UTC time such as 2026-12-14T18:00:00Z");
-        wp.etaUtc = formatIsoTime(*t_s);
+        wp.etaUtc = formatUtcTime(*t_s);
     }
     if (const xmlNode* ext = firstChildElement(pt, "extensions")) {
         wp.eta_h = passageValue(doc, ext, "eta_h", what);

@@ -2,7 +2,7 @@
 
 #include "geo/Geodesy.h"
 #include "plan/Plan.h"
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "util/Error.h"
 
 #include <cmath>
@@ -33,9 +33,9 @@ Route routeFromResult(const StrategyResult& result, const std::string& routeName
     const std::string where = "result '" + result.strategy + "'";
     if (result.legs.empty())
         throw InputError(where + ": has no legs, expected at least one to make a route");
-    std::optional<double> departure_s;
+    std::optional<UtcTime> departure_s;
     if (!departureTimeIso.empty()) {
-        departure_s = parseIsoTime_s(departureTimeIso);
+        departure_s = parseUtcTime(departureTimeIso);
         if (!departure_s)
             throw InputError(where + ": departure time '" + departureTimeIso
                              + "' is not ISO 8601, expected e.g. 2026-12-14T18:00:00Z");
@@ -51,7 +51,7 @@ Route routeFromResult(const StrategyResult& result, const std::string& routeName
     auto etaUtc = [&](double eta_h) -> std::optional<std::string> {
         if (!departure_s)
             return std::nullopt;
-        return formatIsoTime(*departure_s + eta_h * 3600.0);
+        return formatUtcTime(departure_s->plusSeconds(eta_h * 3600.0));
     };
 
     route.waypoints.reserve(result.legs.size() + 1);
@@ -115,10 +115,10 @@ std::optional<std::string> absoluteEta(const Route& route, std::size_t waypointI
         return wp.etaUtc;
     if (!wp.eta_h || route.departureTimeIso.empty())
         return std::nullopt;
-    const std::optional<double> departure_s = parseIsoTime_s(route.departureTimeIso);
+    const std::optional<UtcTime> departure_s = parseUtcTime(route.departureTimeIso);
     if (!departure_s)
         return std::nullopt;
-    return formatIsoTime(*departure_s + *wp.eta_h * 3600.0);
+    return formatUtcTime(departure_s->plusSeconds(*wp.eta_h * 3600.0));
 }
 
 } // namespace passage::core

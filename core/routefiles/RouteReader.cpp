@@ -1,7 +1,7 @@
 #include "routefiles/RouteReader.h"
 
 #include "routefiles/FormatReaders.h"
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "util/Error.h"
 
 #include <cpl_string.h>
@@ -91,29 +91,29 @@ void finishRoute(Route& route, const std::string& where)
         std::optional<std::string>& eta = route.waypoints[i].etaUtc;
         if (!eta)
             continue;
-        const std::optional<double> t_s = parseIsoTime_s(*eta);
+        const std::optional<UtcTime> t_s = parseUtcTime(*eta);
         if (!t_s)
             throw InputError(where + ": waypoint " + std::to_string(i) + ": time '" + *eta
                              + "', expected an ISO 8601 UTC time such as 2026-12-14T18:00:00Z");
-        eta = formatIsoTime(*t_s);
+        eta = formatUtcTime(*t_s);
     }
-    std::optional<double> departure_s;
+    std::optional<UtcTime> departure_s;
     if (!route.departureTimeIso.empty()) {
-        departure_s = parseIsoTime_s(route.departureTimeIso);
+        departure_s = parseUtcTime(route.departureTimeIso);
         if (!departure_s)
             throw InputError(where + ": departure time '" + route.departureTimeIso
                              + "', expected an ISO 8601 UTC time such as 2026-12-14T18:00:00Z");
     }
     if (!departure_s && !route.waypoints.empty() && route.waypoints.front().etaUtc) {
-        departure_s = parseIsoTime_s(*route.waypoints.front().etaUtc);
+        departure_s = parseUtcTime(*route.waypoints.front().etaUtc);
         if (departure_s && route.departureTimeIso.empty())
-            route.departureTimeIso = formatIsoTime(*departure_s);
+            route.departureTimeIso = formatUtcTime(*departure_s);
     }
     for (RouteWaypoint& wp : route.waypoints) {
         if (wp.eta_h || !wp.etaUtc || !departure_s)
             continue;
-        if (const std::optional<double> t_s = parseIsoTime_s(*wp.etaUtc))
-            wp.eta_h = (*t_s - *departure_s) / 3600.0;
+        if (const std::optional<UtcTime> t_s = parseUtcTime(*wp.etaUtc))
+            wp.eta_h = (t_s->epochSeconds() - departure_s->epochSeconds()) / 3600.0;
     }
     validateRoute(route, where);
 }

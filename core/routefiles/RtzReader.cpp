@@ -1,5 +1,5 @@
 #include "routefiles/FormatReaders.h"
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "routefiles/NumberText.h"
 #include "routefiles/PassageNamespace.h"
 #include "routefiles/XmlDocument.h"
@@ -39,11 +39,11 @@ std::optional<std::string> timeAttribute(const XmlDocument& doc, const xmlNode* 
     const std::optional<std::string> text = attributeText(node, name);
     if (!text)
         return std::nullopt;
-    const std::optional<double> t_s = parseIsoTime_s(*text);
+    const std::optional<UtcTime> t_s = parseUtcTime(*text);
     if (!t_s)
         throw InputError(doc.place(node) + what + ": " + name + " '" + *text
                          + "', expected an ISO 8601 date and time such as 2026-12-14T18:00:00Z");
-    return formatIsoTime(*t_s);
+    return formatUtcTime(*t_s);
 }
 
 void readRouteInfo(const XmlDocument& doc, const xmlNode* info, Route& route)

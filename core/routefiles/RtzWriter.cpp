@@ -1,4 +1,3 @@
-#include "routefiles/IsoTime.h"
 #include "routefiles/NumberText.h"
 #include "routefiles/PassageNamespace.h"
 #include "routefiles/RouteWriter.h"

@@ -3,6 +3,8 @@
 #include "environment/Environment.h"
 #include "geo/LatLon.h"
 #include "ship/ShipModel.h"
+#include "util/UtcTime.h"
+#include "voyage/EnvironmentSettings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -37,7 +39,6 @@ enum class WeatherDirection { Head, Bow, Beam, Quarter, Following, Data };
 enum class CurrentModel { Exact, PaperLinear };
 enum class PowerModel { Propeller, Paper };
 enum class SearchKind { AStar, Dijkstra, PaperAStar };
-enum class AngleUnit { Degrees, Radians };
 
 struct SpeedLossSettings {
     double cformK = 2.7;
@@ -45,20 +46,6 @@ struct SpeedLossSettings {
     /// when the environment is forecast files and the voyage does not say.
     WeatherDirection weatherDirection = WeatherDirection::Head;
     bool clipGain = false;
-};
-
-struct EnvironmentSettings {
-    std::string source = "paper";      ///< "paper", "calm" or "files"
-    AngleUnit bnAngleUnit = AngleUnit::Radians;
-    double currentSpeed_mps = 0.2;
-    double gyreCentreLat_deg = 40.0;
-    double gyreCentreLon_deg = 180.0;
-    double gyreSemiAxisLon_deg = 40.0;
-    double gyreSemiAxisLat_deg = 15.0;
-    int samplesPerLeg = 1;
-    /// Keys of file-based environments ("files", "variables", "bn_from",
-    /// "beaufort_scale"), passed as they are to GriddedEnvironmentOptions.
-    nlohmann::json extra;
 };
 
 /// Hard limits of the sea a leg may be sailed in (absent = no limit). A leg
@@ -104,7 +91,8 @@ struct Voyage {
     /// leg at the rpm limit (the speed the engine can give), false makes
     /// the leg unusable at that speed.
     bool fixedSpeedClampAtRpmLimit = true;
-    std::string departureTime;         ///< ISO 8601 UTC, empty = not given
+    /// The departure, read once from the file's ISO 8601 text; nullopt = not given.
+    std::optional<UtcTime> departureTime;
     /// Land: "none", "default" (Natural Earth 1:50m shipped in resources/),
     /// or the path of a GDAL vector file.
     std::string land = "default";
@@ -112,6 +100,9 @@ struct Voyage {
     std::string baseDirectory;
     double landSafetyDistance_nm = 0.0;
     SeaLimits limits;
+
+    /// departureTime as "YYYY-MM-DDTHH:MM:SSZ", empty when not given.
+    std::string departureTimeText() const;
 };
 
 /// All strategy names, in the order results are reported.

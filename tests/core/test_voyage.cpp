@@ -27,7 +27,7 @@ TEST(Voyage, PresetsRoundTrip)
     }
     EXPECT_DOUBLE_EQ(voyageFromJson(voyagePresetJson("paper"), "p").speedLoss.cformK, 2.7);
     EXPECT_DOUBLE_EQ(voyageFromJson(voyagePresetJson("paper-smooth"), "p").speedLoss.cformK, 22.0);
-    EXPECT_EQ(voyageFromJson(voyagePresetJson("paper-smooth"), "p").environment.bnAngleUnit, AngleUnit::Degrees);
+    EXPECT_EQ(voyageFromJson(voyagePresetJson("paper-smooth"), "p").environment.paper()->bnAngleUnit, AngleUnit::Degrees);
 }
 
 TEST(Voyage, RangeLevels)
@@ -73,7 +73,7 @@ TEST(Voyage, SetParsesValuesAndRefusesUnknownPaths)
     applySetting(j, "speed_loss.clip_gain=true");
     const Voyage v = voyageFromJson(j, "x");
     EXPECT_EQ(v.grid.stages, 80);
-    EXPECT_EQ(v.environment.bnAngleUnit, AngleUnit::Degrees);
+    EXPECT_EQ(v.environment.paper()->bnAngleUnit, AngleUnit::Degrees);
     EXPECT_TRUE(v.speedLoss.clipGain);
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "nothing"); }).find("KEY=VALUE"), std::string::npos);
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "weather.k=1"); }).find("unknown key 'weather'"), std::string::npos);
@@ -123,7 +123,7 @@ TEST(Voyage, SetCreatesASectionTheFileLeavesOut)
     ASSERT_TRUE(v.limits.maxBeaufort.has_value());
     EXPECT_DOUBLE_EQ(*v.limits.maxBeaufort, 6.0);
     EXPECT_EQ(v.grid.stages, 12);
-    EXPECT_DOUBLE_EQ(v.environment.gyreCentreLat_deg, 41.0);
+    EXPECT_DOUBLE_EQ(v.environment.paper()->gyreCentreLat_deg, 41.0);
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "limit.max_beaufort=6"); }).find("unknown key 'limit'"), std::string::npos);
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "environment.swirl.x=1"); }).find("unknown key 'environment.swirl'"),
               std::string::npos);

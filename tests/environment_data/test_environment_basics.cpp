@@ -2,7 +2,7 @@
 #include "environment/Beaufort.h"
 #include "environment/GriddedField.h"
 #include "environment/Sha256.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "util/Error.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #include "RouteTestSupport.h"
 
 #include "routefiles/AntimeridianSplit.h"
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "routefiles/NumberText.h"
 #include "routefiles/RouteFormat.h"
 #include "util/Error.h"
@@ -9,26 +9,26 @@
 using namespace passage::core;
 using namespace passage::test;
 
-TEST(IsoTime, ParsesUtcZonesAndFractions)
+TEST(UtcTime, ParsesUtcZonesAndFractions)
 {
     // 2026-12-14T17:45:00Z = 20801 days after the epoch + 63900 s (Python: 1797270300).
-    EXPECT_DOUBLE_EQ(*parseIsoTime_s("2026-12-14T17:45:00Z"), 20801.0 * 86400.0 + 63900.0);
-    EXPECT_DOUBLE_EQ(*parseIsoTime_s("2026-12-14T19:45:00+02:00"), *parseIsoTime_s("2026-12-14T17:45:00Z"));
-    EXPECT_DOUBLE_EQ(*parseIsoTime_s("2026-12-14T17:45:00.250Z"), *parseIsoTime_s("2026-12-14T17:45:00Z") + 0.25);
-    EXPECT_DOUBLE_EQ(*parseIsoTime_s("1970-01-01T00:00:00Z"), 0.0);
-    EXPECT_DOUBLE_EQ(*parseIsoTime_s("2024-02-29T00:00:00Z"), *parseIsoTime_s("2024-02-28T00:00:00Z") + 86400.0);
-    EXPECT_FALSE(parseIsoTime_s("2023-02-29T00:00:00Z"));
-    EXPECT_FALSE(parseIsoTime_s("2026-13-01T00:00:00Z"));
-    EXPECT_FALSE(parseIsoTime_s("yesterday"));
-    EXPECT_FALSE(parseIsoTime_s("2026-12-14T17:45:00Zjunk"));
+    EXPECT_DOUBLE_EQ(parseUtcTime("2026-12-14T17:45:00Z")->epochSeconds(), 20801.0 * 86400.0 + 63900.0);
+    EXPECT_DOUBLE_EQ(parseUtcTime("2026-12-14T19:45:00+02:00")->epochSeconds(), parseUtcTime("2026-12-14T17:45:00Z")->epochSeconds());
+    EXPECT_DOUBLE_EQ(parseUtcTime("2026-12-14T17:45:00.250Z")->epochSeconds(), parseUtcTime("2026-12-14T17:45:00Z")->epochSeconds() + 0.25);
+    EXPECT_DOUBLE_EQ(parseUtcTime("1970-01-01T00:00:00Z")->epochSeconds(), 0.0);
+    EXPECT_DOUBLE_EQ(parseUtcTime("2024-02-29T00:00:00Z")->epochSeconds(), parseUtcTime("2024-02-28T00:00:00Z")->epochSeconds() + 86400.0);
+    EXPECT_FALSE(parseUtcTime("2023-02-29T00:00:00Z"));
+    EXPECT_FALSE(parseUtcTime("2026-13-01T00:00:00Z"));
+    EXPECT_FALSE(parseUtcTime("yesterday"));
+    EXPECT_FALSE(parseUtcTime("2026-12-14T17:45:00Zjunk"));
 }
 
-TEST(IsoTime, FormatsRoundedToTheSecondAcrossYearEnd)
+TEST(UtcTime, FormatsRoundedToTheSecondAcrossYearEnd)
 {
-    const double t_s = *parseIsoTime_s("2026-12-31T23:59:59Z");
-    EXPECT_EQ(formatIsoTime(t_s), "2026-12-31T23:59:59Z");
-    EXPECT_EQ(formatIsoTime(t_s + 0.6), "2027-01-01T00:00:00Z");
-    EXPECT_EQ(formatIsoTime(t_s + 86400.0 * 60), "2027-03-01T23:59:59Z");
+    const double t_s = parseUtcTime("2026-12-31T23:59:59Z")->epochSeconds();
+    EXPECT_EQ(formatUtcTime(UtcTime::fromEpochSeconds(t_s)), "2026-12-31T23:59:59Z");
+    EXPECT_EQ(formatUtcTime(UtcTime::fromEpochSeconds(t_s + 0.6)), "2027-01-01T00:00:00Z");
+    EXPECT_EQ(formatUtcTime(UtcTime::fromEpochSeconds(t_s + 86400.0 * 60)), "2027-03-01T23:59:59Z");
 }
 
 TEST(RouteFromResult, OneWaypointPerLegEndWithScheduleAndLegValues)

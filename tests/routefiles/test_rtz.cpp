@@ -1,6 +1,6 @@
 #include "RouteTestSupport.h"
 
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "routefiles/RouteReader.h"
 #include "routefiles/RouteWriter.h"
 #include "routefiles/WaypointReduction.h"
@@ -103,8 +103,8 @@ TEST(RtzWriter, ScheduleLegsAndExtensionsHoldThePlan)
                   "Orthodrome");
         EXPECT_NEAR(std::stod(xpath(file, "string(//*[local-name()=\"" + se + "\"][@waypointId=\"3\"]/@speed)")),
                     plan.legs[2].sog_kn, 1e-6);
-        const double eta3_s = *parseIsoTime_s("2026-12-14T18:00:00Z") + plan.legs[3].start_h * 3600.0;
-        EXPECT_EQ(xpath(file, "string(//*[local-name()=\"" + se + "\"][@waypointId=\"3\"]/@eta)"), formatIsoTime(eta3_s));
+        const double eta3_s = parseUtcTime("2026-12-14T18:00:00Z")->epochSeconds() + plan.legs[3].start_h * 3600.0;
+        EXPECT_EQ(xpath(file, "string(//*[local-name()=\"" + se + "\"][@waypointId=\"3\"]/@eta)"), formatUtcTime(UtcTime::fromEpochSeconds(eta3_s)));
         EXPECT_EQ(xpath(file, "string(//*[local-name()=\"" + se + "\"][@waypointId=\"0\"]/@etd)"), "2026-12-14T18:00:00Z");
         const std::string leg = "//*[local-name()=\"waypoint\"][@id=\"3\"]//*[local-name()=\"leg\" and namespace-uri()=\""
                                 + std::string(kPassageNs) + "\"]";

@@ -122,8 +122,8 @@ TEST(ForecastWindow, OpenedFilesBecomeTheVoyagesEnvironment)
     EXPECT_EQ(panel->forecastList()->item(0)->text(), QStringLiteral("u10.nc"));
     const auto v = panel->voyage();
     ASSERT_TRUE(v.has_value());
-    EXPECT_EQ(v->environment.source, "files");
-    EXPECT_EQ(v->environment.extra["files"].size(), 2u);
+    ASSERT_NE(v->environment.files(), nullptr);
+    EXPECT_EQ(v->environment.files()->files.size(), 2u);
 
     // The map now samples the files: BN 2 at departure time in the file's box.
     const auto* env = dynamic_cast<const core::GriddedEnvironment*>(w.map()->scene().environment.get());
@@ -373,7 +373,7 @@ TEST(ForecastWindow, LimitsAndDepartureTimeFromThePanel)
     ASSERT_TRUE(v);
     EXPECT_DOUBLE_EQ(*v->limits.maxBeaufort, 7.0);
     EXPECT_DOUBLE_EQ(*v->limits.maxWaveHeight_m, 4.5);
-    EXPECT_EQ(v->departureTime, "2026-06-01T06:30:00Z");
+    EXPECT_EQ(v->departureTimeText(), "2026-06-01T06:30:00Z");
     // The paper field is steady; the time bar and legend count from that departure
     // (2026-06-01T06:30Z is 1 780 295 400 s after 1970, `date -u -d ... +%s`).
     EXPECT_EQ(MapLegend::departureUtc(w.map()->scene()), std::optional<std::int64_t>(1780295400));

@@ -98,7 +98,7 @@ TEST(RouteImport, PlansOwnFixedRpmRouteComesBackAsARowAndALayer)
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     const QString path = dir.filePath(QStringLiteral("fixed-rpm.geojson"));
-    core::writeRoute(core::routeFromResult(*fixed, "fixed-rpm", plan->voyage.departureTime), core::RouteFormat::GeoJson,
+    core::writeRoute(core::routeFromResult(*fixed, "fixed-rpm", plan->voyage.departureTimeText()), core::RouteFormat::GeoJson,
                      path.toStdString());
 
     ASSERT_TRUE(importAndWait(w, path)) << w.lastError().toStdString();

@@ -1,0 +1,664 @@
+#include "voyage/Voyage.h"
+
+#include "environment/ForecastRole.h"
+#include "geo/Geodesy.h"
+#include "util/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <type_traits>
+#include <variant>
+
+namespace passage::core {
+
+namespace {
+
+template <typename E>
+struct EnumName {
+    E value;
+    const char* name;
+};
+
+const EnumName<WeatherDirection> kDirections[] = {
+    {WeatherDirection::Head, "head"},       {WeatherDirection::Bow, "bow"},
+    {WeatherDirection::Beam, "beam"},       {WeatherDirection::Quarter, "quarter"},
+    {WeatherDirection::Following, "following"}, {WeatherDirection::Data, "data"}};
+const EnumName<CurrentModel> kCurrentModels[] = {{CurrentModel::Exact, "exact"}, {CurrentModel::PaperLinear, "paper-linear"}};
+const EnumName<PowerModel> kPowerModels[] = {{PowerModel::Propeller, "propeller"}, {PowerModel::Paper, "paper"}};
+const EnumName<SearchKind> kSearchKinds[] = {
+    {SearchKind::AStar, "astar"}, {SearchKind::Dijkstra, "dijkstra"}, {SearchKind::PaperAStar, "paper-astar"}};
+const EnumName<AngleUnit> kAngleUnits[] = {{AngleUnit::Degrees, "degrees"}, {AngleUnit::Radians, "radians"}};
+const EnumName<BeaufortSource> kBeaufortSources[] = {
+    {BeaufortSource::Auto, "auto"}, {BeaufortSource::Wind, "wind"}, {BeaufortSource::Waves, "waves"}};
+const EnumName<BeaufortScale> kBeaufortScales[] = {{BeaufortScale::Band, "band"}, {BeaufortScale::Continuous, "continuous"}};
+const EnumName<OutsideForecast> kOutsideForecast[] = {{OutsideForecast::Error, "error"}, {OutsideForecast::Hold, "hold"}};
+
+template <typename E, size_t N>
+std::string enumName(const EnumName<E> (&table)[N], E value)
+{
+    for (const auto& e : table)
+        if (e.value == value)
+            return e.name;
+    return "?";
+}
+
+/// Reads one object of the voyage with the key path for messages, and
+/// refuses keys it was not asked about.
+class Reader {
+public:
+    Reader(const nlohmann::json& j, std::string path, std::string where)
+        : j_(j), path_(std::move(path)), where_(std::move(where))
+    {
+        if (!j_.is_object())
+            fail("", "expected an object, got " + std::string(j_.type_name()));
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const
+    {
+        throw InputError(where_ + ": " + keyPath(key) + ": " + what);
+    }
+
+    std::string keyPath(const std::string& key) const
+    {
+        if (key.empty())
+            return path_.empty() ? "voyage" : path_;
+        return path_.empty() ? key : path_ + "." + key;
+    }
+
+    /// Whether the object has the key, without counting it as read.
+    bool present(const std::string& key) const { return j_.contains(key); }
+
+    bool has(const std::string& key)
+    {
+        seen_.insert(key);
+        return j_.contains(key);
+    }
+
+    const nlohmann::json& raw(const std::string& key)
+    {
+        seen_.insert(key);
+        return j_.at(key);
+    }
+
+    double number(const std::string& key, double fallback, double lo, double hi, bool required = false)
+    {
+        if (!has(key)) {
+            if (required)
+                fail(key, "missing; expected a number in [" + fmt(lo) + ", " + fmt(hi) + "]");
+            return fallback;
+        }
+        const auto& v = j_.at(key);
+        if (!v.is_number())
+            fail(key, "expected a number, got " + v.dump());
+        const double d = v.get<double>();
+        if (!(d >= lo && d <= hi))
+            fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(d));
+        return d;
+    }
+
+    int integer(const std::string& key, int fallback, int lo, int hi)
+    {
+        if (!has(key))
+            return fallback;
+        const auto& v = j_.at(key);
+        if (!v.is_number_integer())
+            fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+        const long long d = v.get<long long>();
+        if (d < lo || d > hi)
+            fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(d));
+        return static_cast<int>(d);
+    }
+
+    bool boolean(const std::string& key, bool fallback)
+    {
+        if (!has(key))
+            return fallback;
+        const auto& v = j_.at(key);
+        if (!v.is_boolean())
+            fail(key, "expected true or false, got " + v.dump());
+        return v.get<bool>();
+    }
+
+    std::string string(const std::string& key, const std::string& fallback)
+    {
+        if (!has(key))
+            return fallback;
+        const auto& v = j_.at(key);
+        if (!v.is_string())
+            fail(key, "expected a string, got " + v.dump());
+        return v.get<std::string>();
+    }
+
+    template <typename E, size_t N>
+    E choice(const std::string& key, E fallback, const EnumName<E> (&table)[N])
+    {
+        if (!has(key))
+            return fallback;
+        const auto& v = j_.at(key);
+        std::string names;
+        for (const auto& e : table)
+            names += (names.empty() ? "" : ", ") + std::string("\"") + e.name + "\"";
+        if (v.is_string())
+            for (const auto& e : table)
+                if (v.get<std::string>() == e.name)
+                    return e.value;
+        fail(key, "expected one of " + names + ", got " + v.dump());
+    }
+
+    Reader object(const std::string& key)
+    {
+        seen_.insert(key);
+        return Reader(j_.at(key), keyPath(key), where_);
+    }
+
+    void finish() const
+    {
+        for (const auto& [key, value] : j_.items())
+            if (!seen_.count(key))
+                fail(key, "unknown key");
+    }
+
+    static std::string fmt(double d)
+    {
+        std::ostringstream s;
+        s << d;
+        return s.str();
+    }
+
+private:
+    const nlohmann::json& j_;
+    std::string path_;
+    std::string where_;
+    std::set<std::string> seen_;
+};
+
+Port readPort(Reader r)
+{
+    Port p;
+    p.name = r.string("name", "");
+    p.position.lat_deg = r.number("lat", 0.0, -90.0, 90.0, true);
+    p.position.lon_deg = normaliseLongitude(r.number("lon", 0.0, -180.0, 360.0, true));
+    r.finish();
+    return p;
+}
+
+Range readRange(Reader r, const Range& fallback, double lo, double hi)
+{
+    Range out = fallback;
+    out.min = r.number("min", fallback.min, lo, hi);
+    out.max = r.number("max", fallback.max, lo, hi);
+    out.step = r.number("step", fallback.step, 1e-6, hi);
+    if (out.max < out.min)
+        r.fail("max", "expected max ≥ min (" + Reader::fmt(out.min) + "), got " + Reader::fmt(out.max));
+    if ((out.max - out.min) / out.step > 20000.0)
+        r.fail("step", "too fine: more than 20000 levels between min and max");
+    r.finish();
+    return out;
+}
+
+
+// The keys each environment reads (index = EnvironmentField's alternative);
+// "source" and "samples_per_leg" are read by all.
+constexpr std::size_t kPaperIndex = 0, kCalmIndex = 1, kFilesIndex = 2;
+constexpr const char* kSourceNames[] = {"paper", "calm", "files"};
+struct SourceKey {
+    const char* key;
+    std::size_t source;
+};
+constexpr SourceKey kSourceKeys[] = {{"bn_angle_unit", kPaperIndex},  {"current_speed_mps", kPaperIndex},
+                                     {"gyre", kPaperIndex},           {"files", kFilesIndex},
+                                     {"variables", kFilesIndex},      {"bn_from", kFilesIndex},
+                                     {"beaufort_scale", kFilesIndex}, {"outside_forecast", kFilesIndex}};
+
+/// The source an environment object without "source" implies: "files" when
+/// it has a key only forecast files read, otherwise "paper" (the default).
+/// Keys of both is an error: which one was meant cannot be told.
+std::size_t impliedSource(const Reader& e)
+{
+    const char* paperKey = nullptr;
+    const char* filesKey = nullptr;
+    for (const auto& k : kSourceKeys) {
+        if (!e.present(k.key))
+            continue;
+        const char*& first = k.source == kPaperIndex ? paperKey : filesKey;
+        if (!first)
+            first = k.key;
+    }
+    if (paperKey && filesKey)
+        e.fail("", std::string("has \"") + paperKey + "\" (read only by source \"paper\") and \"" + filesKey +
+                       "\" (read only by source \"files\") but no \"source\"; expected \"source\" and the keys of that source only");
+    return filesKey ? kFilesIndex : kPaperIndex;
+}
+
+std::size_t readSource(Reader& e)
+{
+    if (!e.present("source"))
+        return impliedSource(e);
+    const std::string name = e.string("source", "");
+    for (std::size_t i = 0; i < std::size(kSourceNames); ++i)
+        if (name == kSourceNames[i])
+            return i;
+    e.fail("source", "expected \"paper\", \"calm\" or \"files\", got \"" + name + "\"");
+}
+
+void refuseKeysOfOtherSources(const Reader& e, std::size_t source)
+{
+    for (const auto& k : kSourceKeys)
+        if (k.source != source && e.present(k.key))
+            e.fail(k.key, std::string("read only by source \"") + kSourceNames[k.source] + "\"; this environment is \"" +
+                              kSourceNames[source] + "\"");
+}
+
+PaperFieldSettings readPaperField(Reader& e)
+{
+    PaperFieldSettings p;
+    p.bnAngleUnit = e.choice("bn_angle_unit", p.bnAngleUnit, kAngleUnits);
+    p.currentSpeed_mps = e.number("current_speed_mps", p.currentSpeed_mps, 0.0, 10.0);
+    if (e.has("gyre")) {
+        Reader g = e.object("gyre");
+        p.gyreCentreLat_deg = g.number("centre_lat", p.gyreCentreLat_deg, -90.0, 90.0);
+        p.gyreCentreLon_deg = g.number("centre_lon", p.gyreCentreLon_deg, -180.0, 360.0);
+        p.gyreSemiAxisLon_deg = g.number("semi_axis_lon_deg", p.gyreSemiAxisLon_deg, 0.1, 180.0);
+        p.gyreSemiAxisLat_deg = g.number("semi_axis_lat_deg", p.gyreSemiAxisLat_deg, 0.1, 90.0);
+        g.finish();
+    }
+    return p;
+}
+
+std::map<ForecastRole, std::string> readForecastVariables(Reader& e)
+{
+    std::map<ForecastRole, std::string> out;
+    const auto& vars = e.raw("variables");
+    if (!vars.is_object())
+        e.fail("variables", "expected an object such as {\"wind_u\": \"UGRD\"}, got " + vars.dump());
+    for (const auto& [key, value] : vars.items()) {
+        const auto role = roleFromKey(key);
+        if (!role)
+            e.fail("variables." + key, "unknown key; expected one of " + allRoleKeys());
+        if (!value.is_string() || value.get<std::string>().empty())
+            e.fail("variables." + key, "expected a variable name (string), got " + value.dump());
+        out[*role] = value.get<std::string>();
+    }
+    return out;
+}
+
+ForecastFilesSettings readForecastFiles(Reader& e)
+{
+    ForecastFilesSettings f;
+    if (!e.has("files"))
+        e.fail("files", "missing; expected a list of forecast files for source \"files\"");
+    const auto& files = e.raw("files");
+    if (!files.is_array() || files.empty())
+        e.fail("files", "expected a non-empty list of forecast file names, got " + files.dump());
+    for (const auto& name : files) {
+        if (!name.is_string() || name.get<std::string>().empty())
+            e.fail("files", "expected file names (strings), found " + name.dump());
+        f.files.push_back(name.get<std::string>());
+    }
+    if (e.has("variables"))
+        f.variables = readForecastVariables(e);
+    f.bnFrom = e.choice("bn_from", f.bnFrom, kBeaufortSources);
+    f.beaufortScale = e.choice("beaufort_scale", f.beaufortScale, kBeaufortScales);
+    f.outsideForecast = e.choice("outside_forecast", f.outsideForecast, kOutsideForecast);
+    return f;
+}
+
+/// "environment": the source chosen (or implied by "files"), only its keys.
+EnvironmentSettings readEnvironment(Reader e)
+{
+    EnvironmentSettings out;
+    const std::size_t source = readSource(e);
+    refuseKeysOfOtherSources(e, source);
+    if (source == kPaperIndex)
+        out.field = readPaperField(e);
+    else if (source == kCalmIndex)
+        out.field = CalmSettings{};
+    else
+        out.field = readForecastFiles(e);
+    out.samplesPerLeg = e.integer("samples_per_leg", out.samplesPerLeg, 1, 50);
+    e.finish();
+    return out;
+}
+
+nlohmann::json paperFieldToJson(const PaperFieldSettings& p)
+{
+    return {{"bn_angle_unit", enumName(kAngleUnits, p.bnAngleUnit)},
+            {"current_speed_mps", p.currentSpeed_mps},
+            {"gyre",
+             {{"centre_lat", p.gyreCentreLat_deg},
+              {"centre_lon", p.gyreCentreLon_deg},
+              {"semi_axis_lon_deg", p.gyreSemiAxisLon_deg},
+              {"semi_axis_lat_deg", p.gyreSemiAxisLat_deg}}}};
+}
+
+nlohmann::json forecastFilesToJson(const ForecastFilesSettings& f)
+{
+    nlohmann::json j = {{"files", f.files},
+                        {"bn_from", enumName(kBeaufortSources, f.bnFrom)},
+                        {"beaufort_scale", enumName(kBeaufortScales, f.beaufortScale)},
+                        {"outside_forecast", enumName(kOutsideForecast, f.outsideForecast)}};
+    if (!f.variables.empty()) {
+        nlohmann::json vars = nlohmann::json::object();
+        for (const auto& [role, name] : f.variables)
+            vars[std::string(roleKey(role))] = name;
+        j["variables"] = vars;
+    }
+    return j;
+}
+
+/// Only the chosen source's keys, so that the file reads back the same.
+nlohmann::json environmentToJson(const EnvironmentSettings& e)
+{
+    nlohmann::json j = std::visit(
+        [](const auto& field) -> nlohmann::json {
+            using T = std::decay_t<decltype(field)>;
+            if constexpr (std::is_same_v<T, PaperFieldSettings>)
+                return paperFieldToJson(field);
+            else if constexpr (std::is_same_v<T, ForecastFilesSettings>)
+                return forecastFilesToJson(field);
+            else
+                return nlohmann::json::object();
+        },
+        e.field);
+    j["source"] = std::string(e.sourceName());
+    j["samples_per_leg"] = e.samplesPerLeg;
+    return j;
+}
+
+UtcTime readDepartureTime(Reader& r)
+{
+    const auto& value = r.raw("departure_time");
+    const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+    if (value.is_string())
+        if (const auto t = parseUtcTime(text))
+            return *t;
+    r.fail("departure_time", "'" + text +
+                                 "' is not an ISO 8601 UTC time; expected YYYY-MM-DDTHH:MM[:SS[.s]] with Z or "
+                                 "±HH:MM, e.g. 2026-06-01T00:00:00Z");
+}
+
+/// --set environment.source=X switches the variant: the keys the old
+/// source read are dropped, so that a preset's paper keys do not make a
+/// files environment invalid.
+void dropKeysOfOldSource(nlohmann::json& environment, const nlohmann::json& newSource)
+{
+    std::size_t old = kPaperIndex;
+    if (const auto s = environment.find("source"); s != environment.end() && s->is_string()) {
+        for (std::size_t i = 0; i < std::size(kSourceNames); ++i)
+            if (*s == kSourceNames[i])
+                old = i;
+    } else {
+        for (const auto& k : kSourceKeys)
+            if (k.source == kFilesIndex && environment.contains(k.key))
+                old = kFilesIndex;
+    }
+    if (newSource.is_string() && newSource == kSourceNames[old])
+        return;
+    for (const auto& k : kSourceKeys)
+        if (k.source == old)
+            environment.erase(k.key);
+}
+
+} // namespace
+
+std::string_view beaufortSourceName(BeaufortSource source)
+{
+    for (const auto& e : kBeaufortSources)
+        if (e.value == source)
+            return e.name;
+    return "none";
+}
+
+std::optional<BeaufortSource> beaufortSourceFromName(std::string_view name)
+{
+    for (const auto& e : kBeaufortSources)
+        if (name == e.name)
+            return e.value;
+    return std::nullopt;
+}
+
+Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
+{
+    Reader r(doc, "", where);
+    Voyage v;
+    v.preset = r.string("preset", "");
+    if (!r.has("departure"))
+        r.fail("departure", "missing; expected {\"name\", \"lat\", \"lon\"}");
+    v.departure = readPort(r.object("departure"));
+    if (!r.has("arrival"))
+        r.fail("arrival", "missing; expected {\"name\", \"lat\", \"lon\"}");
+    v.arrival = readPort(r.object("arrival"));
+    if (geodesicInverse(v.departure.position, v.arrival.position).distance_m < kMetresPerNauticalMile)
+        r.fail("arrival", "is the same place as the departure (less than 1 nm apart); expected two different ports");
+    v.timeLimit_h = r.number("time_limit_h", v.timeLimit_h, 1e-3, 24.0 * 366.0, true);
+    if (r.has("ship"))
+        v.ship = shipFromJson(r.raw("ship"), where + ": ship");
+    if (r.has("strategies")) {
+        const auto& s = r.raw("strategies");
+        if (!s.is_array() || s.empty())
+            r.fail("strategies", "expected a non-empty array of strategy names");
+        for (const auto& name : s) {
+            const auto& all = allStrategyNames();
+            if (!name.is_string() || std::find(all.begin(), all.end(), name.get<std::string>()) == all.end()) {
+                std::string list;
+                for (const auto& n : all)
+                    list += (list.empty() ? "" : ", ") + n;
+                r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + list);
+            }
+            if (std::find(v.strategies.begin(), v.strategies.end(), name.get<std::string>()) != v.strategies.end())
+                r.fail("strategies", "strategy " + name.dump() + " listed twice");
+            v.strategies.push_back(name.get<std::string>());
+        }
+    } else {
+        v.strategies = allStrategyNames();
+    }
+    if (r.has("speed_kn"))
+        v.speed_kn = readRange(r.object("speed_kn"), v.speed_kn, 0.1, 60.0);
+    if (r.has("rpm"))
+        v.rpm = readRange(r.object("rpm"), v.rpm, 1.0, 1000.0);
+    if (r.has("grid")) {
+        Reader g = r.object("grid");
+        v.grid.stages = g.integer("stages", v.grid.stages, 1, 2000);
+        v.grid.lateralNodes = g.integer("lateral_nodes", v.grid.lateralNodes, 0, 500);
+        v.grid.lateralSpacing_nm = g.number("lateral_spacing_nm", v.grid.lateralSpacing_nm, 0.01, 600.0);
+        v.grid.maxLateralStep = g.integer("max_lateral_step", v.grid.maxLateralStep, 0, 100);
+        g.finish();
+    }
+    if (r.has("environment"))
+        v.environment = readEnvironment(r.object("environment"));
+    // model.md §3: with real data the direction comes from the data; the
+    // presets' head sea is only the default of the analytic fields.
+    if (v.environment.files())
+        v.speedLoss.weatherDirection = WeatherDirection::Data;
+    if (r.has("speed_loss")) {
+        Reader s = r.object("speed_loss");
+        v.speedLoss.cformK = s.number("cform_k", v.speedLoss.cformK, 1e-3, 1e6);
+        v.speedLoss.weatherDirection = s.choice("weather_direction", v.speedLoss.weatherDirection, kDirections);
+        v.speedLoss.clipGain = s.boolean("clip_gain", v.speedLoss.clipGain);
+        s.finish();
+    }
+    v.currentModel = r.choice("current_model", v.currentModel, kCurrentModels);
+    v.powerModel = r.choice("power_model", v.powerModel, kPowerModels);
+    v.search = r.choice("search", v.search, kSearchKinds);
+    v.sfoc_g_per_kWh = r.number("sfoc_g_per_kwh", v.sfoc_g_per_kWh, 1.0, 1000.0);
+    v.optimalityGap_pct = r.number("optimality_gap_pct", v.optimalityGap_pct, 0.0, 5.0);
+    if (r.has("departure_time"))
+        v.departureTime = readDepartureTime(r);
+    {
+        const std::string policy = r.string("fixed_speed_at_rpm_limit", v.fixedSpeedClampAtRpmLimit ? "clamp" : "infeasible");
+        if (policy != "clamp" && policy != "infeasible")
+            r.fail("fixed_speed_at_rpm_limit", "expected \"clamp\" or \"infeasible\", got \"" + policy + "\"");
+        v.fixedSpeedClampAtRpmLimit = policy == "clamp";
+    }
+    v.land = r.string("land", v.land);
+    if (v.land.empty())
+        r.fail("land", "expected \"none\", \"default\" or the path of a vector file, got an empty string");
+    v.landSafetyDistance_nm = r.number("land_safety_distance_nm", v.landSafetyDistance_nm, 0.0, 200.0);
+    if (r.has("limits")) {
+        Reader l = r.object("limits");
+        if (l.has("max_beaufort"))
+            v.limits.maxBeaufort = l.number("max_beaufort", 12.0, 0.0, 12.0);
+        if (l.has("max_wave_height_m"))
+            v.limits.maxWaveHeight_m = l.number("max_wave_height_m", 30.0, 0.0, 30.0);
+        l.finish();
+    }
+    r.finish();
+
+    // Rpm levels must give a calm-water speed: the curve must be defined there.
+    for (double rpm : {v.rpm.min, v.rpm.max})
+        if (!(v.ship.calmSpeed_mps(rpm / 60.0) > 0.0))
+            throw InputError(where + ": rpm: the ship's calm-water speed at " + Reader::fmt(rpm) +
+                             " rpm is not positive; expected an rpm range where the ship moves");
+    return v;
+}
+
+nlohmann::json voyageToJson(const Voyage& v)
+{
+    nlohmann::json j;
+    if (!v.preset.empty())
+        j["preset"] = v.preset;
+    j["departure"] = {{"name", v.departure.name}, {"lat", v.departure.position.lat_deg}, {"lon", v.departure.position.lon_deg}};
+    j["arrival"] = {{"name", v.arrival.name}, {"lat", v.arrival.position.lat_deg}, {"lon", v.arrival.position.lon_deg}};
+    j["time_limit_h"] = v.timeLimit_h;
+    j["ship"] = shipToJson(v.ship);
+    j["strategies"] = v.strategies;
+    j["speed_kn"] = {{"min", v.speed_kn.min}, {"max", v.speed_kn.max}, {"step", v.speed_kn.step}};
+    j["rpm"] = {{"min", v.rpm.min}, {"max", v.rpm.max}, {"step", v.rpm.step}};
+    j["grid"] = {{"stages", v.grid.stages},
+                 {"lateral_nodes", v.grid.lateralNodes},
+                 {"lateral_spacing_nm", v.grid.lateralSpacing_nm},
+                 {"max_lateral_step", v.grid.maxLateralStep}};
+    j["environment"] = environmentToJson(v.environment);
+    j["speed_loss"] = {{"cform_k", v.speedLoss.cformK},
+                       {"weather_direction", enumName(kDirections, v.speedLoss.weatherDirection)},
+                       {"clip_gain", v.speedLoss.clipGain}};
+    j["current_model"] = enumName(kCurrentModels, v.currentModel);
+    j["power_model"] = enumName(kPowerModels, v.powerModel);
+    j["search"] = enumName(kSearchKinds, v.search);
+    j["sfoc_g_per_kwh"] = v.sfoc_g_per_kWh;
+    j["optimality_gap_pct"] = v.optimalityGap_pct;
+    j["fixed_speed_at_rpm_limit"] = v.fixedSpeedClampAtRpmLimit ? "clamp" : "infeasible";
+    if (v.departureTime)
+        j["departure_time"] = formatUtcTime(*v.departureTime);
+    j["land"] = v.land;
+    j["land_safety_distance_nm"] = v.landSafetyDistance_nm;
+    // Always written (empty = no limit) so that --set limits.max_beaufort=7
+    // finds its parent key on a saved voyage or a preset.
+    nlohmann::json limits = nlohmann::json::object();
+    if (v.limits.maxBeaufort)
+        limits["max_beaufort"] = *v.limits.maxBeaufort;
+    if (v.limits.maxWaveHeight_m)
+        limits["max_wave_height_m"] = *v.limits.maxWaveHeight_m;
+    j["limits"] = limits;
+    return j;
+}
+
+std::vector<std::string> voyagePresetNames() { return {"paper", "paper-smooth"}; }
+
+nlohmann::json voyagePresetJson(const std::string& name)
+{
+    if (name != "paper" && name != "paper-smooth")
+        throw InputError("preset: unknown preset '" + name + "'; expected \"paper\" or \"paper-smooth\"");
+    Voyage v;
+    v.preset = name;
+    v.departure = {"Tokyo", {34.80, 140.20}};
+    v.arrival = {"San Francisco", {37.75, -122.70}};
+    v.strategies = allStrategyNames();
+    if (name == "paper-smooth") {
+        v.speedLoss.cformK = 22.0;
+        std::get<PaperFieldSettings>(v.environment.field).bnAngleUnit = AngleUnit::Degrees;
+    }
+    nlohmann::json j = voyageToJson(v);
+    j["ship"] = "7000teu-paper";
+    return j;
+}
+
+nlohmann::json readVoyageFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError("voyage file '" + path + "': cannot be opened for reading");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw InputError("voyage file '" + path + "': the file is empty; expected a JSON object");
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        // Turn the byte offset into a line and column a user can find.
+        const size_t offset = std::min(static_cast<size_t>(e.byte > 0 ? e.byte - 1 : 0), text.size());
+        size_t line = 1, column = 1;
+        for (size_t i = 0; i < offset; ++i) {
+            if (text[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        std::string what = e.what();
+        const auto pos = what.find("syntax error");
+        throw InputError("voyage file '" + path + "': line " + std::to_string(line) + ", column " +
+                         std::to_string(column) + ": malformed JSON (" +
+                         (pos == std::string::npos ? what : what.substr(pos)) + ")");
+    }
+}
+
+void applySetting(nlohmann::json& doc, const std::string& setting)
+{
+    const auto eq = setting.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError("--set '" + setting + "': expected KEY=VALUE, e.g. grid.stages=80");
+    const std::string key = setting.substr(0, eq);
+    const std::string text = setting.substr(eq + 1);
+    nlohmann::json value;
+    try {
+        value = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error&) {
+        value = text; // a bare word such as radians or paper-astar
+    }
+    nlohmann::json* node = &doc;
+    std::string path;
+    size_t start = 0;
+    while (true) {
+        const auto dot = key.find('.', start);
+        const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+        if (part.empty())
+            throw InputError("--set '" + setting + "': empty part in key '" + key + "'");
+        path += (path.empty() ? "" : ".") + part;
+        if (dot == std::string::npos) {
+            if (!node->is_object())
+                throw InputError("--set '" + setting + "': '" + path + "' is inside a value that is not an object");
+            if (path == "environment.source")
+                dropKeysOfOldSource(*node, value);
+            (*node)[part] = value;
+            return;
+        }
+        if (node->is_object() && !node->contains(part)) {
+            // A section the file leaves out (limits, grid, ship, ...) is
+            // created, as every effective voyage has it; anything else is unknown.
+            static const nlohmann::json sections = voyageToJson(voyageFromJson(voyagePresetJson("paper"), "paper"));
+            std::string slashed = path;
+            std::replace(slashed.begin(), slashed.end(), '.', '/');
+            const nlohmann::json::json_pointer pointer("/" + slashed);
+            if (!sections.contains(pointer) || !sections.at(pointer).is_object())
+                throw InputError("--set '" + setting + "': unknown key '" + path + "'");
+            (*node)[part] = nlohmann::json::object();
+        }
+        nlohmann::json& next = (*node)[part];
+        if (next.is_string() && part == "ship")
+            next = nlohmann::json{{"preset", next.get<std::string>()}};
+        if (!next.is_object())
+            throw InputError("--set '" + setting + "': '" + path + "' is not an object, so it has no key '" +
+                             key.substr(dot + 1) + "'");
+        node = &next;
+        start = dot + 1;
+    }
+}
+
+} // namespace passage::core
