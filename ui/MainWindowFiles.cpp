@@ -152,7 +152,7 @@ bool MainWindow::exportRoute(const QString& path)
         return false;
     }
     try {
-        core::Route route = core::routeFromResult(*r, r->strategy, shownPlan_->voyage.departureTimeText());
+        core::Route route = core::routeFromResult(*r, r->name(), shownPlan_->voyage.departureTimeText());
         route.ship = shownPlan_->voyage.ship.name;
         // A bridge (ECDIS) wants few waypoints; the analysis formats keep every leg.
         const bool bridge = *format == core::RouteFormat::Rtz10 || *format == core::RouteFormat::Rtz11
@@ -209,8 +209,8 @@ void MainWindow::onRouteEvaluated(const EvaluationOutcome& out)
         return;
     }
     // Importing the same file name again replaces the earlier evaluation.
-    const std::string name = out.result->strategy;
-    std::erase_if(imported_, [&](const auto& r) { return r->strategy == name; });
+    const std::string name = out.result->name();
+    std::erase_if(imported_, [&](const auto& r) { return r->name() == name; });
     imported_.push_back(out.result);
     showPlan();
     results_->selectStrategy(name);

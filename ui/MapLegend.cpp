@@ -208,18 +208,18 @@ void MapLegend::paint(QPainter& p, const MapScene& scene, std::size_t closedLegs
         for (const core::StrategyResult& r : scene.plan->results) {
             if (!r.feasible || r.legs.empty())
                 continue;
-            const bool imported = MapStyle::isImportedStrategy(r.strategy);
+            const bool imported = MapStyle::isImportedStrategy(r.name());
             if (!(imported ? scene.layers.importedRoutes : scene.layers.routes))
                 continue;
-            const bool selected = r.strategy == scene.selectedStrategy;
-            if (MapStyle::isGreatCircleStrategy(r.strategy) && !selected)
+            const bool selected = r.name() == scene.selectedStrategy;
+            if (MapStyle::isGreatCircleStrategy(r.name()) && !selected)
                 continue;
-            QString label = MapStyle::strategyLabel(r.strategy);
+            QString label = MapStyle::strategyLabel(r.name());
             if (std::isfinite(r.fuel_t))
                 label += QStringLiteral("  %1 t").arg(r.fuel_t, 0, 'f', 1);
             if (selected)
                 label += QStringLiteral(" (selected)");
-            lines.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false,
+            lines.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.name()), false,
                              imported});
         }
     }

@@ -405,21 +405,21 @@ std::vector<MapRenderer::DrawnRoute> MapRenderer::drawnRoutes(const MapScene& sc
     for (const core::StrategyResult& r : scene.plan->results) {
         if (!r.feasible || r.legs.empty())
             continue;
-        if (!(MapStyle::isImportedStrategy(r.strategy) ? scene.layers.importedRoutes : scene.layers.routes))
+        if (!(MapStyle::isImportedStrategy(r.name()) ? scene.layers.importedRoutes : scene.layers.routes))
             continue;
-        if (r.strategy == scene.selectedStrategy) {
+        if (r.name() == scene.selectedStrategy) {
             selected = &r;
             continue;
         }
         // The baselines sail the great circle, already drawn red and dashed.
-        if (MapStyle::isGreatCircleStrategy(r.strategy))
+        if (MapStyle::isGreatCircleStrategy(r.name()))
             continue;
-        routes.push_back({r.strategy, screenPolyline(vp, routePoints(r, vp.centralMeridian_deg()), 0.0),
-                          MapStyle::strategyColour(r.strategy), false, MapStyle::isImportedStrategy(r.strategy)});
+        routes.push_back({r.name(), screenPolyline(vp, routePoints(r, vp.centralMeridian_deg()), 0.0),
+                          MapStyle::strategyColour(r.name()), false, MapStyle::isImportedStrategy(r.name())});
     }
     if (selected)
-        routes.push_back({selected->strategy, screenPolyline(vp, routePoints(*selected, vp.centralMeridian_deg()), 0.0),
-                          MapStyle::selectedRoute(), true, MapStyle::isImportedStrategy(selected->strategy)});
+        routes.push_back({selected->name(), screenPolyline(vp, routePoints(*selected, vp.centralMeridian_deg()), 0.0),
+                          MapStyle::selectedRoute(), true, MapStyle::isImportedStrategy(selected->name())});
 
     // Routes often share stretches (two strategies choosing the same nodes).
     // Where a waypoint coincides with another route's, move it sideways by a

@@ -1,5 +1,9 @@
 #include "MapStyle.h"
 
+#include "strategy/Strategy.h"
+
+#include <optional>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -64,37 +68,32 @@ QColor strategyColour(const std::string& strategy)
 {
     if (isImportedStrategy(strategy))
         return importedRoute();
-    if (strategy == "fixed-speed")
-        return QColor(0xd0, 0x1c, 0x8b);
-    if (strategy == "fixed-rpm")
-        return QColor(0x1a, 0x1a, 0x1a);
-    if (strategy == "variable-rpm")
-        return QColor(0x0a, 0x8f, 0x8f);
-    if (strategy == "great-circle-fixed-speed")
-        return QColor(0xff, 0x8c, 0x00);
-    if (strategy == "great-circle-fixed-rpm")
-        return QColor(0xb0, 0x30, 0x30);
+    const std::optional<core::Strategy> s = core::strategyFromName(strategy);
+    if (!s)
+        return QColor(0x66, 0x66, 0x66);
+    switch (*s) {
+    case core::Strategy::FixedSpeed: return QColor(0xd0, 0x1c, 0x8b);
+    case core::Strategy::FixedRpm: return QColor(0x1a, 0x1a, 0x1a);
+    case core::Strategy::VariableRpm: return QColor(0x0a, 0x8f, 0x8f);
+    case core::Strategy::GreatCircleFixedSpeed: return QColor(0xff, 0x8c, 0x00);
+    case core::Strategy::GreatCircleFixedRpm: return QColor(0xb0, 0x30, 0x30);
+    }
     return QColor(0x66, 0x66, 0x66);
 }
 
 QString strategyLabel(const std::string& strategy)
 {
-    if (strategy == "fixed-speed")
-        return QStringLiteral("Fixed speed");
-    if (strategy == "fixed-rpm")
-        return QStringLiteral("Fixed rpm");
-    if (strategy == "variable-rpm")
-        return QStringLiteral("Variable rpm");
-    if (strategy == "great-circle-fixed-speed")
-        return QStringLiteral("Great circle, fixed speed");
-    if (strategy == "great-circle-fixed-rpm")
-        return QStringLiteral("Great circle, fixed rpm");
+    if (const std::optional<core::Strategy> s = core::strategyFromName(strategy)) {
+        const std::string_view label = core::strategyInfo(*s).label;
+        return QString::fromUtf8(label.data(), qsizetype(label.size()));
+    }
     return QString::fromStdString(strategy);
 }
 
 bool isGreatCircleStrategy(const std::string& strategy)
 {
-    return strategy.rfind("great-circle", 0) == 0;
+    const std::optional<core::Strategy> s = core::strategyFromName(strategy);
+    return s && core::isGreatCircle(*s);
 }
 
 QString fontFamily() { return QStringLiteral("DejaVu Sans"); }

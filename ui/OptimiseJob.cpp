@@ -124,8 +124,8 @@ bool OptimiseJob::startEvaluation(const core::Voyage& voyage, std::vector<core::
         timer.start();
         try {
             const core::EnvironmentPtr env = core::makeEnvironment(voyage);
-            auto r = std::make_shared<core::StrategyResult>(core::evaluateRoute(voyage, track, "variable-rpm", env));
-            r->strategy = label.toStdString();
+            auto r = std::make_shared<core::StrategyResult>(core::evaluateRoute(voyage, track, core::Strategy::VariableRpm, env));
+            r->importedName = label.toStdString();
             out.result = std::move(r);
         } catch (const std::exception& e) {
             out.error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what()));

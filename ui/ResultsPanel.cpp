@@ -104,7 +104,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
         const int row = rows.front().row();
         if (row < 0 || row >= int(plan_->results.size()))
             return;
-        selected_ = plan_->results[std::size_t(row)].strategy;
+        selected_ = plan_->results[std::size_t(row)].name();
         fillLegs();
         emit strategySelected(selected_);
     });
@@ -133,7 +133,7 @@ void ResultsPanel::setTime_h(double time_h)
 QString ResultsPanel::cellText(const core::StrategyResult& r, Column column)
 {
     switch (column) {
-    case Strategy: return MapStyle::strategyLabel(r.strategy);
+    case Strategy: return MapStyle::strategyLabel(r.name());
     case Fuel: return r.feasible ? formatNumber(r.fuel_t, 1) : QStringLiteral("infeasible");
     case Co2: return r.feasible ? formatNumber(r.co2_t, 1) : QStringLiteral("—");
     case Eta: return r.feasible ? formatNumber(r.eta_h, 1) : QStringLiteral("—");
@@ -164,8 +164,8 @@ std::string ResultsPanel::preferredStrategy(const core::Plan& plan)
 {
     const core::StrategyResult* best = nullptr;
     for (const core::StrategyResult& r : plan.results) {
-        if (!r.feasible || r.legs.empty() || MapStyle::isGreatCircleStrategy(r.strategy)
-            || MapStyle::isImportedStrategy(r.strategy))
+        if (!r.feasible || r.legs.empty() || MapStyle::isGreatCircleStrategy(r.name())
+            || MapStyle::isImportedStrategy(r.name()))
             continue;
         if (!best || r.fuel_t < best->fuel_t)
             best = &r;
@@ -173,8 +173,8 @@ std::string ResultsPanel::preferredStrategy(const core::Plan& plan)
     if (!best)
         for (const core::StrategyResult& r : plan.results)
             if (r.feasible && !r.legs.empty())
-                return r.strategy;
-    return best ? best->strategy : std::string();
+                return r.name();
+    return best ? best->name() : std::string();
 }
 
 void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan)
@@ -189,8 +189,8 @@ void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan)
             for (int c = 0; c < ColumnCount; ++c) {
                 QTableWidgetItem* item = cell(cellText(r, Column(c)), c != Strategy);
                 if (c == Strategy)
-                    item->setForeground(MapStyle::isGreatCircleStrategy(r.strategy) ? MapStyle::greatCircle()
-                                                                                    : MapStyle::strategyColour(r.strategy));
+                    item->setForeground(MapStyle::isGreatCircleStrategy(r.name()) ? MapStyle::greatCircle()
+                                                                                    : MapStyle::strategyColour(r.name()));
                 if (!r.feasible)
                     item->setToolTip(QString::fromStdString(r.infeasibleReason));
                 else if (!r.notes.empty())
@@ -217,7 +217,7 @@ void ResultsPanel::selectStrategy(const std::string& strategy)
     if (!plan_)
         return;
     for (std::size_t i = 0; i < plan_->results.size(); ++i) {
-        if (plan_->results[i].strategy == strategy) {
+        if (plan_->results[i].name() == strategy) {
             comparison_->selectRow(int(i));
             if (selected_ != strategy) {
                 selected_ = strategy;

@@ -75,7 +75,7 @@ void RouteChart::setResult(const core::StrategyResult* result)
             sMin = std::min(sMin, leg.sog_kn);
             sMax = std::max(sMax, leg.sog_kn);
         }
-        chart()->setTitle(QStringLiteral("%1: rpm and speed along the voyage").arg(MapStyle::strategyLabel(result->strategy)));
+        chart()->setTitle(QStringLiteral("%1: rpm and speed along the voyage").arg(MapStyle::strategyLabel(result->name())));
     } else {
         chart()->setTitle(QStringLiteral("rpm and speed along the voyage (optimise first)"));
     }

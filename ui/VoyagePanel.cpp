@@ -176,8 +176,9 @@ QWidget* VoyagePanel::buildVoyageBox()
     auto* v = new QVBoxLayout(strategies);
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(1);
-    for (const std::string& s : core::allStrategyNames()) {
-        auto* check = new QCheckBox(MapStyle::strategyLabel(s));
+    for (const auto& info : core::kStrategies) {
+        const std::string s(info.name);
+        auto* check = new QCheckBox(QString::fromUtf8(info.label.data(), qsizetype(info.label.size())));
         check->setObjectName(QString::fromStdString(s));
         strategies_[s] = check;
         v->addWidget(check);
@@ -451,9 +452,11 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     departure_->setPort(v.departure);
     arrival_->setPort(v.arrival);
     field(QStringLiteral("Time limit"))->setValue(v.timeLimit_h);
-    const std::vector<std::string>& chosen = v.strategies;
-    for (auto& [name, check] : strategies_)
-        check->setChecked(chosen.empty() || std::find(chosen.begin(), chosen.end(), name) != chosen.end());
+    const std::vector<core::Strategy>& chosen = v.strategies;
+    for (auto& [name, check] : strategies_) {
+        const std::optional<core::Strategy> strategy = core::strategyFromName(name);
+        check->setChecked(chosen.empty() || std::find(chosen.begin(), chosen.end(), strategy) != chosen.end());
+    }
     field(QStringLiteral("Speed min"))->setValue(v.speed_kn.min);
     field(QStringLiteral("Speed max"))->setValue(v.speed_kn.max);
     field(QStringLiteral("Speed step"))->setValue(v.speed_kn.step);
@@ -578,9 +581,9 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.arrival = *arrival_->port();
     v.timeLimit_h = num("Time limit");
     v.strategies.clear();
-    for (const std::string& s : core::allStrategyNames())
-        if (strategies_.at(s)->isChecked())
-            v.strategies.push_back(s);
+    for (const auto& info : core::kStrategies)
+        if (strategies_.at(std::string(info.name))->isChecked())
+            v.strategies.push_back(info.strategy);
     v.speed_kn = {num("Speed min"), num("Speed max"), num("Speed step")};
     v.rpm = {num("rpm min"), num("rpm max"), num("rpm step")};
     v.ship.lpp_m = num("Length Lpp");

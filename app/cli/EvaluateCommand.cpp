@@ -65,12 +65,13 @@ int runEvaluate(std::vector<std::string> args)
     }
     if (routePath.empty())
         throw InputError("evaluate: missing ROUTE (an RTZ, GPX, GeoJSON or CSV route file)");
-    if (strategy == "fixed-rpm" && rpm <= 0.0)
-        throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
-    if (strategy == "fixed-speed" && speed_kn <= 0.0)
-        throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
-    if (strategy != "fixed-rpm" && strategy != "fixed-speed" && strategy != "variable-rpm")
+    const std::optional<Strategy> chosen = strategyFromName(strategy);
+    if (!chosen || isGreatCircle(*chosen))
         throw InputError("evaluate --strategy '" + strategy + "': expected fixed-rpm, fixed-speed or variable-rpm");
+    if (*chosen == Strategy::FixedRpm && rpm <= 0.0)
+        throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
+    if (*chosen == Strategy::FixedSpeed && speed_kn <= 0.0)
+        throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
     if (!voyageFile.empty())
         rest.insert(rest.begin(), voyageFile);
     VoyageArgs va = takeVoyageArgs(rest);
@@ -84,17 +85,17 @@ int runEvaluate(std::vector<std::string> args)
 
     // The voyage gives the ship, the sea and the model settings; the route
     // replaces departure, arrival and the grid.
-    if (strategy == "fixed-rpm")
+    if (*chosen == Strategy::FixedRpm)
         va.settings.push_back("rpm={\"min\":" + std::to_string(rpm) + ",\"max\":" + std::to_string(rpm) + ",\"step\":1}");
-    if (strategy == "fixed-speed")
+    if (*chosen == Strategy::FixedSpeed)
         va.settings.push_back("speed_kn={\"min\":" + std::to_string(speed_kn) + ",\"max\":" + std::to_string(speed_kn) +
                               ",\"step\":1}");
     Voyage voyage = loadVoyage(va);
     voyage.departure = {route.waypoints.front().name.empty() ? "start" : route.waypoints.front().name, track.front()};
     voyage.arrival = {route.waypoints.back().name.empty() ? "end" : route.waypoints.back().name, track.back()};
-    voyage.strategies = {strategy};
+    voyage.strategies = {*chosen};
     const EnvironmentPtr env = makeEnvironment(voyage);
-    const StrategyResult r = evaluateRoute(voyage, track, strategy, env);
+    const StrategyResult r = evaluateRoute(voyage, track, *chosen, env);
     const double limit_h = voyage.timeLimit_h;
 
     Plan plan;

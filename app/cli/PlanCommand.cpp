@@ -55,7 +55,7 @@ int runPlan(std::vector<std::string> args)
     std::vector<std::string> infeasible;
     for (const auto& r : plan.results)
         if (!r.feasible)
-            infeasible.push_back(r.strategy + ": " + r.infeasibleReason);
+            infeasible.push_back(r.name() + ": " + r.infeasibleReason);
     if (!infeasible.empty()) {
         std::cerr << "passage-cli: no route meets the constraints for " << infeasible.size() << " of "
                   << plan.results.size() << " strategies:\n";

@@ -39,6 +39,14 @@ std::string fixed(double v, int decimals)
     return text;
 }
 
+std::vector<std::string> namesOf(const std::vector<Strategy>& strategies)
+{
+    std::vector<std::string> names;
+    for (Strategy s : strategies)
+        names.emplace_back(strategyName(s));
+    return names;
+}
+
 /// Index of the feasible row with least fuel for a strategy, -1 if none.
 int bestRow(const std::vector<SweepRow>& rows, const std::string& strategy)
 {
@@ -211,10 +219,10 @@ int runSweep(std::vector<std::string> args)
         rows.push_back({departures[i], planners[i]->run()});
     }
     if (!quiet)
-        std::cout << sweepTable(rows, voyage.strategies);
+        std::cout << sweepTable(rows, namesOf(voyage.strategies));
     if (!jsonOut.empty())
-        writeFileAtomically(jsonOut, sweepJson(rows, voyage.strategies).dump(2) + "\n");
-    for (const auto& s : voyage.strategies)
+        writeFileAtomically(jsonOut, sweepJson(rows, namesOf(voyage.strategies)).dump(2) + "\n");
+    for (const auto& s : namesOf(voyage.strategies))
         if (bestRow(rows, s) < 0) {
             std::cerr << "passage-cli: no departure in the window meets the constraints for " << s << "\n";
             return kExitInfeasible;

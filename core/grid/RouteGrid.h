@@ -1,7 +1,7 @@
 #pragma once
 
 #include "geo/LatLon.h"
-#include "voyage/Voyage.h"
+#include "grid/GridSettings.h"
 
 #include <functional>
 #include <vector>

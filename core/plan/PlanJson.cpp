@@ -51,7 +51,7 @@ nlohmann::json limitToJson(const LimitReport& r)
 nlohmann::json resultToJson(const StrategyResult& r)
 {
     nlohmann::json j;
-    j["strategy"] = r.strategy;
+    j["strategy"] = r.name();
     j["feasible"] = r.feasible;
     if (!r.feasible)
         j["reason"] = r.infeasibleReason;
@@ -60,9 +60,9 @@ nlohmann::json resultToJson(const StrategyResult& r)
     j["eta_h"] = numberOrNull(r.eta_h);
     j["distance_nm"] = numberOrNull(r.distance_nm);
     j["relative_fuel_pct"] = numberOrNull(r.relativeFuel_pct);
-    if (r.strategy.find("speed") != std::string::npos)
+    if (heldLevel(r.strategy) == HeldLevel::Speed)
         j["speed_kn"] = numberOrNull(r.speed_kn);
-    if (r.strategy.find("fixed-rpm") != std::string::npos)
+    if (heldLevel(r.strategy) == HeldLevel::Rpm)
         j["rpm"] = numberOrNull(r.rpm);
     j["lower_bound_fuel_t"] = numberOrNull(r.lowerBoundFuel_t);
     j["gap_pct"] = numberOrNull(r.gap_pct);
@@ -133,13 +133,14 @@ std::string planTable(const Plan& plan)
     s << header;
     for (const auto& r : plan.results) {
         if (!r.feasible) {
-            s << r.strategy << std::string(r.strategy.size() < 26 ? 27 - r.strategy.size() : 1, ' ')
+            const std::string name = r.name();
+            s << name << std::string(name.size() < 26 ? 27 - name.size() : 1, ' ')
               << "infeasible: " << r.infeasibleReason << "\n";
             continue;
         }
         char line[320];
         const std::string relative = std::isfinite(r.relativeFuel_pct) ? cell(r.relativeFuel_pct, 2, 8) + "%" : cell(kNaN, 0, 9);
-        std::snprintf(line, sizeof line, "%-26s %10s %10s %8s %9s %9s %8s %10s %11s %7s %9lld\n", r.strategy.c_str(),
+        std::snprintf(line, sizeof line, "%-26s %10s %10s %8s %9s %9s %8s %10s %11s %7s %9lld\n", r.name().c_str(),
                       cell(r.fuel_t, 1, 10).c_str(), cell(r.co2_t, 1, 10).c_str(), cell(r.eta_h, 1, 8).c_str(),
                       relative.c_str(), cell(r.speed_kn, 1, 9).c_str(), cell(r.rpm, 1, 8).c_str(),
                       cell(r.distance_nm, 0, 10).c_str(), cell(r.lowerBoundFuel_t, 1, 11).c_str(),
@@ -150,7 +151,7 @@ std::string planTable(const Plan& plan)
         s << "note: " << n << "\n";
     for (const auto& r : plan.results)
         for (const auto& n : r.notes)
-            s << "note (" << r.strategy << "): " << n << "\n";
+            s << "note (" << r.name() << "): " << n << "\n";
     return s.str();
 }
 

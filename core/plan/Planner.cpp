@@ -5,7 +5,7 @@
 #include "geo/Geodesy.h"
 #include "land/LandMask.h"
 #include "search/RouteGraph.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
 #include "strategy/StrategySolver.h"
 #include "util/Error.h"
 
@@ -326,10 +326,18 @@ GriddedEnvironmentOptions griddedOptions(const ForecastFilesSettings& f, const V
 
 } // namespace
 
-const StrategyResult* Plan::find(const std::string& strategy) const
+const StrategyResult* Plan::find(Strategy strategy) const
 {
     for (const auto& r : results)
-        if (r.strategy == strategy)
+        if (r.importedName.empty() && r.strategy == strategy)
+            return &r;
+    return nullptr;
+}
+
+const StrategyResult* Plan::find(const std::string& name) const
+{
+    for (const auto& r : results)
+        if (r.name() == name)
             return &r;
     return nullptr;
 }
@@ -393,7 +401,7 @@ Plan Planner::run(const ProgressCallback& progress) const
     plan.sources = environment_->sources();
     plan.notes = environment_->notes();
 
-    const LegModel legs(voyage_, environment_);
+    const LegModel legs(voyage_.legModelSettings(), environment_);
     const LandMaskPtr land = landFor(voyage_);
     // Building a large grid's legs (geodesics, land checks) takes a while:
     // ask every few hundred legs whether to go on.
@@ -434,18 +442,18 @@ Plan Planner::run(const ProgressCallback& progress) const
     for (auto& note : limitNotes(plan.limits, voyage_, environment_->timeDependent()))
         plan.notes.push_back(note);
 
-    std::vector<std::string> requested = voyage_.strategies.empty() ? allStrategyNames() : voyage_.strategies;
+    std::vector<Strategy> requested = voyage_.strategies.empty() ? allStrategies() : voyage_.strategies;
     // The great circle at fixed rpm is always solved: it is the reference
     // of relative fuel. Each strategy is an independent exact solve, so
     // variable-rpm (the largest) runs on its own thread beside the others.
-    std::vector<std::string> order;
-    for (const char* name : {"great-circle-fixed-rpm", "great-circle-fixed-speed", "fixed-rpm", "fixed-speed", "variable-rpm"})
-        if (name == std::string("great-circle-fixed-rpm") ||
-            std::find(requested.begin(), requested.end(), name) != requested.end())
-            order.emplace_back(name);
+    std::vector<Strategy> order;
+    for (Strategy s : {Strategy::GreatCircleFixedRpm, Strategy::GreatCircleFixedSpeed, Strategy::FixedRpm,
+                       Strategy::FixedSpeed, Strategy::VariableRpm})
+        if (s == Strategy::GreatCircleFixedRpm || std::find(requested.begin(), requested.end(), s) != requested.end())
+            order.push_back(s);
 
     const int hardware = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 8U));
-    const bool parallel = hardware > 1 && order.size() > 1 && order.back() == "variable-rpm";
+    const bool parallel = hardware > 1 && order.size() > 1 && order.back() == Strategy::VariableRpm;
     std::mutex progressMutex;
     std::vector<double> fractions(order.size(), 0.0);
     std::atomic<bool> cancelled{false};
@@ -454,15 +462,15 @@ Plan Planner::run(const ProgressCallback& progress) const
     std::exception_ptr failure;
     auto solveOne = [&](size_t i, int threads) {
         StrategyContext ctx;
-        ctx.voyage = &voyage_;
+        ctx.settings = voyage_.strategySettings();
         ctx.legs = &legs;
         ctx.routeGraph = &full;
         ctx.greatCircleGraph = &centre;
         ctx.threads = threads;
-        const std::string& name = order[i];
-        const bool onGreatCircle = name.rfind("great-circle", 0) == 0;
-        if (!fullOpen || (onGreatCircle && !centreOpen)) {
-            solved[i].strategy = name;
+        const Strategy strategy = order[i];
+        const std::string name(strategyName(strategy));
+        if (!fullOpen || (isGreatCircle(strategy) && !centreOpen)) {
+            solved[i].strategy = strategy;
             solved[i].infeasibleReason = !fullOpen ? noSeaRoute : greatCircleBlocked;
             return;
         }
@@ -482,7 +490,7 @@ Plan Planner::run(const ProgressCallback& progress) const
             return go;
         };
         try {
-            solved[i] = solveStrategy(name, ctx, nullptr, &paths[i]);
+            solved[i] = solveStrategy(strategy, ctx, nullptr, &paths[i]);
             std::lock_guard<std::mutex> lock(progressMutex);
             fractions[i] = 1.0;
         } catch (const SolveCancelled&) {
@@ -512,20 +520,20 @@ Plan Planner::run(const ProgressCallback& progress) const
     }
     // One rpm for every leg is one of variable-rpm's choices: with a
     // non-zero optimality gap it could still come out worse; never report that.
-    auto at = [&](const std::string& name) -> StrategyResult* {
+    auto at = [&](Strategy strategy) -> StrategyResult* {
         for (auto& r : solved)
-            if (r.strategy == name)
+            if (r.strategy == strategy)
                 return &r;
         return nullptr;
     };
-    if (StrategyResult* vr = at("variable-rpm"); vr) {
-        const StrategyResult* fr = at("fixed-rpm");
+    if (StrategyResult* vr = at(Strategy::VariableRpm); vr) {
+        const StrategyResult* fr = at(Strategy::FixedRpm);
         if (fr && fr->feasible && (!vr->feasible || fr->fuel_t < vr->fuel_t)) {
             const double bound = vr->lowerBoundFuel_t;
             const long long expanded = vr->expandedNodes;
             const double ms = vr->solve_ms;
             *vr = *fr;
-            vr->strategy = "variable-rpm";
+            vr->strategy = Strategy::VariableRpm;
             vr->rpm = kNaN;
             vr->expandedNodes = expanded;
             vr->solve_ms = ms;
@@ -536,11 +544,11 @@ Plan Planner::run(const ProgressCallback& progress) const
     }
     const StrategyResult* reference = nullptr;
     for (const auto& r : solved)
-        if (r.strategy == "great-circle-fixed-rpm" && r.feasible)
+        if (r.strategy == Strategy::GreatCircleFixedRpm && r.feasible)
             reference = &r;
-    for (const auto& name : requested) {
+    for (Strategy strategy : requested) {
         for (auto& r : solved) {
-            if (r.strategy != name)
+            if (r.strategy != strategy)
                 continue;
             if (reference && r.feasible)
                 r.relativeFuel_pct = 100.0 * r.fuel_t / reference->fuel_t;

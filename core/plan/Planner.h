@@ -29,7 +29,9 @@ struct Plan {
     std::vector<LimitReport> limits; ///< one per limit the voyage sets, in the order of SeaLimits
     bool cancelled = false;
 
-    const StrategyResult* find(const std::string& strategy) const;
+    const StrategyResult* find(Strategy strategy) const;
+    /// By the name written to files: "fixed-rpm", or an imported route's name.
+    const StrategyResult* find(const std::string& name) const;
 };
 
 /// Builds the pieces of a voyage once (environment, grid) and solves the

@@ -14,12 +14,12 @@ namespace passage::core {
 /// track replaces the voyage's departure, arrival and grid: it becomes a
 /// one-line grid (RouteGrid(track)) whose chain graph is the only path.
 ///
-/// `strategy` is "variable-rpm" (least fuel along the track within the
-/// voyage's time limit), "fixed-rpm" or "fixed-speed" (the voyage's single
+/// `strategy` is VariableRpm (least fuel along the track within the
+/// voyage's time limit), FixedRpm or FixedSpeed (the voyage's single
 /// rpm or speed, sailed as told with no time limit). The result's
 /// `strategy` is the one asked for; callers may rename it. Throws InputError
-/// for a track with fewer than two points or an unknown strategy.
-StrategyResult evaluateRoute(const Voyage& voyage, const std::vector<LatLon>& track, const std::string& strategy,
+/// for a track with fewer than two points or a great-circle strategy.
+StrategyResult evaluateRoute(const Voyage& voyage, const std::vector<LatLon>& track, Strategy strategy,
                              EnvironmentPtr environment);
 
 } // namespace passage::core

@@ -30,7 +30,7 @@ std::string describe(double v)
 
 Route routeFromResult(const StrategyResult& result, const std::string& routeName, const std::string& departureTimeIso)
 {
-    const std::string where = "result '" + result.strategy + "'";
+    const std::string where = "result '" + result.name() + "'";
     if (result.legs.empty())
         throw InputError(where + ": has no legs, expected at least one to make a route");
     std::optional<UtcTime> departure_s;
@@ -43,10 +43,10 @@ Route routeFromResult(const StrategyResult& result, const std::string& routeName
 
     Route route;
     route.name = routeName;
-    route.strategy = result.strategy;
+    route.strategy = result.name();
     route.departureTimeIso = departureTimeIso;
     route.provenance.emplace_back("generator", "passage");
-    route.provenance.emplace_back("strategy", result.strategy);
+    route.provenance.emplace_back("strategy", result.name());
 
     auto etaUtc = [&](double eta_h) -> std::optional<std::string> {
         if (!departure_s)

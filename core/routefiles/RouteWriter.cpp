@@ -33,7 +33,7 @@ void writeRoute(const Route& route, RouteFormat format, const std::string& path)
 std::vector<std::string> exportResult(const StrategyResult& result, const std::vector<RouteFormat>& formats,
                                       const std::string& directory, const ExportOptions& options)
 {
-    Route full = routeFromResult(result, result.strategy, options.departureTimeIso);
+    Route full = routeFromResult(result, result.name(), options.departureTimeIso);
     full.ship = options.shipName;
     full.provenance.insert(full.provenance.end(), options.provenance.begin(), options.provenance.end());
     ReductionSettings reduction = options.reduction;
@@ -50,7 +50,7 @@ std::vector<std::string> exportResult(const StrategyResult& result, const std::v
     for (RouteFormat format : formats) {
         const bool forBridge = format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11 || format == RouteFormat::Gpx;
         const std::string path =
-            (std::filesystem::path(directory) / (result.strategy + "." + routeFormatExtension(format))).string();
+            (std::filesystem::path(directory) / (result.name() + "." + routeFormatExtension(format))).string();
         files.emplace_back(path, routeToText(forBridge ? bridge : full, format, "output file '" + path + "'"));
     }
     std::vector<std::string> written;

@@ -134,10 +134,9 @@ RouteWaypoint mergedLeg(const std::vector<RouteWaypoint>& wps, std::size_t start
 
 } // namespace
 
-HeldQuantity heldQuantityOf(const std::string& strategy)
+HeldQuantity heldQuantityOf(Strategy strategy)
 {
-    return strategy == "fixed-speed" || strategy == "great-circle-fixed-speed" ? HeldQuantity::Speed
-                                                                               : HeldQuantity::Rpm;
+    return heldLevel(strategy) == HeldLevel::Speed ? HeldQuantity::Speed : HeldQuantity::Rpm;
 }
 
 Route reduceWaypoints(const Route& route, const ReductionSettings& settings)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "routefiles/Route.h"
+#include "strategy/Strategy.h"
 
 #include <string>
 
@@ -32,9 +33,9 @@ struct ReductionSettings {
     double maxLegLength_nm = 0.0;
 };
 
-/// The held quantity of a strategy by its name: Speed for "fixed-speed" and
-/// "great-circle-fixed-speed", Rpm otherwise.
-HeldQuantity heldQuantityOf(const std::string& strategy);
+/// The held quantity of a strategy: Speed for those that hold a speed
+/// (fixed-speed, great-circle-fixed-speed), Rpm otherwise.
+HeldQuantity heldQuantityOf(Strategy strategy);
 
 /// A route with the same first and last waypoints and fewer in between:
 /// runs of legs that keep course and rpm (or speed) within the tolerances become one

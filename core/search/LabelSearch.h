@@ -2,7 +2,7 @@
 
 #include "search/ArcCosts.h"
 #include "search/LagrangianBound.h"
-#include "voyage/Voyage.h"
+#include "search/SearchSettings.h"
 
 #include <functional>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "grid/RouteGrid.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
 
 #include <functional>
 #include <vector>

@@ -25,7 +25,7 @@ struct LevelSolve {
     LagrangianBound bound;
 };
 
-std::vector<double> boundSampleTimes(const Voyage& v, const Environment& env)
+std::vector<double> boundSampleTimes(const StrategySettings& v, const Environment& env)
 {
     if (!env.timeDependent())
         return {};
@@ -46,7 +46,7 @@ std::string formatNumber(double v, int decimals)
 }
 
 /// The rpm levels whose calm-water speed lies in the voyage's speed range.
-std::vector<double> usableRpmLevels(const Voyage& v)
+std::vector<double> usableRpmLevels(const StrategySettings& v)
 {
     std::vector<double> out;
     for (double rpm : v.rpm.levels()) {
@@ -59,7 +59,7 @@ std::vector<double> usableRpmLevels(const Voyage& v)
 
 class Solver {
 public:
-    Solver(const std::string& name, const StrategyContext& ctx) : name_(name), ctx_(ctx), v_(*ctx.voyage)
+    Solver(Strategy strategy, const StrategyContext& ctx) : strategy_(strategy), ctx_(ctx), v_(ctx.settings)
     {
         T_s_ = v_.timeLimit_h * 3600.0;
         boundTimes_ = boundSampleTimes(v_, *ctx.legs->environment());
@@ -123,7 +123,7 @@ public:
                       [](auto* a, auto* b) { return a->bound.lowerBound_kg < b->bound.lowerBound_kg; });
             for (size_t i = 0; i < order.size(); ++i) {
                 LevelSolve* s = order[i];
-                if (s->bound.lowerBound_kg >= incumbent * (1.0 - std::max(1e-9, v_.optimalityGap_pct / 100.0)))
+                if (s->bound.lowerBound_kg >= incumbent * (1.0 - std::max(1e-9, v_.search.optimalityGap_pct / 100.0)))
                     break;
                 report(0.6 + 0.4 * static_cast<double>(i) / static_cast<double>(order.size()));
                 LabelSearchResult found = search(*s->costs, s->bound, incumbent);
@@ -352,12 +352,12 @@ private:
     LabelSearchResult search(const ArcCosts& costs, const LagrangianBound& bound, double incumbent)
     {
         LabelSearchOptions o;
-        o.kind = v_.search;
+        o.kind = v_.search.kind;
         o.timeLimit_s = T_s_;
         o.bound = &bound;
-        o.pruneWithBound = v_.search != SearchKind::PaperAStar;
-        o.incumbent_kg = v_.search == SearchKind::PaperAStar ? kInfinity : incumbent;
-        o.relativeTolerance = v_.optimalityGap_pct / 100.0;
+        o.pruneWithBound = v_.search.kind != SearchKind::PaperAStar;
+        o.incumbent_kg = v_.search.kind == SearchKind::PaperAStar ? kInfinity : incumbent;
+        o.relativeTolerance = v_.search.optimalityGap_pct / 100.0;
         o.keepGoing = keepGoing();
         LabelSearchResult r = labelSearch(costs, o);
         expanded_ += r.expanded;
@@ -365,7 +365,7 @@ private:
             throw SolveCancelled{};
         if (r.exhausted)
             exhausted_ = true;
-        if (v_.search == SearchKind::PaperAStar && r.found && r.fuel_kg >= incumbent)
+        if (v_.search.kind == SearchKind::PaperAStar && r.found && r.fuel_kg >= incumbent)
             r.found = false; // the paper's search only replaces a worse answer
         return r;
     }
@@ -392,7 +392,7 @@ private:
     StrategyResult emptyResult() const
     {
         StrategyResult r;
-        r.strategy = name_;
+        r.strategy = strategy_;
         return r;
     }
 
@@ -469,9 +469,9 @@ private:
                               " legs: outside the range where Kwon's method is stated valid");
     }
 
-    std::string name_;
+    Strategy strategy_;
     const StrategyContext& ctx_;
-    const Voyage& v_;
+    const StrategySettings& v_;
     double T_s_ = 0.0;
     bool timeDependent_ = false;
     std::vector<double> boundTimes_;
@@ -490,25 +490,26 @@ private:
 
 } // namespace
 
-StrategyResult solveStrategy(const std::string& strategy, const StrategyContext& ctx, const SolvedPath* seed,
+StrategyResult solveStrategy(Strategy strategy, const StrategyContext& ctx, const SolvedPath* seed,
                              SolvedPath* solved)
 {
     const auto start = std::chrono::steady_clock::now();
     Solver s(strategy, ctx);
     StrategyResult r;
-    if (strategy == "fixed-speed")
-        r = s.fixedLevel(Held::Speed, *ctx.routeGraph, true);
-    else if (strategy == "fixed-rpm")
-        r = s.fixedLevel(Held::Rpm, *ctx.routeGraph, true);
-    else if (strategy == "great-circle-fixed-speed")
-        r = s.fixedLevel(Held::Speed, *ctx.greatCircleGraph, false);
-    else if (strategy == "great-circle-fixed-rpm")
-        r = s.fixedLevel(Held::Rpm, *ctx.greatCircleGraph, false);
-    else if (strategy == "variable-rpm")
+    const bool onGreatCircle = isGreatCircle(strategy);
+    const RouteGraph& graph = onGreatCircle ? *ctx.greatCircleGraph : *ctx.routeGraph;
+    switch (heldLevel(strategy)) {
+    case HeldLevel::Speed:
+        r = s.fixedLevel(Held::Speed, graph, !onGreatCircle);
+        break;
+    case HeldLevel::Rpm:
+        r = s.fixedLevel(Held::Rpm, graph, !onGreatCircle);
+        break;
+    case HeldLevel::VariesRpm:
         r = s.variableRpm(seed, solved);
-    else
-        throw InputError("strategies: unknown strategy '" + strategy + "'");
-    if (strategy != "variable-rpm")
+        break;
+    }
+    if (heldLevel(strategy) != HeldLevel::VariesRpm)
         s.exportPath(solved);
     r.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return r;

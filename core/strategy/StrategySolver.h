@@ -1,9 +1,9 @@
 #pragma once
 
-#include "plan/Plan.h"
+#include "strategy/StrategyResult.h"
 #include "search/RouteGraph.h"
-#include "strategy/LegModel.h"
-#include "voyage/Voyage.h"
+#include "sailing/LegModel.h"
+#include "strategy/StrategySettings.h"
 
 #include <functional>
 #include <string>
@@ -17,7 +17,7 @@ struct SolveCancelled {};
 /// What every strategy solve needs. The graphs and the leg model are built
 /// once per voyage and shared.
 struct StrategyContext {
-    const Voyage* voyage = nullptr;
+    StrategySettings settings;
     const LegModel* legs = nullptr;
     const RouteGraph* routeGraph = nullptr;        ///< the full grid
     const RouteGraph* greatCircleGraph = nullptr;  ///< lateral 0 only
@@ -34,10 +34,10 @@ struct SolvedPath {
     double fuel_kg = 0.0;
 };
 
-/// Solves one of allStrategyNames() exactly over its discretisation.
+/// Solves one strategy exactly over its discretisation.
 /// `seed`, when given, is a feasible variable-rpm path (the fixed-rpm
 /// answer), so variable-rpm can never come out worse than fixed-rpm.
-StrategyResult solveStrategy(const std::string& strategy, const StrategyContext& context,
+StrategyResult solveStrategy(Strategy strategy, const StrategyContext& context,
                              const SolvedPath* seed = nullptr, SolvedPath* solved = nullptr);
 
 } // namespace passage::core

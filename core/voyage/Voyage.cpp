@@ -4,28 +4,46 @@
 
 namespace passage::core {
 
-std::vector<double> Range::levels() const
-{
-    std::vector<double> out;
-    if (step <= 0.0)
-        return out;
-    const long count = static_cast<long>(std::floor((max - min) / step + 1e-9));
-    for (long i = 0; i <= count; ++i)
-        out.push_back(std::round((min + step * static_cast<double>(i)) * 1e9) / 1e9);
-    return out;
-}
 
-const std::vector<std::string>& allStrategyNames()
+std::vector<Strategy> allStrategies()
 {
-    static const std::vector<std::string> names{"fixed-speed", "fixed-rpm", "variable-rpm", "great-circle-fixed-speed",
-                                                "great-circle-fixed-rpm"};
-    return names;
+    std::vector<Strategy> out;
+    for (const auto& info : kStrategies)
+        out.push_back(info.strategy);
+    return out;
 }
 
 std::string_view EnvironmentSettings::sourceName() const
 {
     static constexpr std::string_view names[] = {"paper", "calm", "files"};
     return names[field.index()];
+}
+
+StrategySettings Voyage::strategySettings() const
+{
+    StrategySettings s;
+    s.timeLimit_h = timeLimit_h;
+    s.speed_kn = speed_kn;
+    s.rpm = rpm;
+    s.ship = ship;
+    s.search = {search, optimalityGap_pct};
+    s.limits = limits;
+    return s;
+}
+
+LegModelSettings Voyage::legModelSettings() const
+{
+    LegModelSettings s;
+    s.ship = ship;
+    s.speedLoss = speedLoss;
+    s.currentModel = currentModel;
+    s.powerModel = powerModel;
+    s.sfoc_g_per_kWh = sfoc_g_per_kWh;
+    s.rpmMin = rpm.min;
+    s.rpmMax = rpm.max;
+    s.fixedSpeedClampAtRpmLimit = fixedSpeedClampAtRpmLimit;
+    s.limits = limits;
+    return s;
 }
 
 std::string Voyage::departureTimeText() const { return departureTime ? formatUtcTime(*departureTime) : std::string(); }

@@ -1,8 +1,13 @@
 #pragma once
 
 #include "environment/Environment.h"
+#include "grid/GridSettings.h"
+#include "sailing/SailingSettings.h"
+#include "search/SearchSettings.h"
 #include "geo/LatLon.h"
 #include "ship/ShipModel.h"
+#include "strategy/Strategy.h"
+#include "strategy/StrategySettings.h"
 #include "util/UtcTime.h"
 #include "voyage/EnvironmentSettings.h"
 
@@ -19,53 +24,6 @@ struct Port {
     LatLon position;
 };
 
-struct Range {
-    double min = 0.0;
-    double max = 0.0;
-    double step = 0.0;
-    /// The levels min, min+step, ..., max (max included when it falls on a step
-    /// within 1e-9 of it).
-    std::vector<double> levels() const;
-};
-
-struct GridSettings {
-    int stages = 40;
-    int lateralNodes = 10;          ///< per side of the great circle
-    double lateralSpacing_nm = 30.0;
-    int maxLateralStep = 2;
-};
-
-enum class WeatherDirection { Head, Bow, Beam, Quarter, Following, Data };
-enum class CurrentModel { Exact, PaperLinear };
-enum class PowerModel { Propeller, Paper };
-enum class SearchKind { AStar, Dijkstra, PaperAStar };
-
-struct SpeedLossSettings {
-    double cformK = 2.7;
-    /// Head seas (the presets) unless the voyage says otherwise; "data"
-    /// when the environment is forecast files and the voyage does not say.
-    WeatherDirection weatherDirection = WeatherDirection::Head;
-    bool clipGain = false;
-};
-
-/// Hard limits of the sea a leg may be sailed in (absent = no limit). A leg
-/// that meets more than a limit at any of its sample points is not used.
-struct SeaLimits {
-    std::optional<double> maxBeaufort;
-    std::optional<double> maxWaveHeight_m;
-    bool any() const { return maxBeaufort.has_value() || maxWaveHeight_m.has_value(); }
-    /// Which limits the conditions break: bit 0 max BN, bit 1 max wave
-    /// height; 0 when none. Unknown values (NaN) break nothing.
-    int broken(const Conditions& c) const
-    {
-        int bits = 0;
-        if (maxBeaufort && c.beaufort > *maxBeaufort + 1e-9)
-            bits |= 1;
-        if (maxWaveHeight_m && c.waveHeight_m > *maxWaveHeight_m)
-            bits |= 2;
-        return bits;
-    }
-};
 
 /// A validated voyage: every field in range. Units as named.
 struct Voyage {
@@ -74,7 +32,7 @@ struct Voyage {
     Port arrival;
     double timeLimit_h = 240.0;
     ShipModel ship;
-    std::vector<std::string> strategies;
+    std::vector<Strategy> strategies;   ///< in the order asked; all when the file does not say
     Range speed_kn{17.0, 25.0, 0.1};
     Range rpm{65.0, 90.0, 0.5};
     GridSettings grid;
@@ -101,12 +59,16 @@ struct Voyage {
     double landSafetyDistance_nm = 0.0;
     SeaLimits limits;
 
+    /// What StrategySolver reads: time limit, speed and rpm ranges, ship, search, limits.
+    StrategySettings strategySettings() const;
+    /// What LegModel reads: ship, speed loss, current and power models, rpm range, limits.
+    LegModelSettings legModelSettings() const;
     /// departureTime as "YYYY-MM-DDTHH:MM:SSZ", empty when not given.
     std::string departureTimeText() const;
 };
 
-/// All strategy names, in the order results are reported.
-const std::vector<std::string>& allStrategyNames();
+/// All strategies, in the order results are reported.
+std::vector<Strategy> allStrategies();
 
 /// Names of the built-in presets ("paper", "paper-smooth").
 std::vector<std::string> voyagePresetNames();

@@ -442,19 +442,16 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
         if (!s.is_array() || s.empty())
             r.fail("strategies", "expected a non-empty array of strategy names");
         for (const auto& name : s) {
-            const auto& all = allStrategyNames();
-            if (!name.is_string() || std::find(all.begin(), all.end(), name.get<std::string>()) == all.end()) {
-                std::string list;
-                for (const auto& n : all)
-                    list += (list.empty() ? "" : ", ") + n;
-                r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + list);
-            }
-            if (std::find(v.strategies.begin(), v.strategies.end(), name.get<std::string>()) != v.strategies.end())
+            const std::optional<Strategy> strategy =
+                name.is_string() ? strategyFromName(name.get<std::string>()) : std::nullopt;
+            if (!strategy)
+                r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + allStrategyNamesText());
+            if (std::find(v.strategies.begin(), v.strategies.end(), *strategy) != v.strategies.end())
                 r.fail("strategies", "strategy " + name.dump() + " listed twice");
-            v.strategies.push_back(name.get<std::string>());
+            v.strategies.push_back(*strategy);
         }
     } else {
-        v.strategies = allStrategyNames();
+        v.strategies = allStrategies();
     }
     if (r.has("speed_kn"))
         v.speed_kn = readRange(r.object("speed_kn"), v.speed_kn, 0.1, 60.0);
@@ -525,7 +522,10 @@ nlohmann::json voyageToJson(const Voyage& v)
     j["arrival"] = {{"name", v.arrival.name}, {"lat", v.arrival.position.lat_deg}, {"lon", v.arrival.position.lon_deg}};
     j["time_limit_h"] = v.timeLimit_h;
     j["ship"] = shipToJson(v.ship);
-    j["strategies"] = v.strategies;
+    nlohmann::json strategies = nlohmann::json::array();
+    for (Strategy s : v.strategies)
+        strategies.push_back(std::string(strategyName(s)));
+    j["strategies"] = strategies;
     j["speed_kn"] = {{"min", v.speed_kn.min}, {"max", v.speed_kn.max}, {"step", v.speed_kn.step}};
     j["rpm"] = {{"min", v.rpm.min}, {"max", v.rpm.max}, {"step", v.rpm.step}};
     j["grid"] = {{"stages", v.grid.stages},
@@ -567,7 +567,7 @@ nlohmann::json voyagePresetJson(const std::string& name)
     v.preset = name;
     v.departure = {"Tokyo", {34.80, 140.20}};
     v.arrival = {"San Francisco", {37.75, -122.70}};
-    v.strategies = allStrategyNames();
+    v.strategies = allStrategies();
     if (name == "paper-smooth") {
         v.speedLoss.cformK = 22.0;
         std::get<PaperFieldSettings>(v.environment.field).bnAngleUnit = AngleUnit::Degrees;

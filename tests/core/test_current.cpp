@@ -1,5 +1,6 @@
 #include "environment/PaperEnvironment.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
+#include "voyage/Voyage.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@ LegModel model(CurrentModel c)
 {
     Voyage v;
     v.currentModel = c;
-    return LegModel(v, std::make_shared<CalmEnvironment>());
+    return LegModel(v.legModelSettings(), std::make_shared<CalmEnvironment>());
 }
 } // namespace
 

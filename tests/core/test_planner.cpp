@@ -22,7 +22,7 @@ std::map<std::string, StrategyResult> byName(const Plan& p)
 {
     std::map<std::string, StrategyResult> m;
     for (const auto& r : p.results)
-        m[r.strategy] = r;
+        m[r.name()] = r;
     return m;
 }
 
@@ -84,7 +84,7 @@ TEST(Planner, LegsChainAcrossTheAntimeridian)
             EXPECT_GE(l.rpm, 65.0 - 1e-9);
             EXPECT_LE(l.rpm, 90.0 + 1e-9);
         }
-        EXPECT_EQ(crossings, 1) << res.strategy;
+        EXPECT_EQ(crossings, 1) << res.name();
         EXPECT_NEAR(t, res.eta_h, 1e-6);
         EXPECT_NEAR(fuel, res.fuel_t, 1e-6);
     }

@@ -4,7 +4,8 @@
 #include "search/ArcCosts.h"
 #include "search/LabelSearch.h"
 #include "search/LagrangianBound.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
+#include "voyage/Voyage.h"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ std::unique_ptr<Case> smallCase(double timeLimit_h)
     c->env = std::make_shared<PaperEnvironment>(PaperEnvironment::Settings{});
     c->grid = std::make_unique<RouteGrid>(c->voyage.departure.position, c->voyage.arrival.position, c->voyage.grid);
     c->graph = std::make_unique<RouteGraph>(*c->grid, 1);
-    c->legs = std::make_unique<LegModel>(c->voyage, c->env);
+    c->legs = std::make_unique<LegModel>(c->voyage.legModelSettings(), c->env);
     c->rpm = {66.0, 72.0, 78.0, 84.0};
     const auto* legs = c->legs.get();
     const auto levels = c->rpm;

@@ -26,7 +26,7 @@ Leg leg(LatLon from, LatLon to, double start_h, double duration_h, double rpm)
 StrategyResult lRoute()
 {
     StrategyResult r;
-    r.strategy = "variable-rpm";
+    r.strategy = Strategy::VariableRpm;
     r.feasible = true;
     r.legs = {leg({0.0, 0.0}, {0.0, 1.0}, 0.0, 10.0, 70.0), leg({0.0, 1.0}, {1.0, 1.0}, 10.0, 5.0, 80.0)};
     r.eta_h = 15.0;

@@ -40,7 +40,7 @@ void expectAtSea(const StrategyResult& r)
 {
     for (const Leg& leg : r.legs)
         EXPECT_FALSE(naturalEarth().segmentCrossesLand(leg.from, leg.to, 0.0))
-            << r.strategy << ": leg " << leg.from.lat_deg << "," << leg.from.lon_deg << " -> " << leg.to.lat_deg << ","
+            << r.name() << ": leg " << leg.from.lat_deg << "," << leg.from.lon_deg << " -> " << leg.to.lat_deg << ","
             << leg.to.lon_deg << " touches land";
 }
 
@@ -88,9 +88,9 @@ TEST(ForecastRouting, ANarrowCorridorSaysSoInEveryResult)
     const Plan plan = Planner(voyageFromJson(j, "narrow")).run();
     ASSERT_EQ(plan.results.size(), 3u);
     for (const auto& r : plan.results) {
-        EXPECT_FALSE(r.feasible) << r.strategy;
+        EXPECT_FALSE(r.feasible) << r.name();
         EXPECT_NE(r.infeasibleReason.find("no sea route within ±20 nm of the great circle"), std::string::npos)
-            << r.strategy << ": " << r.infeasibleReason;
+            << r.name() << ": " << r.infeasibleReason;
         EXPECT_NE(r.infeasibleReason.find("grid.lateral_nodes"), std::string::npos);
     }
 }
@@ -126,7 +126,7 @@ TEST(ForecastRouting, PaperCaseWithLandOnHasAllFiveResultsFeasible)
     const Plan plan = Planner(v).run();
     ASSERT_EQ(plan.results.size(), 5u);
     for (const auto& r : plan.results) {
-        EXPECT_TRUE(r.feasible) << r.strategy << ": " << r.infeasibleReason;
+        EXPECT_TRUE(r.feasible) << r.name() << ": " << r.infeasibleReason;
         expectAtSea(r);
     }
     bool landNote = false;
@@ -166,7 +166,7 @@ TEST(ForecastRouting, BeaufortLimitClosesLegsAndSaysHowMany)
     EXPECT_EQ(note.find("excludes 0 "), std::string::npos) << note;
     for (const auto& r : plan.results)
         for (const Leg& leg : r.legs)
-            EXPECT_LE(leg.beaufort, 5.0) << r.strategy;
+            EXPECT_LE(leg.beaufort, 5.0) << r.name();
     // Without the limit the paper routes do meet BN 6.
     const Plan free = Planner(voyageFromJson(voyagePresetJson("paper"), "paper")).run();
     double highest = 0.0;

@@ -7,7 +7,7 @@
 #include "geo/Geodesy.h"
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
 #include "voyage/Voyage.h"
 
 #include <gtest/gtest.h>
@@ -191,8 +191,8 @@ TEST(ForecastRouting, WaveHeightLimitSendsTheRouteRoundHigherSeas)
     EXPECT_TRUE(noteContaining(after, "limit max_wave_height_m 5.0: excludes 0 ").empty());
     expectReportAroundThePatch(after);
     for (const auto& r : after.results) {
-        SCOPED_TRACE(r.strategy);
-        if (r.strategy.rfind("great-circle", 0) == 0) {
+        SCOPED_TRACE(r.name());
+        if (isGreatCircle(r.strategy)) {
             // The great circle's legs through the patch are closed: no way round on it.
             EXPECT_FALSE(r.feasible);
             EXPECT_NE(r.infeasibleReason.find("no route can be sailed"), std::string::npos) << r.infeasibleReason;
@@ -217,12 +217,12 @@ TEST(ForecastRouting, WaveHeightLimitBelowTheCalmSeaClosesEveryLeg)
     const Plan plan = Planner(voyageFromJson(j, "limit 0.5 m")).run();
     ASSERT_EQ(plan.results.size(), allStrategyNames().size());
     for (const auto& r : plan.results) {
-        EXPECT_FALSE(r.feasible) << r.strategy;
+        EXPECT_FALSE(r.feasible) << r.name();
         EXPECT_NE(r.infeasibleReason.find("no route can be sailed"), std::string::npos)
-            << r.strategy << ": " << r.infeasibleReason;
+            << r.name() << ": " << r.infeasibleReason;
         // The reason names the limit that is set, the likely culprit.
         EXPECT_NE(r.infeasibleReason.find("within the limits (max_wave_height_m 0.5)"), std::string::npos)
-            << r.strategy << ": " << r.infeasibleReason;
+            << r.name() << ": " << r.infeasibleReason;
     }
     // Every leg of the grid is closed: "excludes N of N legs".
     const std::string note = noteContaining(plan, "limit max_wave_height_m 0.5");

@@ -114,7 +114,10 @@ inline StrategyResult resultAlong(const std::vector<LatLon>& points, const std::
                                   const std::string& strategy)
 {
     StrategyResult r;
-    r.strategy = strategy;
+    // A name that is none of the strategies stands for an imported route.
+    r.strategy = strategyFromName(strategy).value_or(Strategy::FixedRpm);
+    if (!strategyFromName(strategy))
+        r.importedName = strategy;
     r.feasible = true;
     double t_h = 0.0, fuel_t = 0.0, distance_nm = 0.0;
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {

@@ -232,7 +232,7 @@ TEST(AtomicWrites, ExportResultWritesNothingWhenItCannotWriteEverything)
     const StrategyResult plan = tokyoToSanFrancisco();
     EXPECT_THROW(exportResult(plan, {RouteFormat::Gpx, RouteFormat::Rtz10, RouteFormat::Rtz11}, dir.path()), InputError);
     StrategyResult infeasible;
-    infeasible.strategy = "fixed-speed";
+    infeasible.strategy = Strategy::FixedSpeed;
     infeasible.infeasibleReason = "time limit";
     EXPECT_THROW(exportResult(infeasible, {RouteFormat::Gpx}, dir.path()), InputError);
     ExportOptions badTime;

@@ -50,7 +50,7 @@ TEST(RouteFromResult, OneWaypointPerLegEndWithScheduleAndLegValues)
     EXPECT_EQ(*route.waypoints.front().etaUtc, "2026-12-14T18:00:00Z");
     // 10.5 h after an 18:00 departure is 04:30 the next day.
     StrategyResult equator;
-    equator.strategy = "fixed-speed";
+    equator.strategy = Strategy::FixedSpeed;
     Leg leg;
     leg.from = {0.0, 10.0};
     leg.to = {0.0, 13.0};
@@ -66,7 +66,7 @@ TEST(RouteFromResult, OneWaypointPerLegEndWithScheduleAndLegValues)
 TEST(RouteFromResult, RejectsEmptyResultsAndBadDepartureTimes)
 {
     StrategyResult empty;
-    empty.strategy = "fixed-speed";
+    empty.strategy = Strategy::FixedSpeed;
     EXPECT_THROW(routeFromResult(empty, "r", ""), InputError);
     EXPECT_THROW(routeFromResult(tokyoToSanFrancisco(), "r", "14/12/2026 18:00"), InputError);
     EXPECT_FALSE(routeFromResult(tokyoToSanFrancisco(), "r", "").waypoints[3].etaUtc);

@@ -158,9 +158,9 @@ TEST(WaypointReduction, FixedSpeedPlansHoldSpeedNotRpm)
     }
     plan.eta_h = t_h;
     const Route full = routeFromResult(plan, "fs", "");
-    EXPECT_EQ(heldQuantityOf("fixed-speed"), HeldQuantity::Speed);
-    EXPECT_EQ(heldQuantityOf("great-circle-fixed-speed"), HeldQuantity::Speed);
-    EXPECT_EQ(heldQuantityOf("variable-rpm"), HeldQuantity::Rpm);
+    EXPECT_EQ(heldQuantityOf(Strategy::FixedSpeed), HeldQuantity::Speed);
+    EXPECT_EQ(heldQuantityOf(Strategy::GreatCircleFixedSpeed), HeldQuantity::Speed);
+    EXPECT_EQ(heldQuantityOf(Strategy::VariableRpm), HeldQuantity::Rpm);
 
     EXPECT_GT(reduceWaypoints(full).waypoints.size(), 30u);  // by rpm, almost nothing merges
     ReductionSettings bySpeed;

@@ -78,7 +78,7 @@ TEST(MainWindow, OptimiseFillsTablesWithTheCoresResults)
         const core::StrategyResult& r = expected.results[std::size_t(row)];
         for (int c = 0; c < ResultsPanel::ColumnCount; ++c)
             EXPECT_EQ(table->item(row, c)->text(), ResultsPanel::cellText(r, ResultsPanel::Column(c)))
-                << r.strategy << " column " << c;
+                << r.name() << " column " << c;
         if (r.feasible) {
             EXPECT_NEAR(table->item(row, ResultsPanel::Fuel)->text().toDouble(), r.fuel_t, 0.05 + 1e-9);
             EXPECT_NEAR(table->item(row, ResultsPanel::Eta)->text().toDouble(), r.eta_h, 0.05 + 1e-9);
@@ -96,7 +96,7 @@ TEST(MainWindow, OptimiseFillsTablesWithTheCoresResults)
 
     // Choosing another row selects that route on the map.
     table->selectRow(1);
-    EXPECT_EQ(w.map()->scene().selectedStrategy, expected.results[1].strategy);
+    EXPECT_EQ(w.map()->scene().selectedStrategy, expected.results[1].name());
 
     // Changing the voyage afterwards marks the results stale.
     typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("260"));

@@ -59,7 +59,7 @@ double coreEvaluation_t(const core::Voyage& voyage, const QString& path)
     std::vector<core::LatLon> track;
     for (const auto& wp : route.waypoints)
         track.push_back(wp.position);
-    return core::evaluateRoute(voyage, track, "variable-rpm", core::makeEnvironment(voyage)).fuel_t;
+    return core::evaluateRoute(voyage, track, core::Strategy::VariableRpm, core::makeEnvironment(voyage)).fuel_t;
 }
 
 /// Pixels close to the imported routes' orange.

@@ -1,4 +1,4 @@
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
 
 #include "geo/Geodesy.h"
 
@@ -89,7 +89,7 @@ LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPer
     return g;
 }
 
-LegModel::LegModel(const Voyage& v, EnvironmentPtr environment)
+LegModel::LegModel(const LegModelSettings& v, EnvironmentPtr environment)
     : ship_(v.ship),
       loss_{v.speedLoss.cformK, v.speedLoss.clipGain},
       environment_(std::move(environment)),
@@ -97,8 +97,8 @@ LegModel::LegModel(const Voyage& v, EnvironmentPtr environment)
       currentModel_(v.currentModel),
       powerModel_(v.powerModel),
       sfoc_g_per_kWh_(v.sfoc_g_per_kWh),
-      rpsMin_(v.rpm.min / 60.0),
-      rpsMax_(v.rpm.max / 60.0),
+      rpsMin_(v.rpmMin / 60.0),
+      rpsMax_(v.rpmMax / 60.0),
       clampAtRpmLimit_(v.fixedSpeedClampAtRpmLimit),
       limits_(v.limits)
 {

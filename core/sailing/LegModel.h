@@ -3,7 +3,7 @@
 #include "environment/Environment.h"
 #include "ship/ShipModel.h"
 #include "ship/SpeedLoss.h"
-#include "voyage/Voyage.h"
+#include "sailing/SailingSettings.h"
 
 #include <vector>
 
@@ -53,7 +53,7 @@ struct LegOutcome {
 /// power and fuel, per model.md §2-4. Immutable; thread-safe.
 class LegModel {
 public:
-    LegModel(const Voyage& voyage, EnvironmentPtr environment);
+    LegModel(const LegModelSettings& settings, EnvironmentPtr environment);
 
     /// Sail the leg at a fixed propeller speed (fixed-rpm and variable-rpm).
     LegOutcome atRps(const LegGeometry& leg, double rps, double departure_s) const;

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "sailing/SailingSettings.h"
+#include "search/SearchSettings.h"
+#include "ship/ShipModel.h"
+
+#include <vector>
+
+namespace passage::core {
+
+/// A range of speed or rpm levels of the voyage file: {"min", "max", "step"}.
+struct Range {
+    double min = 0.0;
+    double max = 0.0;
+    double step = 0.0;
+    /// The levels min, min+step, ..., max (max included when it falls on a step
+    /// within 1e-9 of it).
+    std::vector<double> levels() const;
+};
+
+/// What a strategy solve reads from the voyage.
+struct StrategySettings {
+    double timeLimit_h = 240.0;
+    Range speed_kn{17.0, 25.0, 0.1};
+    Range rpm{65.0, 90.0, 0.5};
+    ShipModel ship;
+    SearchSettings search;
+    SeaLimits limits;
+};
+
+} // namespace passage::core
