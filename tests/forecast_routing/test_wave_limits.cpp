@@ -215,7 +215,7 @@ TEST(ForecastRouting, WaveHeightLimitBelowTheCalmSeaClosesEveryLeg)
     nlohmann::json j = voyageOver(writeSea("below_calm"));
     j["limits"] = {{"max_wave_height_m", 0.5}}; // the calm sea is 1 m
     const Plan plan = Planner(voyageFromJson(j, "limit 0.5 m")).run();
-    ASSERT_EQ(plan.results.size(), allStrategyNames().size());
+    ASSERT_EQ(plan.results.size(), kStrategies.size());
     for (const auto& r : plan.results) {
         EXPECT_FALSE(r.feasible) << r.name();
         EXPECT_NE(r.infeasibleReason.find("no route can be sailed"), std::string::npos)

@@ -105,7 +105,7 @@ TEST(RouteImport, PlansOwnFixedRpmRouteComesBackAsARowAndALayer)
     ASSERT_EQ(w.importedResults().size(), 1U);
     const core::StrategyResult& imported = *w.importedResults().front();
     const QString label = QStringLiteral("imported: fixed-rpm.geojson");
-    EXPECT_EQ(QString::fromStdString(imported.strategy), label);
+    EXPECT_EQ(QString::fromStdString(imported.name()), label);
     ASSERT_TRUE(imported.feasible) << imported.infeasibleReason;
 
     // The table row: core's own evaluation of the same track.
