@@ -530,7 +530,7 @@ void MainWindow::showPlan()
         if (!plan_ && importVoyage_)
             shown->voyage = *importVoyage_;
         // Relative fuel as in the plan: against its great circle at fixed rpm.
-        const core::StrategyResult* reference = shown->find("great-circle-fixed-rpm");
+        const core::StrategyResult* reference = shown->find(core::Strategy::GreatCircleFixedRpm);
         const double referenceFuel_t =
             reference && reference->feasible ? reference->fuel_t : std::numeric_limits<double>::quiet_NaN();
         for (const auto& r : imported_) {

@@ -135,3 +135,22 @@ TEST(UtcTimeParser, OneParserForVoyagesRouteFilesAndForecasts)
     EXPECT_FALSE(parseUtcTime("2026-06-01T00:00+2:00"));
     EXPECT_FALSE(parseUtcTime("2026-06-01T00:00:00+24:00"));
 }
+
+TEST(StrategyTable, NamesReadBackAndTheVoyageKeepsTheOrderAsked)
+{
+    for (const auto& info : kStrategies) {
+        EXPECT_EQ(strategyFromName(info.name), info.strategy) << info.name;
+        EXPECT_EQ(isGreatCircle(info.strategy), info.name.rfind("great-circle", 0) == 0) << info.name;
+    }
+    EXPECT_EQ(heldLevel(Strategy::GreatCircleFixedSpeed), HeldLevel::Speed);
+    EXPECT_EQ(heldLevel(Strategy::FixedRpm), HeldLevel::Rpm);
+    EXPECT_EQ(heldLevel(Strategy::VariableRpm), HeldLevel::VariesRpm);
+    EXPECT_FALSE(strategyFromName("fastest"));
+    nlohmann::json j = voyagePresetJson("paper");
+    j["strategies"] = {"variable-rpm", "great-circle-fixed-speed"};
+    const Voyage v = voyageFromJson(j, "v.json");
+    EXPECT_EQ(v.strategies, (std::vector<Strategy>{Strategy::VariableRpm, Strategy::GreatCircleFixedSpeed}));
+    EXPECT_EQ(voyageToJson(v)["strategies"], j["strategies"]);
+    j["strategies"] = {"fixed-rpm", "fixed-rpm"};
+    EXPECT_NE(errorOf(j).find("strategies: strategy \"fixed-rpm\" listed twice"), std::string::npos) << errorOf(j);
+}
