@@ -2,7 +2,7 @@
 // marks the departure that burns least, per strategy (core/plan/Sweep).
 #include "cli/Commands.h"
 
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "plan/Sweep.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"

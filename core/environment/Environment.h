@@ -2,7 +2,7 @@
 
 #include "environment/ForecastRole.h"
 #include "environment/GriddedField.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "geo/LatLon.h"
 
 #include <cmath>

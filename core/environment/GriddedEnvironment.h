@@ -3,7 +3,7 @@
 #include "environment/Environment.h"
 #include "environment/ForecastRole.h"
 #include "environment/GriddedField.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 
 #include <nlohmann/json_fwd.hpp>
 

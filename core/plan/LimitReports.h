@@ -3,7 +3,7 @@
 #include "environment/Environment.h"
 #include "plan/Plan.h"
 #include "search/RouteGraph.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
 #include "voyage/Voyage.h"
 
 #include <string>

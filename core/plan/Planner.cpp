@@ -4,10 +4,18 @@
 
 namespace passage::core {
 
-const StrategyResult* Plan::find(const std::string& strategy) const
+const StrategyResult* Plan::find(Strategy strategy) const
 {
     for (const auto& r : results)
-        if (r.strategy == strategy)
+        if (r.importedName.empty() && r.strategy == strategy)
+            return &r;
+    return nullptr;
+}
+
+const StrategyResult* Plan::find(const std::string& name) const
+{
+    for (const auto& r : results)
+        if (r.name() == name)
             return &r;
     return nullptr;
 }

@@ -8,7 +8,7 @@
 #include "plan/LimitReports.h"
 #include "plan/StrategyRuns.h"
 #include "ship/FittedRangeCheck.h"
-#include "strategy/LegModel.h"
+#include "sailing/LegModel.h"
 #include "util/Error.h"
 #include "util/NumberFormat.h"
 

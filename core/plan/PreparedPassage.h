@@ -1,7 +1,7 @@
 #pragma once
 
 #include "environment/Environment.h"
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "grid/RouteGrid.h"
 #include "land/LandMask.h"
 #include "plan/Plan.h"

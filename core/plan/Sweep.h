@@ -1,7 +1,7 @@
 #pragma once
 // A sweep: one voyage planned for a row of departure times over one prepared
 // passage, and the departure that burns least, per strategy.
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "plan/Plan.h"
 #include "plan/PreparedPassage.h"
 #include "voyage/Voyage.h"

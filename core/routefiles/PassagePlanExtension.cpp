@@ -1,6 +1,6 @@
 #include "routefiles/PassagePlanExtension.h"
 
-#include "routefiles/IsoTime.h"
+#include "util/UtcTime.h"
 #include "routefiles/PassageNamespace.h"
 #include "routefiles/XmlWriter.h"
 #include "util/Error.h"
@@ -36,7 +36,7 @@ void readPassagePlan(const XmlDocument& doc, const xmlNode* container, Route& ro
         route.strategy = attributeText(plan, "strategy").value_or(route.strategy);
         route.ship = attributeText(plan, "ship").value_or(route.ship);
         if (const std::optional<std::string> departure = attributeText(plan, "departureTime")) {
-            if (!parseIsoTime_s(*departure))
+            if (!parseUtcTime(*departure))
                 throw InputError(doc.place(plan) + "passage plan extension: departureTime '" + *departure +
                                  "', expected an ISO 8601 date and time such as 2026-12-14T18:00:00Z");
             route.departureTimeIso = *departure;

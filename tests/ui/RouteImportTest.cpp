@@ -59,7 +59,7 @@ double coreEvaluation_t(const core::Voyage& voyage, const QString& path)
     std::vector<core::LatLon> track;
     for (const auto& wp : route.waypoints)
         track.push_back(wp.position);
-    return core::evaluateRoute(voyage, track, "variable-rpm", core::makeEnvironment(voyage)).fuel_t;
+    return core::evaluateRoute(voyage, track, core::Strategy::VariableRpm, core::makeEnvironment(voyage)).fuel_t;
 }
 
 /// Pixels close to the imported routes' orange.
@@ -98,14 +98,14 @@ TEST(RouteImport, PlansOwnFixedRpmRouteComesBackAsARowAndALayer)
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     const QString path = dir.filePath(QStringLiteral("fixed-rpm.geojson"));
-    core::writeRoute(core::routeFromResult(*fixed, "fixed-rpm", plan->voyage.departureTime), core::RouteFormat::GeoJson,
+    core::writeRoute(core::routeFromResult(*fixed, "fixed-rpm", plan->voyage.departureTimeText()), core::RouteFormat::GeoJson,
                      path.toStdString());
 
     ASSERT_TRUE(importAndWait(w, path)) << w.lastError().toStdString();
     ASSERT_EQ(w.importedResults().size(), 1U);
     const core::StrategyResult& imported = *w.importedResults().front();
     const QString label = QStringLiteral("imported: fixed-rpm.geojson");
-    EXPECT_EQ(QString::fromStdString(imported.strategy), label);
+    EXPECT_EQ(QString::fromStdString(imported.name()), label);
     ASSERT_TRUE(imported.feasible) << imported.infeasibleReason;
 
     // The table row: core's own evaluation of the same track.

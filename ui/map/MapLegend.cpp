@@ -1,6 +1,6 @@
 #include "map/MapLegend.h"
 
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "map/MapStyle.h"
 
 #include <QFont>
@@ -218,18 +218,18 @@ std::vector<StrokeEntry> routeEntries(const MapScene& scene)
     for (const core::StrategyResult& r : scene.plan->results) {
         if (!r.feasible || r.legs.empty())
             continue;
-        const bool imported = MapStyle::isImportedStrategy(r.strategy);
+        const bool imported = MapStyle::isImportedStrategy(r.name());
         if (!(imported ? scene.layers.importedRoutes : scene.layers.routes))
             continue;
-        const bool selected = r.strategy == scene.selectedStrategy;
-        if (MapStyle::isGreatCircleStrategy(r.strategy) && !selected)
+        const bool selected = r.name() == scene.selectedStrategy;
+        if (MapStyle::isGreatCircleStrategy(r.name()) && !selected)
             continue;
-        QString label = MapStyle::strategyLabel(r.strategy);
+        QString label = MapStyle::strategyLabel(r.name());
         if (std::isfinite(r.fuel_t))
             label += QStringLiteral("  %1 t").arg(r.fuel_t, 0, 'f', 1);
         if (selected)
             label += QStringLiteral(" (selected)");
-        entries.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.strategy), false,
+        entries.push_back({label, selected ? MapStyle::selectedRoute() : MapStyle::strategyColour(r.name()), false,
                            imported});
     }
     return entries;

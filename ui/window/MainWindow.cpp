@@ -1,6 +1,6 @@
 #include "window/MainWindow.h"
 
-#include "environment/UtcTime.h"
+#include "util/UtcTime.h"
 #include "map/MapLegend.h"
 #include "map/MapStyle.h"
 #include "panels/PositionEditor.h"
@@ -256,7 +256,7 @@ core::EnvironmentPtr MainWindow::previewEnvironmentFor(const core::Voyage& v) co
 QString MainWindow::updatePreview(const core::Voyage& v)
 {
     map_->setEndpoints(v.departure, v.arrival);
-    map_->setDepartureTime(v.departureTime);
+    map_->setDepartureTime(v.departureTimeText());
     map_->setLimits(v.limits, v.environment.samplesPerLeg);
     state_.setPreviewTimeLimit_h(v.timeLimit_h);
     QString environmentError;
@@ -495,7 +495,7 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     map_->setEnvironment(planner->environment());
     map_->setGrid(std::shared_ptr<const core::RouteGrid>(planner, &planner->grid()));
     map_->setGreatCircle(plan.greatCircle.size() >= 2 ? plan.greatCircle : planner->grid().greatCircle());
-    map_->setDepartureTime(plan.voyage.departureTime);
+    map_->setDepartureTime(plan.voyage.departureTimeText());
     map_->setLimits(plan.voyage.limits, plan.voyage.environment.samplesPerLeg);
     showPlan();
     setStale(false);

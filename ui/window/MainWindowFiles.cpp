@@ -153,7 +153,7 @@ bool MainWindow::exportRoute(const QString& path)
         return false;
     }
     try {
-        core::Route route = core::routeFromResult(*r, r->strategy, shown->voyage.departureTime);
+        core::Route route = core::routeFromResult(*r, r->name(), shown->voyage.departureTimeText());
         route.ship = shown->voyage.ship.name;
         // A bridge (ECDIS) wants few waypoints; the analysis formats keep every leg.
         const bool bridge = *format == core::RouteFormat::Rtz10 || *format == core::RouteFormat::Rtz11
@@ -210,7 +210,7 @@ void MainWindow::onRouteEvaluated(const EvaluationOutcome& out)
         return;
     }
     // Importing the same file name again replaces the earlier evaluation.
-    const std::string name = out.result->strategy;
+    const std::string name = out.result->name();
     state_.addImported(out.result);
     showPlan();
     results_->selectStrategy(name);
