@@ -44,7 +44,8 @@ TrackToEvaluate trackOf(const Route& route, const std::string& path)
 struct EvaluateArgs {
     std::string routePath;
     std::string jsonOut;
-    std::string strategy = "variable-rpm";
+    std::string strategyText = "variable-rpm";
+    Strategy strategy = Strategy::VariableRpm;
     double rpm = 0.0;
     double speed_kn = 0.0;
     bool quiet = false;
@@ -56,24 +57,26 @@ struct EvaluateArgs {
 /// voyage's single level.
 void addFixedLevel(EvaluateArgs& a)
 {
-    if (a.strategy == "fixed-rpm")
+    if (a.strategy == Strategy::FixedRpm)
         a.voyage.settings.push_back("rpm={\"min\":" + std::to_string(a.rpm) + ",\"max\":" + std::to_string(a.rpm) +
                                     ",\"step\":1}");
-    if (a.strategy == "fixed-speed")
+    if (a.strategy == Strategy::FixedSpeed)
         a.voyage.settings.push_back("speed_kn={\"min\":" + std::to_string(a.speed_kn) +
                                     ",\"max\":" + std::to_string(a.speed_kn) + ",\"step\":1}");
 }
 
-void checkStrategy(const EvaluateArgs& a)
+void checkStrategy(EvaluateArgs& a)
 {
     if (a.routePath.empty())
         throw InputError("evaluate: missing ROUTE (an RTZ, GPX, GeoJSON or CSV route file)");
-    if (a.strategy == "fixed-rpm" && a.rpm <= 0.0)
+    const std::optional<Strategy> chosen = strategyFromName(a.strategyText);
+    if (!chosen || isGreatCircle(*chosen))
+        throw InputError("evaluate --strategy '" + a.strategyText + "': expected fixed-rpm, fixed-speed or variable-rpm");
+    a.strategy = *chosen;
+    if (a.strategy == Strategy::FixedRpm && a.rpm <= 0.0)
         throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
-    if (a.strategy == "fixed-speed" && a.speed_kn <= 0.0)
+    if (a.strategy == Strategy::FixedSpeed && a.speed_kn <= 0.0)
         throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
-    if (a.strategy != "fixed-rpm" && a.strategy != "fixed-speed" && a.strategy != "variable-rpm")
-        throw InputError("evaluate --strategy '" + a.strategy + "': expected fixed-rpm, fixed-speed or variable-rpm");
 }
 
 EvaluateArgs parseEvaluateArgs(const std::vector<std::string>& args)
@@ -86,7 +89,7 @@ EvaluateArgs parseEvaluateArgs(const std::vector<std::string>& args)
         if (s == "--voyage")
             voyageFile = optionValue(args, i);
         else if (s == "--strategy")
-            a.strategy = optionValue(args, i);
+            a.strategyText = optionValue(args, i);
         else if (s == "--rpm")
             a.rpm = positiveNumber("--rpm", optionValue(args, i));
         else if (s == "--speed-kn")

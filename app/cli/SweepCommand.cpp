@@ -85,7 +85,8 @@ int runSweep(std::vector<std::string> args)
         writeFileAtomically(jsonOut, sweepToJson(sweep).dump(2) + "\n");
     for (const auto& s : sweep.strategies)
         if (bestRow(sweep, s) < 0) {
-            std::cerr << "passage-cli: no departure in the window meets the constraints for " << s << "\n";
+            std::cerr << "passage-cli: no departure in the window meets the constraints for " << strategyName(s)
+                      << "\n";
             return kExitInfeasible;
         }
     return kExitOk;

@@ -137,29 +137,48 @@ EnvironmentPtr environmentAtDeparture(const EnvironmentPtr& environment, UtcSeco
     return environment->atDeparture(departure_utc);
 }
 
+/// The forecast files' settings as GriddedEnvironment takes them: file
+/// names relative to the voyage file's folder, the voyage's departure.
+GriddedEnvironmentOptions griddedOptions(const ForecastFilesSettings& f, const Voyage& v)
+{
+    GriddedEnvironmentOptions options;
+    for (const std::string& name : f.files) {
+        std::filesystem::path path(name);
+        if (path.is_relative() && !v.baseDirectory.empty())
+            path = std::filesystem::path(v.baseDirectory) / path;
+        options.files.push_back(path.lexically_normal().string());
+    }
+    options.variables = f.variables;
+    options.bnFrom = f.bnFrom;
+    options.beaufortScale = f.beaufortScale;
+    options.outsideForecast = f.outsideForecast;
+    if (v.departureTime)
+        options.departureTime_utc = v.departureTime->wholeSeconds();
+    return options;
+}
+
 EnvironmentPtr makeEnvironment(const Voyage& v)
 {
-    if (v.environment.source == "calm")
-        return std::make_shared<CalmEnvironment>();
-    if (v.environment.source == "paper") {
-        PaperEnvironment::Settings s;
-        s.anglesInRadians = v.environment.bnAngleUnit == AngleUnit::Radians;
-        s.currentSpeed_mps = v.environment.currentSpeed_mps;
-        s.centreLat_deg = v.environment.gyreCentreLat_deg;
-        s.centreLon_deg = v.environment.gyreCentreLon_deg;
-        s.semiAxisLon_deg = v.environment.gyreSemiAxisLon_deg;
-        s.semiAxisLat_deg = v.environment.gyreSemiAxisLat_deg;
-        return std::make_shared<PaperEnvironment>(s);
-    }
-    if (v.environment.source == "files") {
-        nlohmann::json e = v.environment.extra.is_object() ? v.environment.extra : nlohmann::json::object();
-        std::optional<std::string> departure;
-        if (!v.departureTime.empty())
-            departure = v.departureTime;
-        return std::make_shared<GriddedEnvironment>(
-            GriddedEnvironmentOptions::fromJson(e, v.baseDirectory, departure));
-    }
-    throw InputError("environment.source: \"" + v.environment.source + "\" is not supported by this build");
+    struct Make {
+        const Voyage& voyage;
+        EnvironmentPtr operator()(const CalmSettings&) const { return std::make_shared<CalmEnvironment>(); }
+        EnvironmentPtr operator()(const PaperFieldSettings& p) const
+        {
+            PaperEnvironment::Settings s;
+            s.anglesInRadians = p.bnAngleUnit == AngleUnit::Radians;
+            s.currentSpeed_mps = p.currentSpeed_mps;
+            s.centreLat_deg = p.gyreCentreLat_deg;
+            s.centreLon_deg = p.gyreCentreLon_deg;
+            s.semiAxisLon_deg = p.gyreSemiAxisLon_deg;
+            s.semiAxisLat_deg = p.gyreSemiAxisLat_deg;
+            return std::make_shared<PaperEnvironment>(s);
+        }
+        EnvironmentPtr operator()(const ForecastFilesSettings& f) const
+        {
+            return std::make_shared<GriddedEnvironment>(griddedOptions(f, voyage));
+        }
+    };
+    return std::visit(Make{v}, v.environment.field);
 }
 
 PreparedPassagePtr PreparedPassage::prepare(const Voyage& voyage, const ProgressCallback& progress)
@@ -227,7 +246,7 @@ std::vector<std::string> PreparedPassage::requireEnvironmentCovers(double timeLi
 PreparedPassagePtr PreparedPassage::withDepartureTime(UtcSeconds departure_utc) const
 {
     std::shared_ptr<PreparedPassage> passage(new PreparedPassage(*this));
-    passage->voyage_.departureTime = formatIsoUtc(departure_utc);
+    passage->voyage_.departureTime = UtcTime::fromEpochSeconds(static_cast<double>(departure_utc));
     passage->environment_ = environmentAtDeparture(environment_, departure_utc);
     passage->coverageNotes_ = passage->requireEnvironmentCovers(voyage_.timeLimit_h);
     return passage;
@@ -237,7 +256,7 @@ bool PreparedPassage::preparedAlike(const Voyage& voyage) const
 {
     // Both must give a departure, or both none: without one a forecast
     // chooses its own.
-    const bool departuresGiven = !voyage.departureTime.empty() && !voyage_.departureTime.empty();
+    const bool departuresGiven = voyage.departureTime.has_value() && voyage_.departureTime.has_value();
     auto withoutSolveSettings = [departuresGiven](const Voyage& v) {
         nlohmann::json j = voyageToJson(v);
         j.erase("time_limit_h");
@@ -256,7 +275,7 @@ PreparedPassagePtr PreparedPassage::reuseOrPrepare(const Voyage& voyage, const P
         return prepare(voyage, progress);
     if (voyage.departureTime == previous->voyage_.departureTime)
         return previous;
-    return previous->withDepartureTime(requireIsoUtc(voyage.departureTime, "departure_time"));
+    return previous->withDepartureTime(voyage.departureTime->wholeSeconds());
 }
 
 std::vector<std::string> PreparedPassage::notesBeforeSolving(const std::vector<std::string>& coverageNotes) const
@@ -272,7 +291,7 @@ std::vector<std::string> PreparedPassage::notesBeforeSolving(const std::vector<s
     return notes;
 }
 
-std::string PreparedPassage::unreachableReason(const std::string& strategy) const
+std::string PreparedPassage::unreachableReason(Strategy strategy) const
 {
     const std::string safety = voyage_.landSafetyDistance_nm > 0.0
                                    ? " keeping " + fixedText(voyage_.landSafetyDistance_nm, 1) + " nm off the coast"
@@ -280,7 +299,7 @@ std::string PreparedPassage::unreachableReason(const std::string& strategy) cons
     if (!fullOpen_)
         return "no sea route within ±" + fixedText(voyage_.grid.lateralNodes * voyage_.grid.lateralSpacing_nm, 0) +
                " nm of the great circle" + safety + "; widen grid.lateral_nodes or grid.lateral_spacing_nm";
-    if (strategy.rfind("great-circle", 0) == 0 && !centreOpen_)
+    if (isGreatCircle(strategy) && !centreOpen_)
         return "the great circle crosses land" + safety + " (" + (land_ ? land_->sourceName() : std::string()) + ")";
     return {};
 }
@@ -290,7 +309,7 @@ Plan PreparedPassage::solve(const ProgressCallback& progress) const
     return solve(voyage_.strategies, voyage_.timeLimit_h, progress);
 }
 
-Plan PreparedPassage::solve(const std::vector<std::string>& strategies, double timeLimit_h,
+Plan PreparedPassage::solve(const std::vector<Strategy>& strategies, double timeLimit_h,
                             const ProgressCallback& progress) const
 {
     const std::vector<std::string> coverageNotes =
@@ -307,18 +326,18 @@ Plan PreparedPassage::solve(const std::vector<std::string>& strategies, double t
     // graph points into.
     plan.graph = std::shared_ptr<const RouteGraph>(full_.get(), [graph = full_, grid = grid_](const RouteGraph*) {});
 
-    const LegModel legs(plan.voyage, environment_);
+    const LegModel legs(plan.voyage.legModelSettings(), environment_);
     plan.limits = limitReports(plan.voyage, legs, *full_, *environment_);
     for (auto& note : limitNotes(plan.limits, plan.voyage, environment_->timeDependent()))
         plan.notes.push_back(note);
 
-    const std::vector<std::string> requested = strategies.empty() ? allStrategyNames() : strategies;
-    const std::vector<std::string> order = solveOrder(requested);
+    const std::vector<Strategy> requested = strategies.empty() ? allStrategies() : strategies;
+    const std::vector<Strategy> order = solveOrder(requested);
     std::vector<std::string> unreachable;
-    for (const auto& name : order)
-        unreachable.push_back(unreachableReason(name));
+    for (Strategy strategy : order)
+        unreachable.push_back(unreachableReason(strategy));
     StrategyContext context;
-    context.voyage = &plan.voyage;
+    context.settings = plan.voyage.strategySettings();
     context.legs = &legs;
     context.routeGraph = full_.get();
     context.greatCircleGraph = centre_.get();

@@ -63,7 +63,7 @@ public:
     /// InputError for inputs found bad only now (a time limit the forecast
     /// does not cover); infeasibility is reported in the results, and a
     /// progress callback returning false gives a plan marked cancelled.
-    Plan solve(const std::vector<std::string>& strategies, double timeLimit_h,
+    Plan solve(const std::vector<Strategy>& strategies, double timeLimit_h,
                const ProgressCallback& progress = nullptr) const;
     /// solve() with the voyage's own strategies and time limit.
     Plan solve(const ProgressCallback& progress = nullptr) const;
@@ -89,7 +89,7 @@ private:
     /// coverage's, the land's.
     std::vector<std::string> notesBeforeSolving(const std::vector<std::string>& coverageNotes) const;
     /// Why a strategy cannot be solved on these graphs, empty when it can.
-    std::string unreachableReason(const std::string& strategy) const;
+    std::string unreachableReason(Strategy strategy) const;
 
     Voyage voyage_;
     EnvironmentPtr environment_;

@@ -50,7 +50,7 @@ StrategyResult evaluateRoute(const Voyage& voyageIn, const std::vector<LatLon>& 
     return r;
 }
 
-Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, const std::string& strategy)
+Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, Strategy strategy)
 {
     if (track.points.empty())
         throw InputError("evaluate route: " + track.source + ": the track has 0 point(s); expected at least two");

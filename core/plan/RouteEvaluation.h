@@ -34,6 +34,6 @@ struct TrackToEvaluate {
 /// (evaluateRoute over makeEnvironment(voyage)), with the voyage's ends and
 /// strategy replaced by the track's and `strategy`. Its notes name the
 /// track and say when the ETA exceeds the voyage's time limit.
-Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, const std::string& strategy);
+Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, Strategy strategy);
 
 } // namespace passage::core

@@ -17,7 +17,7 @@ namespace {
 /// table spread over the cores too — on a forecast it is most of the time.
 class StrategySolves {
 public:
-    StrategySolves(const std::vector<std::string>& order, const std::vector<std::string>& unreachable,
+    StrategySolves(const std::vector<Strategy>& order, const std::vector<std::string>& unreachable,
                    const StrategyContext& context, const ProgressCallback& progress)
         : order_(order), unreachable_(unreachable), context_(context), progress_(progress),
           fractions_(order.size(), 0.0), solved_(order.size())
@@ -27,7 +27,7 @@ public:
     std::optional<std::vector<StrategyResult>> run()
     {
         const int hardware = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 8U));
-        const bool parallel = hardware > 1 && order_.size() > 1 && order_.back() == "variable-rpm";
+        const bool parallel = hardware > 1 && order_.size() > 1 && order_.back() == Strategy::VariableRpm;
         if (parallel) {
             std::thread big([this, hardware] { solveOne(order_.size() - 1, hardware); });
             for (size_t i = 0; i + 1 < order_.size() && !cancelled_.load(); ++i)
@@ -47,9 +47,9 @@ public:
 private:
     void solveOne(size_t i, int threads)
     {
-        const std::string& name = order_[i];
+        const Strategy strategy = order_[i];
         if (!unreachable_[i].empty()) {
-            solved_[i].strategy = name;
+            solved_[i].strategy = strategy;
             solved_[i].infeasibleReason = unreachable_[i];
             return;
         }
@@ -57,7 +57,7 @@ private:
         ctx.threads = threads;
         ctx.progress = [this, i](double f) { return report(i, f); };
         try {
-            solved_[i] = solveStrategy(name, ctx);
+            solved_[i] = solveStrategy(strategy, ctx);
             std::lock_guard<std::mutex> lock(mutex_);
             fractions_[i] = 1.0;
         } catch (const SolveCancelled&) {
@@ -81,13 +81,13 @@ private:
         double total = 0.0;
         for (double x : fractions_)
             total += x;
-        const bool go = progress_(total / static_cast<double>(order_.size()), order_[i]);
+        const bool go = progress_(total / static_cast<double>(order_.size()), std::string(strategyName(order_[i])));
         if (!go)
             cancelled_.store(true);
         return go;
     }
 
-    const std::vector<std::string>& order_;
+    const std::vector<Strategy>& order_;
     const std::vector<std::string>& unreachable_;
     const StrategyContext& context_;
     const ProgressCallback& progress_;
@@ -98,27 +98,27 @@ private:
     std::exception_ptr failure_;
 };
 
-StrategyResult* findSolved(std::vector<StrategyResult>& solved, const std::string& name)
+StrategyResult* findSolved(std::vector<StrategyResult>& solved, Strategy strategy)
 {
     for (auto& r : solved)
-        if (r.strategy == name)
+        if (r.strategy == strategy)
             return &r;
     return nullptr;
 }
 
 } // namespace
 
-std::vector<std::string> solveOrder(const std::vector<std::string>& requested)
+std::vector<Strategy> solveOrder(const std::vector<Strategy>& requested)
 {
-    std::vector<std::string> order;
-    for (const char* name : {"great-circle-fixed-rpm", "great-circle-fixed-speed", "fixed-rpm", "fixed-speed", "variable-rpm"})
-        if (name == std::string("great-circle-fixed-rpm") ||
-            std::find(requested.begin(), requested.end(), name) != requested.end())
-            order.emplace_back(name);
+    std::vector<Strategy> order;
+    for (Strategy s : {Strategy::GreatCircleFixedRpm, Strategy::GreatCircleFixedSpeed, Strategy::FixedRpm,
+                       Strategy::FixedSpeed, Strategy::VariableRpm})
+        if (s == Strategy::GreatCircleFixedRpm || std::find(requested.begin(), requested.end(), s) != requested.end())
+            order.push_back(s);
     return order;
 }
 
-std::optional<std::vector<StrategyResult>> solveStrategies(const std::vector<std::string>& order,
+std::optional<std::vector<StrategyResult>> solveStrategies(const std::vector<Strategy>& order,
                                                            const std::vector<std::string>& unreachable,
                                                            const StrategyContext& context,
                                                            const ProgressCallback& progress)
@@ -128,15 +128,15 @@ std::optional<std::vector<StrategyResult>> solveStrategies(const std::vector<std
 
 void keepVariableRpmNoWorseThanFixedRpm(std::vector<StrategyResult>& solved)
 {
-    StrategyResult* vr = findSolved(solved, "variable-rpm");
-    const StrategyResult* fr = findSolved(solved, "fixed-rpm");
+    StrategyResult* vr = findSolved(solved, Strategy::VariableRpm);
+    const StrategyResult* fr = findSolved(solved, Strategy::FixedRpm);
     if (!vr || !fr || !fr->feasible || (vr->feasible && fr->fuel_t >= vr->fuel_t))
         return;
     const double bound = vr->lowerBoundFuel_t;
     const long long expanded = vr->expandedNodes;
     const double ms = vr->solve_ms;
     *vr = *fr;
-    vr->strategy = "variable-rpm";
+    vr->strategy = Strategy::VariableRpm;
     vr->rpm = kNaN;
     vr->expandedNodes = expanded;
     vr->solve_ms = ms;
@@ -145,16 +145,16 @@ void keepVariableRpmNoWorseThanFixedRpm(std::vector<StrategyResult>& solved)
     vr->gap_pct = 100.0 * (vr->fuel_t - vr->lowerBoundFuel_t) / vr->fuel_t;
 }
 
-void addRequestedResults(Plan& plan, std::vector<StrategyResult> solved, const std::vector<std::string>& requested)
+void addRequestedResults(Plan& plan, std::vector<StrategyResult> solved, const std::vector<Strategy>& requested)
 {
-    const StrategyResult* reference = findSolved(solved, "great-circle-fixed-rpm");
+    const StrategyResult* reference = findSolved(solved, Strategy::GreatCircleFixedRpm);
     if (reference && !reference->feasible)
         reference = nullptr;
     if (reference)
         plan.referenceFuel_t = reference->fuel_t;
-    for (const auto& name : requested) {
+    for (Strategy strategy : requested) {
         for (auto& r : solved) {
-            if (r.strategy != name)
+            if (r.strategy != strategy)
                 continue;
             r.relativeFuel_pct = relativeFuel_pct(r, plan);
             plan.results.push_back(r);

@@ -14,7 +14,7 @@ namespace passage::core {
 /// The strategies to solve for the ones requested, in solve order. The great
 /// circle at fixed rpm is always among them: it is the reference of relative
 /// fuel. variable-rpm, the largest, comes last so it can run beside the others.
-std::vector<std::string> solveOrder(const std::vector<std::string>& requested);
+std::vector<Strategy> solveOrder(const std::vector<Strategy>& requested);
 
 /// Solves each strategy of `order` with `context` (its progress and threads
 /// are set per strategy). `unreachable[i]`, when not empty, is why order[i]
@@ -22,7 +22,7 @@ std::vector<std::string> solveOrder(const std::vector<std::string>& requested);
 /// and not solved. The progress callback sees the mean fraction over all
 /// strategies; nullopt when it asked to stop. A solver's exception is
 /// rethrown here, on the caller's thread.
-std::optional<std::vector<StrategyResult>> solveStrategies(const std::vector<std::string>& order,
+std::optional<std::vector<StrategyResult>> solveStrategies(const std::vector<Strategy>& order,
                                                            const std::vector<std::string>& unreachable,
                                                            const StrategyContext& context,
                                                            const ProgressCallback& progress);
@@ -34,6 +34,6 @@ void keepVariableRpmNoWorseThanFixedRpm(std::vector<StrategyResult>& solved);
 
 /// The requested results, in the order requested, with relative fuel
 /// against a feasible great-circle-fixed-rpm; a note when there is none.
-void addRequestedResults(Plan& plan, std::vector<StrategyResult> solved, const std::vector<std::string>& requested);
+void addRequestedResults(Plan& plan, std::vector<StrategyResult> solved, const std::vector<Strategy>& requested);
 
 } // namespace passage::core

@@ -31,10 +31,10 @@ std::vector<PreparedPassagePtr> passagesAt(const PreparedPassage& passage, const
     return passages;
 }
 
-nlohmann::json resultJson(const SweepRow& row, const std::string& strategy)
+nlohmann::json resultJson(const SweepRow& row, Strategy strategy)
 {
     const StrategyResult* r = row.plan.find(strategy);
-    nlohmann::json x = {{"strategy", strategy}, {"feasible", r && r->feasible}};
+    nlohmann::json x = {{"strategy", strategyName(strategy)}, {"feasible", r && r->feasible}};
     if (r && r->feasible) {
         x["fuel_t"] = r->fuel_t;
         x["eta_h"] = r->eta_h;
@@ -47,10 +47,10 @@ nlohmann::json resultJson(const SweepRow& row, const std::string& strategy)
     return x;
 }
 
-nlohmann::json rowJson(const SweepRow& row, const std::vector<std::string>& strategies)
+nlohmann::json rowJson(const SweepRow& row, const std::vector<Strategy>& strategies)
 {
     nlohmann::json results = nlohmann::json::array();
-    for (const auto& s : strategies)
+    for (Strategy s : strategies)
         results.push_back(resultJson(row, s));
     // Where and when the hard limits close legs differs with the departure.
     nlohmann::json limits = nlohmann::json::array();
@@ -65,15 +65,16 @@ nlohmann::json rowJson(const SweepRow& row, const std::vector<std::string>& stra
 nlohmann::json bestJson(const Sweep& sweep)
 {
     nlohmann::json best = nlohmann::json::object();
-    for (const auto& s : sweep.strategies) {
+    for (Strategy s : sweep.strategies) {
+        const std::string name(strategyName(s));
         const int i = bestRow(sweep, s);
         if (i < 0) {
-            best[s] = nullptr;
+            best[name] = nullptr;
             continue;
         }
         const SweepRow& row = sweep.rows[static_cast<size_t>(i)];
         const StrategyResult* r = row.plan.find(s);
-        best[s] = {{"departure_time", formatIsoUtc(row.departure_utc)}, {"fuel_t", r->fuel_t}, {"eta_h", r->eta_h}};
+        best[name] = {{"departure_time", formatIsoUtc(row.departure_utc)}, {"fuel_t", r->fuel_t}, {"eta_h", r->eta_h}};
     }
     return best;
 }
@@ -97,14 +98,14 @@ std::vector<UtcSeconds> sweepDepartureTimes(UtcSeconds from, double step_h, long
 Sweep sweepDepartures(Voyage voyage, const std::vector<UtcSeconds>& departures, const SweepRowCallback& beforeRow)
 {
     if (voyage.strategies.empty())
-        voyage.strategies = {"variable-rpm"};
+        voyage.strategies = {Strategy::VariableRpm};
     if (departures.empty())
         return Sweep{voyage.strategies, {}};
     // The files are read once; the passage is prepared at the first
     // departure and each later one sees the same fields from its own time.
     const EnvironmentPtr environment = makeEnvironment(voyage);
     const UtcSeconds first = departures.front();
-    voyage.departureTime = formatIsoUtc(first);
+    voyage.departureTime = UtcTime::fromEpochSeconds(static_cast<double>(first));
     const PreparedPassagePtr passage =
         atDeparture(first, [&] { return PreparedPassage::prepare(voyage, environmentAtDeparture(environment, first)); });
     return sweepDepartures(*passage, departures, beforeRow);
@@ -114,7 +115,7 @@ Sweep sweepDepartures(const PreparedPassage& passage, const std::vector<UtcSecon
                       const SweepRowCallback& beforeRow)
 {
     Sweep sweep;
-    sweep.strategies = passage.voyage().strategies.empty() ? std::vector<std::string>{"variable-rpm"}
+    sweep.strategies = passage.voyage().strategies.empty() ? std::vector<Strategy>{Strategy::VariableRpm}
                                                            : passage.voyage().strategies;
     const std::vector<PreparedPassagePtr> passages = passagesAt(passage, departures);
     for (size_t i = 0; i < passages.size(); ++i) {
@@ -125,7 +126,7 @@ Sweep sweepDepartures(const PreparedPassage& passage, const std::vector<UtcSecon
     return sweep;
 }
 
-int bestRow(const Sweep& sweep, const std::string& strategy)
+int bestRow(const Sweep& sweep, Strategy strategy)
 {
     int best = -1;
     double bestFuel = std::numeric_limits<double>::infinity();
@@ -141,14 +142,14 @@ int bestRow(const Sweep& sweep, const std::string& strategy)
 
 std::string sweepTable(const Sweep& sweep)
 {
-    const std::vector<std::string>& strategies = sweep.strategies;
+    const std::vector<Strategy>& strategies = sweep.strategies;
     std::ostringstream out;
     out << "departure (UTC)       ";
-    for (const auto& s : strategies)
-        out << " | " << s << ": fuel t, ETA h";
+    for (Strategy s : strategies)
+        out << " | " << strategyName(s) << ": fuel t, ETA h";
     out << "\n";
     std::vector<int> best;
-    for (const auto& s : strategies)
+    for (Strategy s : strategies)
         best.push_back(bestRow(sweep, s));
     for (size_t i = 0; i < sweep.rows.size(); ++i) {
         out << formatIsoUtc(sweep.rows[i].departure_utc);
@@ -164,7 +165,7 @@ std::string sweepTable(const Sweep& sweep)
         out << "\n";
     }
     for (size_t k = 0; k < strategies.size(); ++k)
-        out << strategies[k] << ": "
+        out << strategyName(strategies[k]) << ": "
             << (best[k] < 0 ? "no departure in the window meets the constraints"
                             : "best departure " + formatIsoUtc(sweep.rows[static_cast<size_t>(best[k])].departure_utc))
             << "\n";
@@ -174,7 +175,10 @@ std::string sweepTable(const Sweep& sweep)
 nlohmann::json sweepToJson(const Sweep& sweep)
 {
     nlohmann::json j;
-    j["strategies"] = sweep.strategies;
+    nlohmann::json names = nlohmann::json::array();
+    for (Strategy s : sweep.strategies)
+        names.push_back(strategyName(s));
+    j["strategies"] = names;
     nlohmann::json departures = nlohmann::json::array();
     for (const auto& row : sweep.rows)
         departures.push_back(rowJson(row, sweep.strategies));

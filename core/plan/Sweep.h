@@ -30,7 +30,7 @@ struct SweepRow {
 };
 
 struct Sweep {
-    std::vector<std::string> strategies;
+    std::vector<Strategy> strategies;
     std::vector<SweepRow> rows;
 };
 
@@ -48,7 +48,7 @@ Sweep sweepDepartures(const PreparedPassage& passage, const std::vector<UtcSecon
                       const SweepRowCallback& beforeRow = nullptr);
 
 /// Index of the feasible row with least fuel for a strategy, -1 if none.
-int bestRow(const Sweep& sweep, const std::string& strategy);
+int bestRow(const Sweep& sweep, Strategy strategy);
 
 /// The table passage-cli sweep prints: a row per departure, the best marked.
 std::string sweepTable(const Sweep& sweep);

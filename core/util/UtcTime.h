@@ -1,6 +1,5 @@
 #pragma once
 
-#include <compare>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,7 +24,14 @@ public:
     UtcSeconds wholeSeconds() const;
     constexpr UtcTime plusSeconds(double s) const { return UtcTime(epoch_s_ + s); }
 
-    constexpr auto operator<=>(const UtcTime&) const = default;
+    // Written out rather than a defaulted <=>: Qt 6.4's moc, which reads the
+    // headers the window's classes include, cannot parse <compare>.
+    constexpr bool operator==(const UtcTime& o) const { return epoch_s_ == o.epoch_s_; }
+    constexpr bool operator!=(const UtcTime& o) const { return epoch_s_ != o.epoch_s_; }
+    constexpr bool operator<(const UtcTime& o) const { return epoch_s_ < o.epoch_s_; }
+    constexpr bool operator<=(const UtcTime& o) const { return epoch_s_ <= o.epoch_s_; }
+    constexpr bool operator>(const UtcTime& o) const { return epoch_s_ > o.epoch_s_; }
+    constexpr bool operator>=(const UtcTime& o) const { return epoch_s_ >= o.epoch_s_; }
 
 private:
     constexpr explicit UtcTime(double epoch_s) : epoch_s_(epoch_s) {}

@@ -46,11 +46,11 @@ std::string_view beaufortSourceName(BeaufortSource source);
 std::optional<BeaufortSource> beaufortSourceFromName(std::string_view name);
 
 /// One of the three environments, each with only its own keys.
-using EnvironmentField = std::variant<PaperFieldSettings, CalmSettings, ForecastFilesSettings>;
+using EnvironmentSource = std::variant<PaperFieldSettings, CalmSettings, ForecastFilesSettings>;
 
 /// The voyage file's "environment": the chosen field and what all fields share.
 struct EnvironmentSettings {
-    EnvironmentField field = PaperFieldSettings{};
+    EnvironmentSource field = PaperFieldSettings{};
     int samplesPerLeg = 1;
 
     /// "paper", "calm" or "files": the value of "source".

@@ -201,7 +201,7 @@ Range readRange(Reader r, const Range& fallback, double lo, double hi)
 }
 
 
-// The keys each environment reads (index = EnvironmentField's alternative);
+// The keys each environment reads (index = EnvironmentSource's alternative);
 // "source" and "samples_per_leg" are read by all.
 constexpr std::size_t kPaperIndex = 0, kCalmIndex = 1, kFilesIndex = 2;
 constexpr const char* kSourceNames[] = {"paper", "calm", "files"};

@@ -99,7 +99,7 @@ static void NinePlans(benchmark::State& state)
         fuel_t = 0.0;
         for (const UtcSeconds t : departures()) {
             Voyage v = base;
-            v.departureTime = formatIsoUtc(t);
+            v.departureTime = UtcTime::fromEpochSeconds(static_cast<double>(t));
             const Plan plan = Planner(v).run();
             fuel_t += variableRpmFuel_t(plan);
             benchmark::DoNotOptimize(plan.results.data());

@@ -65,7 +65,7 @@ void expectSamePlans(const Plan& a, const Plan& b)
 {
     ASSERT_EQ(a.results.size(), b.results.size());
     for (size_t i = 0; i < a.results.size(); ++i) {
-        SCOPED_TRACE(a.results[i].strategy);
+        SCOPED_TRACE(a.results[i].name());
         EXPECT_EQ(a.results[i].strategy, b.results[i].strategy);
         ASSERT_EQ(a.results[i].feasible, b.results[i].feasible);
         if (!a.results[i].feasible)
@@ -76,7 +76,7 @@ void expectSamePlans(const Plan& a, const Plan& b)
     }
     EXPECT_EQ(a.notes, b.notes);
     EXPECT_EQ(a.limits.size(), b.limits.size());
-    EXPECT_EQ(a.voyage.departureTime, b.voyage.departureTime);
+    EXPECT_EQ(a.voyage.departureTimeText(), b.voyage.departureTimeText());
     EXPECT_EQ(a.voyage.timeLimit_h, b.voyage.timeLimit_h);
 }
 
@@ -117,8 +117,8 @@ TEST(PreparedPassage, SolvedWithTwoTimeLimitsEqualsTwoFreshPlans)
     }
     // The limits were checked within each time limit (the notes say so),
     // and the two plans differ: the time limit reached the solve.
-    const Plan shortLimit = passage->solve({"variable-rpm"}, 30.0);
-    const Plan longLimit = passage->solve({"variable-rpm"}, 48.0);
+    const Plan shortLimit = passage->solve({Strategy::VariableRpm}, 30.0);
+    const Plan longLimit = passage->solve({Strategy::VariableRpm}, 48.0);
     ASSERT_TRUE(shortLimit.results.front().feasible && longLimit.results.front().feasible);
     EXPECT_GT(shortLimit.results.front().fuel_t, longLimit.results.front().fuel_t);
     EXPECT_NE(shortLimit.notes, longLimit.notes);
@@ -129,7 +129,7 @@ TEST(PreparedPassage, ATimeLimitPastTheForecastIsRefusedWhenSolving)
     const PreparedPassagePtr passage = PreparedPassage::prepare(galeVoyage());
     ASSERT_TRUE(passage);
     try {
-        passage->solve({"variable-rpm"}, 96.0);
+        passage->solve({Strategy::VariableRpm}, 96.0);
         FAIL() << "a 96 h time limit over 72 h of data was accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("do not cover the voyage's time"), std::string::npos) << e.what();
@@ -143,12 +143,12 @@ TEST(PreparedPassage, ANewDepartureOrTimeLimitReusesTheGraphsAndANewGridDoesNot)
     ASSERT_TRUE(first);
     Voyage later = galeVoyage("2026-06-01T06:00:00Z");
     later.timeLimit_h = 40.0;
-    later.strategies = {"fixed-speed"};
+    later.strategies = {Strategy::FixedSpeed};
     const PreparedPassagePtr reused = PreparedPassage::reuseOrPrepare(later, first);
     ASSERT_TRUE(reused);
     EXPECT_EQ(&reused->routeGraph(), &first->routeGraph());
     EXPECT_EQ(reused->grid(), first->grid());
-    EXPECT_EQ(reused->voyage().departureTime, "2026-06-01T06:00:00Z");
+    EXPECT_EQ(reused->voyage().departureTimeText(), "2026-06-01T06:00:00Z");
     expectSamePlans(reused->solve(later.strategies, later.timeLimit_h), Planner(later).run());
 
     Voyage wider = galeVoyage();
@@ -188,5 +188,5 @@ TEST(PreparedPassage, CancelWhilePreparingStopsAndReportsCancelled)
     // Left alone, the same preparation completes and solves.
     const PreparedPassagePtr done = PreparedPassage::prepare(paper, [](double, const std::string&) { return true; });
     ASSERT_TRUE(done);
-    EXPECT_FALSE(done->solve({"great-circle-fixed-rpm"}, paper.timeLimit_h).cancelled);
+    EXPECT_FALSE(done->solve({Strategy::GreatCircleFixedRpm}, paper.timeLimit_h).cancelled);
 }

@@ -1,7 +1,7 @@
 // The optimisation job prepares the passage on its worker, reuses it when
 // only the departure, the time limit or the strategies change, and stops
 // while preparing when cancelled.
-#include "ui/OptimiseJob.h"
+#include "window/OptimiseJob.h"
 
 #include <QSignalSpy>
 #include <gtest/gtest.h>

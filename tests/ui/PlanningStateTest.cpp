@@ -24,7 +24,7 @@ Voyage paperVoyage()
 std::shared_ptr<const StrategyResult> imported(const std::string& name, double fuel_t, double eta_h)
 {
     auto r = std::make_shared<StrategyResult>();
-    r->strategy = name;
+    r->importedName = name;
     r->feasible = true;
     r->fuel_t = fuel_t;
     r->eta_h = eta_h;
@@ -38,7 +38,7 @@ std::shared_ptr<const Plan> planWithReference(double referenceFuel_t, double tim
     plan->voyage.timeLimit_h = timeLimit_h;
     plan->referenceFuel_t = referenceFuel_t;
     StrategyResult gc;
-    gc.strategy = "great-circle-fixed-rpm";
+    gc.strategy = passage::core::Strategy::GreatCircleFixedRpm;
     gc.feasible = true;
     gc.fuel_t = referenceFuel_t;
     gc.eta_h = timeLimit_h - 10.0;
@@ -59,10 +59,10 @@ TEST(PlanningState, EnvironmentIsMadeAgainOnlyWhenItsSettingsChange)
     v.timeLimit_h += 12.0;   // not an environment setting
     EXPECT_EQ(state.environmentChange(v), PlanningState::EnvironmentChange::None);
 
-    v.departureTime = "2026-06-01T00:00:00Z";
+    v.departureTime = passage::core::parseUtcTime("2026-06-01T00:00:00Z");
     EXPECT_EQ(state.environmentChange(v), PlanningState::EnvironmentChange::DepartureOnly);
 
-    v.environment.currentSpeed_mps += 0.1;
+    std::get<passage::core::PaperFieldSettings>(v.environment.field).currentSpeed_mps += 0.1;
     EXPECT_EQ(state.environmentChange(v), PlanningState::EnvironmentChange::Settings);
 
     state.setPreviewEnvironment(v, std::make_shared<CalmEnvironment>());
@@ -95,10 +95,10 @@ TEST(PlanningState, ShownPlanIsThePlanThenTheImportsWithRelativeFuel)
     const auto& shown = state.shownPlan();
     ASSERT_NE(shown, nullptr);
     ASSERT_EQ(shown->results.size(), 3u);
-    EXPECT_EQ(shown->results[0].strategy, "great-circle-fixed-rpm");
-    EXPECT_EQ(shown->results[1].strategy, "imported: b.gpx");
+    EXPECT_EQ(shown->results[0].name(), "great-circle-fixed-rpm");
+    EXPECT_EQ(shown->results[1].name(), "imported: b.gpx");
     EXPECT_DOUBLE_EQ(shown->results[1].relativeFuel_pct, 105.0);
-    EXPECT_EQ(shown->results[2].strategy, "imported: a.rtz");
+    EXPECT_EQ(shown->results[2].name(), "imported: a.rtz");
     EXPECT_DOUBLE_EQ(shown->results[2].relativeFuel_pct, 90.0);
     EXPECT_EQ(state.imported().size(), 2u);
 }

@@ -247,9 +247,8 @@ core::EnvironmentPtr MainWindow::previewEnvironmentFor(const core::Voyage& v) co
     const PlanningState::EnvironmentChange change = state_.environmentChange(v);
     if (change == PlanningState::EnvironmentChange::None)
         return state_.previewEnvironment();
-    const auto departure = core::parseIsoUtc(v.departureTime);
-    if (change == PlanningState::EnvironmentChange::DepartureOnly && state_.previewEnvironment() && departure)
-        return state_.previewEnvironment()->atDeparture(*departure);
+    if (change == PlanningState::EnvironmentChange::DepartureOnly && state_.previewEnvironment() && v.departureTime)
+        return state_.previewEnvironment()->atDeparture(v.departureTime->wholeSeconds());
     return core::makeEnvironment(v);
 }
 

@@ -10,7 +10,7 @@ namespace passage::ui {
 std::string PlanningState::environmentKey(const core::Voyage& v, bool withDeparture)
 {
     return core::voyageToJson(v).value("environment", nlohmann::json()).dump() + "|" + v.baseDirectory +
-           (withDeparture ? "|" + v.departureTime : std::string());
+           (withDeparture ? "|" + v.departureTimeText() : std::string());
 }
 
 PlanningState::EnvironmentChange PlanningState::environmentChange(const core::Voyage& v) const
@@ -46,7 +46,7 @@ void PlanningState::setPlan(std::shared_ptr<const core::Plan> plan, std::shared_
 
 void PlanningState::addImported(std::shared_ptr<const core::StrategyResult> result)
 {
-    std::erase_if(imported_, [&](const auto& r) { return r->strategy == result->strategy; });
+    std::erase_if(imported_, [&](const auto& r) { return r->name() == result->name(); });
     imported_.push_back(std::move(result));
     composeShownPlan();
 }
