@@ -47,7 +47,7 @@ Voyage sweepVoyage()
         {"arrival", {{"name", "east"}, {"lat", 30.0}, {"lon", -150.0}}},
         {"time_limit_h", 36.0},
         {"strategies", {"variable-rpm"}},
-        {"rpm", {{"min", 50.0}, {"max", 90.0}, {"step", 1.0}}},
+        {"rpm", {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}}},  // within the paper ship's fitted range
         {"grid", {{"stages", 20}, {"lateral_nodes", 4}, {"lateral_spacing_nm", 8.0}, {"max_lateral_step", 1}}},
         {"speed_loss", {{"cform_k", 22.0}}},
         {"environment",

@@ -51,7 +51,7 @@ Voyage galeVoyage(const std::string& departure = "2026-06-01T00:00:00Z")
         {"arrival", {{"name", "east"}, {"lat", 30.0}, {"lon", -150.0}}},
         {"time_limit_h", 36.0},
         {"strategies", {"variable-rpm", "fixed-rpm"}},
-        {"rpm", {{"min", 50.0}, {"max", 90.0}, {"step", 1.0}}},
+        {"rpm", {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}}},  // within the paper ship's fitted range
         {"grid", {{"stages", 10}, {"lateral_nodes", 2}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}}},
         {"speed_loss", {{"cform_k", 22.0}}},
         {"limits", {{"max_beaufort", 8}}},  // closes nothing, but is reported within the time limit
@@ -117,7 +117,7 @@ TEST(PreparedPassage, SolvedWithTwoTimeLimitsEqualsTwoFreshPlans)
     }
     // The limits were checked within each time limit (the notes say so),
     // and the two plans differ: the time limit reached the solve.
-    const Plan shortLimit = passage->solve({Strategy::VariableRpm}, 30.0);
+    const Plan shortLimit = passage->solve({Strategy::VariableRpm}, 25.0);  // faster than 65 rpm sails
     const Plan longLimit = passage->solve({Strategy::VariableRpm}, 48.0);
     ASSERT_TRUE(shortLimit.results.front().feasible && longLimit.results.front().feasible);
     EXPECT_GT(shortLimit.results.front().fuel_t, longLimit.results.front().fuel_t);
