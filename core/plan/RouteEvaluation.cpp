@@ -58,6 +58,10 @@ Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, Strategy strateg
     voyage.arrival = {track.lastName.empty() ? "end" : track.lastName, track.points.back()};
     voyage.strategies = {strategy};
     const EnvironmentPtr env = makeEnvironment(voyage);
+    // As for a plan: the data must hold the track over the voyage's time
+    // window, or the route would be costed in a sea the files do not give.
+    const std::vector<std::string> coverageNotes =
+        env->requireCoverage(track.points, 0.0, voyage.timeLimit_h * 3600.0);
     const StrategyResult r = evaluateRoute(voyage, track.points, strategy, env);
     const double limit_h = voyage.timeLimit_h;
 
@@ -66,6 +70,7 @@ Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, Strategy strateg
     plan.environmentDescription = env->describe();
     plan.sources = env->sources();
     plan.notes = env->notes();
+    plan.notes.insert(plan.notes.end(), coverageNotes.begin(), coverageNotes.end());
     plan.notes.push_back("evaluated route: " + track.source + " (" + std::to_string(track.points.size()) + " waypoints)");
     if (r.feasible && r.eta_h > limit_h)
         plan.notes.push_back("the ETA " + std::to_string(static_cast<int>(std::ceil(r.eta_h))) +

@@ -3,7 +3,7 @@
 // 80 stages × 21 nodes a side, variable rpm at 0.5 rpm steps.
 //   build/tests/bench/bench_forecast --benchmark_repetitions=3
 //   /usr/bin/time -v build/tests/bench/bench_forecast --benchmark_repetitions=3
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
 

@@ -2,7 +2,7 @@
 // graphs built and checked against the coast) and solves it per departure;
 // 9 separate plans prepare it 9 times. Same answers, less time.
 //   build/release/tests/bench/bench_sweep --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
 #include "plan/Sweep.h"
@@ -22,19 +22,11 @@ std::vector<std::string> windFiles()
 {
     static const std::vector<std::string> files = [] {
         const std::string dir = passage::test::scratchDirectory("bench_sweep");
-        const SyntheticGrid grid{-170.0, 0.5, 61, 40.0, -0.5, 41};
-        std::vector<double> hours;
-        for (int i = 0; i <= 24; ++i)
-            hours.push_back(3.0 * i);
-        auto speed = [&](double lat, int step) {
-            const double t_h = hours[static_cast<size_t>(step)];
-            return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
-        };
-        passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
-                                   {"u10", "eastward_wind", "m s-1", [&](double, double lat, int s) { return speed(lat, s); }});
-        passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
-                                   {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
-        return std::vector<std::string>{dir + "/u10.nc", dir + "/v10.nc"};
+        // A gale band 4° wide drifting north at 0.5° an hour through a breeze.
+        return passage::test::writeWesterly(dir, SyntheticGrid{-170.0, 0.5, 61, 40.0, -0.5, 41}, 72.0,
+                                            [](double lat, double t_h) {
+                                                return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+                                            });
     }();
     return files;
 }

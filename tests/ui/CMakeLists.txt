@@ -1,14 +1,19 @@
 # GUI tests: run with QT_QPA_PLATFORM=offscreen (passage_add_test GUI), the
 # bundled font, and a main() that creates the QApplication.
-passage_add_test(NAME test_ui_projection
-  SOURCES ProjectionTest.cpp QtTestMain.cpp
-  LIBS passage_ui Qt6::Test GUI)
-passage_add_test(NAME test_ui_map_render
-  SOURCES MapRenderTest.cpp RenderChecker.cpp QtTestMain.cpp
+set(PASSAGE_QT_TEST_MAIN "${CMAKE_SOURCE_DIR}/tests/support/QtTestMain.cpp")
+passage_add_test(NAME test_ui_map
+  SOURCES map/test_projection.cpp map/test_map_render.cpp ${CMAKE_SOURCE_DIR}/tests/support/RenderChecker.cpp
+          ${PASSAGE_QT_TEST_MAIN}
   LIBS passage_ui Qt6::Test GUI)
 passage_add_test(NAME test_ui_window
-  SOURCES MainWindowTest.cpp QtTestMain.cpp
-  LIBS passage_ui Qt6::Test GUI)
+  SOURCES window/test_main_window.cpp window/test_route_import.cpp window/test_optimise_job.cpp
+          window/test_forecast_window.cpp ${PASSAGE_SYNTHETIC_FORECAST} ${PASSAGE_QT_TEST_MAIN}
+  LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
+# The window's planning state is Qt-free: built from its source with core
+# alone (no Qt on the include path), so a Qt include there fails to build.
+passage_add_test(NAME test_ui_window_planning_state
+  SOURCES window/test_planning_state.cpp ${CMAKE_SOURCE_DIR}/ui/window/PlanningState.cpp)
+target_include_directories(test_ui_window_planning_state PRIVATE ${CMAKE_SOURCE_DIR}/ui)
 
 # The headless front door end to end: exits 0 and writes a PNG.
 add_test(NAME test_ui_headless_screenshot
@@ -17,18 +22,3 @@ set_tests_properties(test_ui_headless_screenshot PROPERTIES ENVIRONMENT "QT_QPA_
 add_test(NAME test_ui_headless_bad_size
   COMMAND passage --screenshot "${CMAKE_CURRENT_BINARY_DIR}/never.png" --size 12xfoo)
 set_tests_properties(test_ui_headless_bad_size PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" WILL_FAIL TRUE)
-passage_add_test(NAME test_ui_route_import
-  SOURCES RouteImportTest.cpp QtTestMain.cpp
-  LIBS passage_ui Qt6::Test GUI)
-passage_add_test(NAME test_ui_forecast
-  SOURCES ForecastWindowTest.cpp QtTestMain.cpp ${CMAKE_SOURCE_DIR}/tests/environment_data/SyntheticForecast.cpp
-  LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
-target_include_directories(test_ui_forecast PRIVATE ${CMAKE_SOURCE_DIR}/tests/environment_data)
-# The window's planning state is Qt-free: built from its source with core
-# alone (no Qt on the include path), so a Qt include there fails to build.
-passage_add_test(NAME test_ui_planning_state
-  SOURCES PlanningStateTest.cpp ${CMAKE_SOURCE_DIR}/ui/window/PlanningState.cpp)
-target_include_directories(test_ui_planning_state PRIVATE ${CMAKE_SOURCE_DIR}/ui)
-passage_add_test(NAME test_ui_optimise_job
-  SOURCES OptimiseJobTest.cpp QtTestMain.cpp
-  LIBS passage_ui Qt6::Test GUI)

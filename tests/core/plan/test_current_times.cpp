@@ -1,7 +1,7 @@
 // Uniform currents from files the test writes through GDAL: the planned
 // travel time must be model.md §4's speed made good, √(V² − c⊥²) + c∥,
 // worked out here from the ship model alone.
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
 #include "ship/SpeedLoss.h"

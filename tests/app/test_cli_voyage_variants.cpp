@@ -1,5 +1,5 @@
 // The typed voyage through the command line: command, exit status, message.
-#include "../support/CliRun.h"
+#include "support/CliRun.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

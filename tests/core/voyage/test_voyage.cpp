@@ -1,5 +1,5 @@
 #include "util/Error.h"
-#include "../support/InputErrorOf.h"
+#include "support/InputErrorOf.h"
 #include "voyage/Voyage.h"
 
 #include <gtest/gtest.h>

@@ -47,6 +47,12 @@ struct GribField {
 void writeGrib2(const std::string& path, const SyntheticGrid& grid, int discipline, const std::string& refTime,
                 const std::vector<GribField>& fields, const FieldFunction& value);
 
+/// A westerly wind (u10 = speed(lat_deg, t_h), v10 = 0) every 3 h for
+/// `hours_h` hours from 2026-06-01T00Z, written to DIR/u10.nc and DIR/v10.nc;
+/// returns the two paths.
+std::vector<std::string> writeWesterly(const std::string& dir, const SyntheticGrid& grid, double hours_h,
+                                       const std::function<double(double lat_deg, double t_h)>& speed);
+
 /// A fresh directory under the build tree for one test's files.
 std::string scratchDirectory(const std::string& testName);
 

@@ -7,7 +7,7 @@
 // 3 m/s until 21 h after 2026-06-01T00Z and 20 m/s from 24 h on. WMO bands:
 // 3 m/s is BN 2 (1.6–3.3 m/s), 20 m/s is BN 8 (17.2–20.7 m/s).
 
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 #include "environment/GriddedEnvironment.h"
 #include "geo/Geodesy.h"
 #include "map/MapLegend.h"

@@ -1,6 +1,6 @@
 // Files the tests write themselves through GDAL with known fields: the
 // value read back must be the analytic value.
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "environment/ForecastFile.h"
 #include "environment/GriddedEnvironment.h"
@@ -8,7 +8,7 @@
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
 #include "util/Error.h"
-#include "../support/InputErrorOf.h"
+#include "support/InputErrorOf.h"
 #include "voyage/Voyage.h"
 
 #include <gdal_priv.h>

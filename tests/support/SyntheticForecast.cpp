@@ -1,4 +1,4 @@
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
@@ -131,6 +131,20 @@ std::string scratchDirectory(const std::string& testName)
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();
+}
+
+std::vector<std::string> writeWesterly(const std::string& dir, const SyntheticGrid& grid, double hours_h,
+                                       const std::function<double(double lat_deg, double t_h)>& speed)
+{
+    std::vector<double> hours;
+    for (double h = 0.0; h <= hours_h + 1e-9; h += 3.0)
+        hours.push_back(h);
+    writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                {"u10", "eastward_wind", "m s-1",
+                 [&](double, double lat, int step) { return speed(lat, hours[static_cast<size_t>(step)]); }});
+    writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
+    return {dir + "/u10.nc", dir + "/v10.nc"};
 }
 
 } // namespace passage::test

@@ -1,4 +1,4 @@
-#include "../support/CliRun.h"
+#include "support/CliRun.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -4,7 +4,7 @@
 #include "environment/ForecastFile.h"
 #include "environment/GriddedEnvironment.h"
 #include "util/Error.h"
-#include "../support/InputErrorOf.h"
+#include "support/InputErrorOf.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,9 +1,9 @@
 // passage-cli with forecast files: bad inputs stop with exit 2, a message
 // naming the culprit and no output file; sweep finds the departure that
 // lets a moving storm pass.
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
-#include "../support/CliRun.h"
+#include "support/CliRun.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -31,15 +31,7 @@ void writeText(const std::string& path, const std::string& text) { std::ofstream
 /// the wind speed; it blows from the west (u > 0, v = 0).
 void writeWind(const std::string& dir, double hours_h, const std::function<double(double, double)>& speed)
 {
-    const SyntheticGrid grid{-170.0, 1.0, 31, 40.0, -1.0, 21};
-    std::vector<double> hours;
-    for (double h = 0.0; h <= hours_h + 1e-9; h += 3.0)
-        hours.push_back(h);
-    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"u10", "eastward_wind", "m s-1",
-                                [&](double, double lat, int step) { return speed(lat, hours[static_cast<size_t>(step)]); }});
-    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
+    passage::test::writeWesterly(dir, SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, hours_h, speed);
 }
 
 /// 30N 160W to 30N 150W (about 520 nm, 28 h), open sea.

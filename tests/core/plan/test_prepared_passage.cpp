@@ -1,7 +1,7 @@
 // A passage prepared once and solved many times gives what fresh plans give:
 // a sweep over departures, two time limits, a reused passage; and its
 // preparation stops when the progress callback asks.
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
 #include "plan/PreparedPassage.h"
@@ -25,20 +25,15 @@ namespace {
 std::vector<std::string> movingGaleFiles()
 {
     static const std::vector<std::string> files = [] {
-        const std::string dir = passage::test::scratchDirectory("prepared_passage");
-        const passage::test::SyntheticGrid grid{-170.0, 1.0, 31, 40.0, -1.0, 21};
-        std::vector<double> hours;
-        for (int i = 0; i <= 24; ++i)
-            hours.push_back(3.0 * i);
-        auto speed = [&](double lat, int step) {
-            const double t_h = hours[static_cast<size_t>(step)];
-            return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
-        };
-        passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
-                                   {"u10", "eastward_wind", "m s-1", [&](double, double lat, int s) { return speed(lat, s); }});
-        passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
-                                   {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
-        return std::vector<std::string>{dir + "/u10.nc", dir + "/v10.nc"};
+        // Each test runs in its own process (gtest_discover_tests), maybe beside
+        // another: each writes the files into a folder of its own.
+        const std::string dir = passage::test::scratchDirectory(
+            std::string("prepared_passage_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        // A gale band 4° wide drifting north at 0.5° an hour through a breeze.
+        return passage::test::writeWesterly(dir, passage::test::SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, 72.0,
+                                            [](double lat, double t_h) {
+                                                return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+                                            });
     }();
     return files;
 }

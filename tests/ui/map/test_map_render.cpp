@@ -3,7 +3,7 @@
 // are, the Beaufort-tinted sea in mid-Pacific, the great circle's red at its
 // midpoint, and each route's colour on one of its own waypoints.
 
-#include "RenderChecker.h"
+#include "support/RenderChecker.h"
 
 #include "geo/Geodesy.h"
 #include "map/MapRenderer.h"

@@ -1,6 +1,6 @@
 // The voyage file as a typed request: the environment is one of paper /
 // calm / files with only its own keys, and departure_time is read once.
-#include "../support/InputErrorOf.h"
+#include "support/InputErrorOf.h"
 
 #include "plan/Planner.h"
 #include "voyage/Voyage.h"

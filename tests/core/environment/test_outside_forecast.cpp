@@ -4,13 +4,13 @@
 // environment interface the planner, the sweep and the window use instead of
 // casting to GriddedEnvironment: coverage with a reason, valid times, the
 // field at another departure.
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "environment/GriddedEnvironment.h"
 #include "environment/PaperEnvironment.h"
 #include "util/Error.h"
-#include "../support/CliRun.h"
-#include "../support/InputErrorOf.h"
+#include "support/CliRun.h"
+#include "support/InputErrorOf.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -46,16 +46,8 @@ GriddedEnvironmentOptions optionsFor(const std::string& file, OutsideForecast ou
 /// 170W..140W: a 5 m/s westerly strengthening 0.1 m/s an hour.
 std::vector<std::string> writeWind(const std::string& dir, double hours_h)
 {
-    const SyntheticGrid grid{-170.0, 1.0, 31, 40.0, -1.0, 21};
-    std::vector<double> hours;
-    for (double h = 0.0; h <= hours_h + 1e-9; h += 3.0)
-        hours.push_back(h);
-    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"u10", "eastward_wind", "m s-1",
-                                [&](double, double, int step) { return 5.0 + 0.1 * hours[static_cast<size_t>(step)]; }});
-    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
-    return {dir + "/u10.nc", dir + "/v10.nc"};
+    return passage::test::writeWesterly(dir, SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, hours_h,
+                                        [](double, double t_h) { return 5.0 + 0.1 * t_h; });
 }
 
 /// 30N 160W to 30N 150W (about 520 nm), a small grid, variable rpm.
@@ -269,4 +261,23 @@ TEST(OutsideForecastCli, MultiStepForecastEndingBeforeTheTimeLimitIsRefused)
     EXPECT_EQ(r2.status, 0) << r2.output;
     EXPECT_TRUE(contains(r2.output, "departing at the start of the forecast, 2026-06-01T00:00:00Z")) << r2.output;
     EXPECT_FALSE(contains(r2.output, "held")) << r2.output;
+}
+
+// evaluate holds someone else's route to the same rule as a plan: a forecast
+// that does not cover the voyage's window is refused, or held when asked.
+TEST(OutsideForecastCli, EvaluateOfARouteOverAForecastFromAnotherYearIsRefusedOrHeld)
+{
+    const std::string route = std::string(PASSAGE_TEST_DATA_DIR) + "/routefiles/golden/pacific-dateline.gpx";
+    const std::string evaluate = "evaluate " + route + " --strategy fixed-rpm --rpm 72 --set environment.source=files "
+                                 "--set 'environment.files=[\"" + kGfs + "\"]' --set speed_loss.cform_k=22 "
+                                 "--set departure_time=2026-01-01T00:00:00Z";
+    const CliRun refused = passage::test::runCli(evaluate);
+    EXPECT_EQ(refused.status, 2) << refused.output;
+    EXPECT_TRUE(contains(refused.output, "is valid 2011-01-15T12:00:00Z only")) << refused.output;
+
+    const CliRun held = passage::test::runCli(evaluate + " --set environment.outside_forecast=hold");
+    ASSERT_EQ(held.status, 0) << held.output;
+    EXPECT_TRUE(contains(held.output, "the forecast is valid 2011-01-15T12:00:00Z only; held for the voyage "
+                                      "2026-01-01T00:00:00Z–2026-01-11T00:00:00Z"))
+        << held.output;
 }

@@ -1,4 +1,4 @@
-#include "RenderChecker.h"
+#include "support/RenderChecker.h"
 
 #include <QDir>
 

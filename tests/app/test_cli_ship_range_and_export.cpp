@@ -1,6 +1,6 @@
 // The ship's fitted ranges and --export-dir, through passage-cli as a user
 // meets them: the command, the exit status, the message.
-#include "../support/CliRun.h"
+#include "support/CliRun.h"
 
 #include <gtest/gtest.h>
 

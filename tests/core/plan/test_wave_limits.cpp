@@ -2,7 +2,7 @@
 // North Pacific (1 m, no wind) with a patch of 8 m seas on the great circle.
 // Every check samples the sea where the planner does, so a leg let through
 // above the limit, or a limit that moves nothing, fails here.
-#include "SyntheticForecast.h"
+#include "support/SyntheticForecast.h"
 
 #include "geo/Geodesy.h"
 #include "plan/PlanJson.h"
