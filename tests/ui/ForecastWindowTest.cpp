@@ -27,6 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -54,13 +55,26 @@ std::string writeStormForecast(const std::string& test)
     return dir;
 }
 
+/// u10.nc and v10.nc as writeStormForecast's, calm (3 m/s) and for 24 h only.
+std::string writeDayForecast(const std::string& test)
+{
+    const std::string dir = passage::test::scratchDirectory("ui_" + test);
+    const SyntheticGrid grid{-170.0, 1.0, 31, 40.0, -1.0, 21};
+    const std::vector<double> hours = {0.0, 6.0, 12.0, 18.0, 24.0};
+    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                               {"u10", "eastward_wind", "m s-1", [](double, double, int) { return 3.0; }});
+    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 0.0; }});
+    return dir;
+}
+
 /// 30N 160W to 30N 150W (about 520 nm), forecast files named relative to the voyage file.
-std::string writeStormVoyage(const std::string& dir)
+std::string writeStormVoyage(const std::string& dir, double timeLimit_h = 36.0)
 {
     const nlohmann::json v = {
         {"departure", {{"name", "west"}, {"lat", 30.0}, {"lon", -160.0}}},
         {"arrival", {{"name", "east"}, {"lat", 30.0}, {"lon", -150.0}}},
-        {"time_limit_h", 36.0},
+        {"time_limit_h", timeLimit_h},
         {"strategies", {"variable-rpm"}},
         {"rpm", {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}}},
         {"grid", {{"stages", 10}, {"lateral_nodes", 2}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}}},
@@ -424,4 +438,83 @@ TEST(ForecastWindow, LimitsShowTheLegsTheyCloseAtTheTimeShown)
     w.map()->setLayers(layers);
     const QRgb without = w.map()->renderNow().pixel(mid.toPoint());
     EXPECT_LT(channelDistance(with, MapStyle::closedLeg()), channelDistance(without, MapStyle::closedLeg()) - 40);
+}
+
+namespace {
+
+bool planNotesContain(const core::Plan& plan, const std::string& text)
+{
+    return std::any_of(plan.notes.begin(), plan.notes.end(),
+                       [&](const std::string& note) { return note.find(text) != std::string::npos; });
+}
+
+} // namespace
+
+TEST(ForecastWindow, OneStepForecastIsHeldForTheWholeVoyageAndPlans)
+{
+    // The README's `passage gfs….grib2`: one forecast step, valid at one
+    // time, which no voyage fits in; the window holds it and says so.
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    const QString gfs = QStringLiteral(PASSAGE_TEST_DATA_DIR "/forecast/gfs.t12z.pgrbf120.2p5deg.10m_wind.grib2");
+    ASSERT_TRUE(w.openForecastFiles({gfs})) << w.lastError().toStdString();
+    VoyagePanel* panel = w.voyagePanel();
+    EXPECT_TRUE(panel->holdForecast()->isChecked());
+    const QString message = panel->messageLabel()->text();
+    EXPECT_TRUE(message.contains(
+        QStringLiteral("One-step forecast (valid 2011-01-15 12:00 UTC only): held for the whole voyage")))
+        << message.toStdString();
+    EXPECT_TRUE(message.contains(QStringLiteral("only; held"))) << "the coverage's note: " << message.toStdString();
+    ASSERT_TRUE(panel->voyage().has_value());
+    EXPECT_EQ(panel->voyage()->environment.files()->outsideForecast, core::OutsideForecast::Hold);
+
+    // Unticked, the window says why the voyage cannot be sailed and how to.
+    panel->holdForecast()->setChecked(false);
+    EXPECT_TRUE(panel->messageLabel()->text().contains(QStringLiteral("does not cover")));
+    EXPECT_TRUE(panel->messageLabel()->text().contains(QStringLiteral("“Hold the forecast outside its valid times”")))
+        << panel->messageLabel()->text().toStdString();
+    panel->holdForecast()->setChecked(true);
+
+    for (const char* name : {"fixed-speed", "fixed-rpm", "great-circle-fixed-speed", "great-circle-fixed-rpm"})
+        panel->findChild<QCheckBox*>(QString::fromUtf8(name))->setChecked(false);
+    QSignalSpy done(&w, &MainWindow::optimisationFinished);
+    ASSERT_TRUE(w.startOptimisation()) << w.lastError().toStdString();
+    ASSERT_TRUE(done.wait(120000));
+    ASSERT_TRUE(done.first().first().toBool()) << w.lastError().toStdString();
+    EXPECT_TRUE(planNotesContain(*w.plan(), "only; held"));
+    EXPECT_TRUE(w.resultsPanel()->notesLabel()->text().contains(QStringLiteral("only; held")));
+}
+
+TEST(ForecastWindow, ForecastShorterThanTheLimitSaysWhyAndHoldMendsIt)
+{
+    // 24 h of forecast, a 48 h limit: refused, with the reason and the way out.
+    const std::string dir = writeDayForecast("short");
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    ASSERT_TRUE(w.openVoyageFile(QString::fromStdString(writeStormVoyage(dir, 48.0)))) << w.lastError().toStdString();
+    VoyagePanel* panel = w.voyagePanel();
+    EXPECT_FALSE(panel->holdForecast()->isChecked()) << "a forecast of several steps is not held for the user";
+    const QString refused = panel->messageLabel()->text();
+    EXPECT_TRUE(refused.contains(QStringLiteral("does not cover"))) << refused.toStdString();
+    EXPECT_TRUE(refused.contains(QStringLiteral("“Hold the forecast outside its valid times”"))) << refused.toStdString();
+
+    panel->holdForecast()->setChecked(true);   // as a click does: the panel reports an edit
+    const QString held = panel->messageLabel()->text();
+    EXPECT_FALSE(held.contains(QStringLiteral("does not cover"))) << held.toStdString();
+    EXPECT_TRUE(held.contains(QStringLiteral("held at its nearest valid time"))) << held.toStdString();
+
+    QSignalSpy done(&w, &MainWindow::optimisationFinished);
+    ASSERT_TRUE(w.startOptimisation()) << w.lastError().toStdString();
+    ASSERT_TRUE(done.wait(60000));
+    ASSERT_TRUE(done.first().first().toBool()) << w.lastError().toStdString();
+    EXPECT_TRUE(planNotesContain(*w.plan(), "held at its nearest valid time"));
+
+    // Saved with the voyage, and read back.
+    const QString saved = QString::fromStdString(dir + "/held.json");
+    ASSERT_TRUE(w.saveVoyageFile(saved)) << w.lastError().toStdString();
+    std::ifstream in(saved.toStdString());
+    EXPECT_EQ(nlohmann::json::parse(in)["environment"]["outside_forecast"], "hold");
+    panel->holdForecast()->setChecked(false);
+    ASSERT_TRUE(w.openVoyageFile(saved)) << w.lastError().toStdString();
+    EXPECT_TRUE(panel->holdForecast()->isChecked());
 }

@@ -149,6 +149,19 @@ TEST(MainWindow, MapCountsTheLegsThePlannerClosed)
     ASSERT_NE(scene.limitGraph, nullptr);
     EXPECT_EQ(scene.limitGraph.get(), w.plan()->graph.get()) << "the map judges the graph the plan was solved on";
     EXPECT_EQ(int(MapRenderer::closedLegs(scene).size()), report.legsClosed);
+
+    // A new time limit sails the same passage: the preview keeps the run's
+    // grid and the plan's land-checked legs instead of building its own.
+    const core::PreparedPassagePtr& passage = w.planningState().planner()->passage();
+    typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("250"));
+    ASSERT_TRUE(w.resultsStale());
+    EXPECT_EQ(w.map()->scene().grid, passage->grid());
+    EXPECT_EQ(w.map()->scene().limitGraph.get(), w.plan()->graph.get());
+    EXPECT_EQ(int(MapRenderer::closedLegs(w.map()->scene()).size()), report.legsClosed);
+    // Another grid is another passage: the preview draws its own.
+    typeInto(w.voyagePanel()->field(QStringLiteral("Stages")), QStringLiteral("20"));
+    EXPECT_NE(w.map()->scene().grid, passage->grid());
+    EXPECT_EQ(w.map()->scene().grid->stages(), 20);
 }
 
 TEST(MainWindow, CancelStopsASlowRunWithin200ms)
@@ -217,6 +230,41 @@ TEST(MainWindow, InvalidValueIsMarkedAndBlocksTheRun)
     typeInto(lo, QStringLiteral("95"));
     EXPECT_FALSE(w.voyagePanel()->voyage().has_value());
     EXPECT_TRUE(lo->hasError()) << "rpm min above rpm max is marked";
+}
+
+TEST(MainWindow, RpmOutsideTheFittedRangeIsMarkedUntilExtrapolating)
+{
+    // The paper ship's curves are fitted over 62.76–98.42 rpm; 200 rpm once
+    // planned 11 428 t for the great circle without a word.
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    VoyagePanel* panel = w.voyagePanel();
+    NumberField* rpmMax = panel->field(QStringLiteral("rpm max"));
+    typeInto(rpmMax, QStringLiteral("200"));
+    EXPECT_TRUE(rpmMax->hasError());
+    EXPECT_TRUE(rpmMax->toolTip().contains(QStringLiteral("fitted range 62.76"))) << rpmMax->toolTip().toStdString();
+    EXPECT_FALSE(panel->field(QStringLiteral("rpm min"))->hasError()) << "65 rpm is inside the fitted range";
+    const QString message = panel->messageLabel()->text();
+    EXPECT_TRUE(message.contains(QStringLiteral("rpm max"))) << message.toStdString();
+    EXPECT_TRUE(message.contains(QStringLiteral("Extrapolate the ship's curves"))) << message.toStdString();
+    EXPECT_FALSE(w.startOptimisation());
+
+    // Extrapolating is the user's choice: the field is no longer refused,
+    // the panel says what is extrapolated, and so do the results' notes.
+    panel->extrapolateShip()->setChecked(true);
+    EXPECT_FALSE(rpmMax->hasError());
+    EXPECT_TRUE(panel->messageLabel()->text().contains(QStringLiteral("Extrapolating"))) << panel->messageLabel()->text().toStdString();
+    ASSERT_TRUE(panel->voyage().has_value());
+    EXPECT_TRUE(panel->voyage()->ship.extrapolate);
+    for (const char* name : {"fixed-speed", "fixed-rpm", "variable-rpm", "great-circle-fixed-speed"})
+        panel->findChild<QCheckBox*>(QString::fromUtf8(name))->setChecked(false);
+    ASSERT_TRUE(optimiseAndWait(w, 120000)) << w.lastError().toStdString();
+    bool noted = false;
+    for (const std::string& note : w.plan()->notes)
+        noted = noted || note.find("outside the ship's fitted range") != std::string::npos;
+    EXPECT_TRUE(noted);
+    EXPECT_TRUE(w.resultsPanel()->notesLabel()->text().contains(QStringLiteral("results extrapolated")))
+        << w.resultsPanel()->notesLabel()->text().toStdString();
 }
 
 TEST(MainWindow, HoverShowsPositionBeaufortAndCurrent)

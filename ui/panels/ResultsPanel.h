@@ -32,6 +32,8 @@ public:
     QTableWidget* legTable() const { return legs_; }
     RouteChart* chart() const { return chart_; }
     QLabel* staleBanner() const { return stale_; }
+    /// The plan's notes under the tables (held forecasts, extrapolated curves, land).
+    QLabel* notesLabel() const { return notes_; }
 
     /// Column order of the comparison table.
     enum Column { Strategy, Fuel, Co2, Eta, RelativeFuel, SpeedOrRpm, Distance, ColumnCount };

@@ -4,6 +4,7 @@
 #include "geo/Geodesy.h"
 #include "map/MapStyle.h"
 #include "util/Error.h"
+#include "ship/FittedRangeCheck.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -201,6 +202,16 @@ QWidget* VoyagePanel::buildRangesBox()
     addField(form, QStringLiteral("rpm min"), QStringLiteral("rpm"), 1.0, 300.0, 1);
     addField(form, QStringLiteral("rpm max"), QStringLiteral("rpm"), 1.0, 300.0, 1);
     addField(form, QStringLiteral("rpm step"), QStringLiteral("rpm"), 0.05, 50.0, 2);
+    extrapolate_ = new QCheckBox(QStringLiteral("Extrapolate the ship's curves"));
+    extrapolate_->setObjectName(QStringLiteral("extrapolateShip"));
+    extrapolate_->setToolTip(QStringLiteral(
+        "Plan with rpm or speeds outside the ranges the ship's curves were fitted over (ship.extrapolate); "
+        "the results' notes then say they are extrapolated"));
+    form->addRow(QString(), extrapolate_);
+    connect(extrapolate_, &QCheckBox::toggled, this, [this] {
+        if (!loading_)
+            emit edited();
+    });
     return box;
 }
 
@@ -345,6 +356,17 @@ QWidget* VoyagePanel::buildWeatherBox()
     bnFrom_->addItem(QStringLiteral("significant wave height"), QStringLiteral("waves"));
     bnFrom_->setToolTip(QStringLiteral("model.md §9: the Beaufort number from the wind speed or from the wave height"));
 
+    holdForecast_ = new QCheckBox(QStringLiteral("Hold the forecast outside its valid times"));
+    holdForecast_->setObjectName(QStringLiteral("holdForecast"));
+    holdForecast_->setToolTip(QStringLiteral(
+        "Before its first valid time and after its last, use the forecast's nearest step (outside_forecast: "
+        "\"hold\"); unticked, a voyage the forecast does not cover is refused"));
+    form->addRow(QString(), holdForecast_);
+    connect(holdForecast_, &QCheckBox::toggled, this, [this] {
+        if (!loading_)
+            emit edited();
+    });
+
     auto* departureRow = new QWidget;
     auto* h = new QHBoxLayout(departureRow);
     h->setContentsMargins(0, 0, 0, 0);
@@ -398,6 +420,7 @@ void VoyagePanel::updateEnvironmentControls()
     forecastFiles_->setEnabled(files);
     removeForecast_->setEnabled(files && !forecastFiles_->selectedItems().isEmpty());
     bnFrom_->setEnabled(files);
+    holdForecast_->setEnabled(files);
     departureTime_->setEnabled(departureTimeSet_->isChecked());
     angleUnit_->setEnabled(paper);
     for (const char* name : {"Current speed", "Gyre semi-axis lon", "Gyre semi-axis lat"})
@@ -427,6 +450,12 @@ void VoyagePanel::addForecastFiles(const QStringList& paths)
     environmentSource_->setCurrentIndex(environmentSource_->findData(QStringLiteral("files")));
     followSourceWithDirection();
     updateEnvironmentControls();
+}
+
+void VoyagePanel::setHoldForecast(bool hold)
+{
+    const QSignalBlocker block(holdForecast_);
+    holdForecast_->setChecked(hold);
 }
 
 void VoyagePanel::followSourceWithDirection()
@@ -495,6 +524,8 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
     }
     const std::string bnFrom(core::beaufortSourceName(forecast ? forecast->bnFrom : core::BeaufortSource::Auto));
     bnFrom_->setCurrentIndex(std::max(0, bnFrom_->findData(QString::fromStdString(bnFrom))));
+    holdForecast_->setChecked(forecast && forecast->outsideForecast == core::OutsideForecast::Hold);
+    extrapolate_->setChecked(v.ship.extrapolate);
     const std::optional<core::UtcTime> departure = v.departureTime;
     departureTimeSet_->setChecked(departure.has_value());
     departureTime_->setDateTime(departure ? QDateTime::fromSecsSinceEpoch(departure->wholeSeconds(), Qt::UTC)
@@ -560,9 +591,34 @@ void VoyagePanel::checkCrossFields(QStringList& problems)
         problems << QStringLiteral("No strategy is selected; tick at least one");
 }
 
+void VoyagePanel::checkFittedRanges(const core::Voyage& v, QStringList& problems)
+{
+    // The field each range key of core's check is typed in.
+    static const std::map<std::string, QString> fieldOfKey = {
+        {"rpm.min", QStringLiteral("rpm min")},         {"rpm.max", QStringLiteral("rpm max")},
+        {"speed_kn.min", QStringLiteral("Speed min")}, {"speed_kn.max", QStringLiteral("Speed max")}};
+    for (const core::FittedRangeExcess& excess : core::fittedRangeExcesses(v.ship, core::shipDuty(v))) {
+        const auto it = fieldOfKey.find(excess.key);
+        NumberField* at = it == fieldOfKey.end() ? nullptr : field(it->second);
+        const QString label = at ? at->what() : QString::fromStdString(excess.key);
+        if (v.ship.extrapolate) {
+            cautions_ << QStringLiteral("Extrapolating: %1").arg(QString::fromStdString(excess.note));
+            if (at)
+                at->setToolTip(QString::fromStdString(excess.note));
+            continue;
+        }
+        const QString m = QStringLiteral("%1: %2; tick “%3” to plan with it anyway")
+                              .arg(label, QString::fromStdString(excess.error), extrapolate_->text());
+        if (at)
+            at->setError(m);
+        problems << m;
+    }
+}
+
 std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
 {
     QStringList problems;
+    cautions_.clear();
     for (auto& [name, f] : fields_) {
         f->setError(f->problem());
         if (f->hasError())
@@ -593,6 +649,7 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.ship.displacement_m3 = num("Displacement");
     v.ship.propellerDiameter_m = num("Propeller diameter");
     v.ship.wakeFraction = num("Wake fraction");
+    v.ship.extrapolate = extrapolate_->isChecked();
     v.sfoc_g_per_kWh = num("SFOC");
     v.grid.stages = int(num("Stages"));
     v.grid.lateralNodes = int(num("Lateral nodes"));
@@ -614,6 +671,7 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
             forecast.files.push_back(f.toStdString());
         forecast.bnFrom = core::beaufortSourceFromName(bnFrom_->currentData().toString().toStdString())
                               .value_or(core::BeaufortSource::Auto);
+        forecast.outsideForecast = holdForecast_->isChecked() ? core::OutsideForecast::Hold : core::OutsideForecast::Error;
         v.environment.field = forecast;
     } else if (source == "calm") {
         v.environment.field = core::CalmSettings{};
@@ -639,6 +697,12 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     v.currentModel = dataOf<core::CurrentModel>(currentModel_);
     v.powerModel = dataOf<core::PowerModel>(powerModel_);
     v.search = dataOf<core::SearchKind>(search_);
+    checkFittedRanges(v, problems);
+    if (!problems.isEmpty()) {
+        if (problemsOut)
+            *problemsOut = problems;
+        return std::nullopt;
+    }
     // Core has the last word: the same validation the CLI applies to a file.
     try {
         core::Voyage checked = core::voyageFromJson(core::voyageToJson(v), "voyage panel");

@@ -57,6 +57,15 @@ public:
     QListWidget* forecastList() const { return forecastFiles_; }
     QDateTimeEdit* departureTimeEdit() const { return departureTime_; }
     QCheckBox* departureTimeSet() const { return departureTimeSet_; }
+    /// environment.outside_forecast: "hold" when ticked (forecast files only).
+    QCheckBox* holdForecast() const { return holdForecast_; }
+    /// ship.extrapolate: plan with rpm or speeds outside the ship's fitted ranges.
+    QCheckBox* extrapolateShip() const { return extrapolate_; }
+    /// Ticks (or clears) "Hold the forecast outside its valid times"; emits nothing.
+    void setHoldForecast(bool hold);
+    /// What the last voyage() accepted but the user should know: the ship's
+    /// curves extrapolated. Empty when nothing is out of the ordinary.
+    const QStringList& cautions() const { return cautions_; }
 
     /// The forecast files on the form, absolute paths in order.
     QStringList forecastFiles() const;
@@ -94,6 +103,9 @@ private:
                           int decimals);
     QComboBox* addCombo(QFormLayout* form, const QString& label, const QStringList& items);
     void checkCrossFields(QStringList& problems);
+    /// Marks the speed and rpm fields whose range leaves the ship's fitted
+    /// ranges: problems unless extrapolating, else cautions_.
+    void checkFittedRanges(const core::Voyage& voyage, QStringList& problems);
 
     const PortList& ports_;
     core::Voyage base_;
@@ -109,6 +121,9 @@ private:
     QComboBox* bnFrom_ = nullptr;
     QComboBox* land_ = nullptr;
     QCheckBox* departureTimeSet_ = nullptr;
+    QCheckBox* holdForecast_ = nullptr;
+    QCheckBox* extrapolate_ = nullptr;
+    QStringList cautions_;
     QDateTimeEdit* departureTime_ = nullptr;
     QComboBox* angleUnit_ = nullptr;
     QComboBox* weatherDirection_ = nullptr;

@@ -22,6 +22,7 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QStatusBar>
+#include <QDateTime>
 
 #include <cmath>
 #include <limits>
@@ -273,6 +274,28 @@ QString MainWindow::updatePreview(const core::Voyage& v)
             statusBar()->showMessage(QStringLiteral("Environment: %1").arg(environmentError), 10000);
         }
     }
+    showPreviewGrid(v);
+    if (environmentError.isEmpty())
+        checkForecastCoverage(v);
+    updateTimeBar();
+    return environmentError;
+}
+
+void MainWindow::showPreviewGrid(const core::Voyage& v)
+{
+    // After a run, a voyage that differs from it only in departure, time
+    // limit or strategies sails the run's passage: its grid (nodes on land
+    // marked) and the plan's land-checked legs stay on the map, and nothing
+    // is rebuilt on the GUI thread.
+    const std::shared_ptr<const core::Planner>& planner = state_.planner();
+    if (planner && planner->passage()->preparedAlike(v)) {
+        const std::shared_ptr<const core::RouteGrid>& grid = planner->passage()->grid();
+        const std::shared_ptr<const core::Plan>& plan = state_.plan();
+        map_->setGreatCircle(plan && plan->greatCircle.size() >= 2 ? plan->greatCircle : grid->greatCircle());
+        if (map_->scene().grid != grid)
+            map_->setGrid(grid);
+        return;
+    }
     try {
         auto grid = std::make_shared<const core::RouteGrid>(v.departure.position, v.arrival.position, v.grid);
         map_->setGreatCircle(grid->greatCircle());
@@ -280,25 +303,57 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     } catch (const std::exception& e) {
         statusBar()->showMessage(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
     }
-    if (environmentError.isEmpty())
-        checkForecastCoverage(v);
-    updateTimeBar();
-    return environmentError;
 }
 
 void MainWindow::checkForecastCoverage(const core::Voyage& v)
 {
     const auto& grid = map_->scene().grid;
-    if (!state_.previewEnvironment() || !grid)
+    const core::EnvironmentPtr& env = state_.previewEnvironment();
+    if (!env || !grid)
         return;
+    QStringList notices = voyagePanel_->cautions();
     try {
         // The planner's own check, on the corridor it will use (sea nodes only).
-        state_.previewEnvironment()->requireCoverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0);
+        for (const std::string& note :
+             env->requireCoverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0))
+            notices << QString::fromStdString(note);
     } catch (const std::exception& e) {
         const QString why = QString::fromStdString(e.what());
-        voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1").arg(why), true);
+        voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1%2")
+                                      .arg(why, outsideValidTimes(*env, v) ? holdAdvice() : QString()),
+                                  true);
         statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(why), 10000);
+        return;
     }
+    if (!notices.isEmpty())
+        voyagePanel_->showMessage(notices.join(QLatin1Char('\n')), false);
+}
+
+bool MainWindow::outsideValidTimes(const core::Environment& env, const core::Voyage& v)
+{
+    const std::optional<core::ValidTimes> valid = env.validTimes();
+    const std::optional<core::UtcSeconds> departure = env.departureTime_utc();
+    if (!valid || !departure || !v.environment.files())
+        return false;
+    const double from = double(*departure);
+    return !valid->contains(from, from + v.timeLimit_h * 3600.0);
+}
+
+QString MainWindow::holdAdvice() const
+{
+    return QStringLiteral(". To sail it anyway on the forecast's nearest step, tick “%1” (Weather and limits)")
+        .arg(voyagePanel_->holdForecast()->text());
+}
+
+std::optional<core::UtcSeconds> MainWindow::oneStepValidTime(const core::Environment& env)
+{
+    const std::optional<core::ValidTimes> valid = env.validTimes();
+    if (!valid || !valid->singleTime())
+        return std::nullopt;
+    for (const core::EnvironmentField& f : env.fields())
+        if (f.validTimes && !f.validTimes->singleTime())
+            return std::nullopt;
+    return valid->first_utc;
 }
 
 void MainWindow::updateTimeBar()
@@ -346,12 +401,27 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
     // they are read (all together) before anything else changes, and the
     // panel goes back to what it was when they cannot be used.
     voyagePanel_->addForecastFiles(paths);
-    const auto now = voyagePanel_->voyage(&problems);
+    std::optional<core::Voyage> now = voyagePanel_->voyage(&problems);
     core::EnvironmentPtr env;
+    QString oneStep;
     try {
         if (!now)
             throw core::InputError(problems.join(QStringLiteral("; ")).toStdString());
         env = core::makeEnvironment(*now);
+        // A one-step forecast (the README's GFS file) holds at one time
+        // only: no voyage fits in it unless it is held, so it is held for
+        // the user, who is told.
+        if (const std::optional<core::UtcSeconds> valid = oneStepValidTime(*env)) {
+            oneStep = QStringLiteral("One-step forecast (valid %1 UTC only): held for the whole voyage")
+                          .arg(QDateTime::fromSecsSinceEpoch(*valid, Qt::UTC).toString(QStringLiteral("yyyy-MM-dd HH:mm")));
+            if (!voyagePanel_->holdForecast()->isChecked()) {
+                voyagePanel_->setHoldForecast(true);
+                now = voyagePanel_->voyage(&problems);
+                if (!now)
+                    throw core::InputError(problems.join(QStringLiteral("; ")).toStdString());
+                env = core::makeEnvironment(*now);
+            }
+        }
     } catch (const std::exception& e) {
         voyagePanel_->setVoyage(*v);
         const QString why = QString::fromStdString(e.what());
@@ -364,6 +434,10 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
     setPreviewEnvironment(*now, env);   // the preview takes what was just read
     voyagePanel_->showMessage(QString(), false);
     updatePreview(*now);
+    if (!oneStep.isEmpty()) {
+        const QString shown = voyagePanel_->messageLabel()->text();
+        voyagePanel_->showMessage(shown.isEmpty() ? oneStep : oneStep + QLatin1Char('\n') + shown, false);
+    }
     setStale(state_.plan() != nullptr);
     statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
     return true;
@@ -428,7 +502,7 @@ void MainWindow::onVoyageEdited()
         voyagePanel_->showMessage(problems.join(QLatin1Char('\n')), true);
         return;
     }
-    voyagePanel_->showMessage(QString(), false);
+    voyagePanel_->showMessage(voyagePanel_->cautions().join(QLatin1Char('\n')), false);
     updatePreview(*v);
 }
 

@@ -75,7 +75,9 @@ public:
     /// environment after reading them (all together, as the run will).
     /// False, with an error naming the file and nothing changed, when a file
     /// cannot be used. A forecast that does not cover the voyage's corridor
-    /// or time window is kept, with a warning saying what is missing.
+    /// or time window is kept, with a warning saying what is missing; one
+    /// whose every time-dependent field is a one-step file is held (the
+    /// hold checkbox ticked) and the panel says so.
     bool openForecastFiles(const QStringList& paths);
     /// Files dropped on the window, by kind: forecasts (.grib2, .grb2, .grib,
     /// .grb, .nc, .nc4), a voyage (.json) or routes to import (.rtz, .gpx,
@@ -130,8 +132,19 @@ private:
     /// the departure time and whether the weather moves.
     void updateTimeBar();
     /// Warns (panel message and status bar) when the forecast does not
-    /// cover the voyage's corridor or time window.
+    /// cover the voyage's corridor or time window, naming the hold checkbox
+    /// when the window is the trouble; else shows the coverage's notes (a
+    /// field held) and the panel's cautions.
     void checkForecastCoverage(const core::Voyage& voyage);
+    /// The map's grid before a run: the last run's passage when the voyage
+    /// is prepared alike (PreparedPassage::preparedAlike), else a new grid.
+    void showPreviewGrid(const core::Voyage& voyage);
+    /// True when forecast files' valid times do not hold the voyage's window.
+    static bool outsideValidTimes(const core::Environment& environment, const core::Voyage& voyage);
+    /// The sentence that names the hold checkbox as the way out.
+    QString holdAdvice() const;
+    /// The one valid time when every time-dependent field is a one-step file.
+    static std::optional<core::UtcSeconds> oneStepValidTime(const core::Environment& environment);
     void onOptimised(const OptimiseOutcome& outcome);
     void onRouteEvaluated(const EvaluationOutcome& outcome);
     /// Hands the state's shown plan to the map and tables.
