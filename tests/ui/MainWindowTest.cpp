@@ -139,6 +139,11 @@ TEST(MainWindow, MapCountsTheLegsThePlannerClosed)
     w.show();
     typeInto(w.voyagePanel()->field(QStringLiteral("Max Beaufort")), QStringLiteral("5"));
     ASSERT_TRUE(w.map()->scene().limits.maxBeaufort.has_value());
+    // Typing elsewhere keeps the preview's grid and its graph of legs.
+    const auto previewGraph = w.map()->scene().limitGraph;
+    ASSERT_NE(previewGraph, nullptr);
+    typeInto(w.voyagePanel()->field(QStringLiteral("Time limit")), QStringLiteral("240"));
+    EXPECT_EQ(w.map()->scene().limitGraph, previewGraph);
     ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
 
     ASSERT_EQ(w.plan()->limits.size(), 1u);

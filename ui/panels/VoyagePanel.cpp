@@ -207,7 +207,7 @@ QWidget* VoyagePanel::buildRangesBox()
     extrapolate_->setToolTip(QStringLiteral(
         "Plan with rpm or speeds outside the ranges the ship's curves were fitted over (ship.extrapolate); "
         "the results' notes then say they are extrapolated"));
-    form->addRow(QString(), extrapolate_);
+    form->addRow(extrapolate_);
     connect(extrapolate_, &QCheckBox::toggled, this, [this] {
         if (!loading_)
             emit edited();
@@ -361,7 +361,7 @@ QWidget* VoyagePanel::buildWeatherBox()
     holdForecast_->setToolTip(QStringLiteral(
         "Before its first valid time and after its last, use the forecast's nearest step (outside_forecast: "
         "\"hold\"); unticked, a voyage the forecast does not cover is refused"));
-    form->addRow(QString(), holdForecast_);
+    form->addRow(holdForecast_);   // the whole row: the label is long
     connect(holdForecast_, &QCheckBox::toggled, this, [this] {
         if (!loading_)
             emit edited();
@@ -475,6 +475,7 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
 {
     loading_ = true;
     base_ = v;
+    cautions_.clear();
     const int presetIndex = preset_->findText(QString::fromStdString(v.preset));
     if (presetIndex >= 0)
         preset_->setCurrentIndex(presetIndex);

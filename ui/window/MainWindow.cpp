@@ -24,6 +24,7 @@
 #include <QStatusBar>
 #include <QDateTime>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -296,11 +297,21 @@ void MainWindow::showPreviewGrid(const core::Voyage& v)
             map_->setGrid(grid);
         return;
     }
+    // A keystroke elsewhere in the form keeps the grid shown, and with it
+    // the map's graph of legs for the limits.
+    const std::array<double, 8> key = {v.departure.position.lat_deg, v.departure.position.lon_deg,
+                                       v.arrival.position.lat_deg,   v.arrival.position.lon_deg,
+                                       double(v.grid.stages),        double(v.grid.lateralNodes),
+                                       v.grid.lateralSpacing_nm,     double(v.grid.maxLateralStep)};
+    if (previewGrid_ && map_->scene().grid == previewGrid_ && key == previewGridKey_)
+        return;
     try {
-        auto grid = std::make_shared<const core::RouteGrid>(v.departure.position, v.arrival.position, v.grid);
-        map_->setGreatCircle(grid->greatCircle());
-        map_->setGrid(std::move(grid));
+        previewGrid_ = std::make_shared<const core::RouteGrid>(v.departure.position, v.arrival.position, v.grid);
+        previewGridKey_ = key;
+        map_->setGreatCircle(previewGrid_->greatCircle());
+        map_->setGrid(previewGrid_);
     } catch (const std::exception& e) {
+        previewGrid_.reset();
         statusBar()->showMessage(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
     }
 }

@@ -13,6 +13,7 @@
 #include <QMainWindow>
 #include <QMenu>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -137,7 +138,9 @@ private:
     /// field held) and the panel's cautions.
     void checkForecastCoverage(const core::Voyage& voyage);
     /// The map's grid before a run: the last run's passage when the voyage
-    /// is prepared alike (PreparedPassage::preparedAlike), else a new grid.
+    /// is prepared alike (PreparedPassage::preparedAlike), else the grid
+    /// already shown when its end points and settings are the same, else a
+    /// new one.
     void showPreviewGrid(const core::Voyage& voyage);
     /// True when forecast files' valid times do not hold the voyage's window.
     static bool outsideValidTimes(const core::Environment& environment, const core::Voyage& voyage);
@@ -170,6 +173,9 @@ private:
     PlanningState state_;
     TimeBar* timeBar_;
     std::shared_ptr<const core::LandMask> landMask_;   ///< for the cursor read-out
+    /// The grid the preview built, and the end points and grid settings it was built from.
+    std::shared_ptr<const core::RouteGrid> previewGrid_;
+    std::array<double, 8> previewGridKey_{};
     std::optional<core::LatLon> lastCursor_;   ///< for the read-out when the time moves
     int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
     QString lastError_;
