@@ -735,6 +735,7 @@ void VoyagePanel::setProgress(double fraction, const QString& what)
 void VoyagePanel::showMessage(const QString& message, bool error)
 {
     message_->setText(message);
+    messageIsError_ = error && !message.isEmpty();
     message_->setStyleSheet(error ? QStringLiteral("color: #b00000;") : QStringLiteral("color: #205020;"));
     message_->setVisible(!message.isEmpty());
 }

@@ -44,6 +44,8 @@ public:
     void setRunning(bool running);
     void setProgress(double fraction, const QString& what);
     void showMessage(const QString& message, bool error);
+    /// True when the message shown is an error (red).
+    bool messageIsError() const { return messageIsError_; }
 
     PositionEditor* departureEditor() const { return departure_; }
     PositionEditor* arrivalEditor() const { return arrival_; }
@@ -136,6 +138,7 @@ private:
     QProgressBar* progress_ = nullptr;
     QLabel* message_ = nullptr;
     bool loading_ = false;
+    bool messageIsError_ = false;
 };
 
 } // namespace passage::ui

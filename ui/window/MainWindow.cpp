@@ -447,7 +447,8 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
     updatePreview(*now);
     if (!oneStep.isEmpty()) {
         const QString shown = voyagePanel_->messageLabel()->text();
-        voyagePanel_->showMessage(shown.isEmpty() ? oneStep : oneStep + QLatin1Char('\n') + shown, false);
+        voyagePanel_->showMessage(shown.isEmpty() ? oneStep : oneStep + QLatin1Char('\n') + shown,
+                                  voyagePanel_->messageIsError());
     }
     setStale(state_.plan() != nullptr);
     statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
