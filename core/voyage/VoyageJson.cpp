@@ -421,11 +421,10 @@ std::optional<BeaufortSource> beaufortSourceFromName(std::string_view name)
     return std::nullopt;
 }
 
-Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
+namespace {
+
+void readEnds(Reader& r, Voyage& v)
 {
-    Reader r(doc, "", where);
-    Voyage v;
-    v.preset = r.string("preset", "");
     if (!r.has("departure"))
         r.fail("departure", "missing; expected {\"name\", \"lat\", \"lon\"}");
     v.departure = readPort(r.object("departure"));
@@ -434,83 +433,125 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
     v.arrival = readPort(r.object("arrival"));
     if (geodesicInverse(v.departure.position, v.arrival.position).distance_m < kMetresPerNauticalMile)
         r.fail("arrival", "is the same place as the departure (less than 1 nm apart); expected two different ports");
+}
+
+std::vector<Strategy> readStrategies(Reader& r)
+{
+    if (!r.has("strategies"))
+        return allStrategies();
+    const auto& s = r.raw("strategies");
+    if (!s.is_array() || s.empty())
+        r.fail("strategies", "expected a non-empty array of strategy names");
+    std::vector<Strategy> strategies;
+    for (const auto& name : s) {
+        const std::optional<Strategy> strategy = name.is_string() ? strategyFromName(name.get<std::string>()) : std::nullopt;
+        if (!strategy)
+            r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + allStrategyNamesText());
+        if (std::find(strategies.begin(), strategies.end(), *strategy) != strategies.end())
+            r.fail("strategies", "strategy " + name.dump() + " listed twice");
+        strategies.push_back(*strategy);
+    }
+    return strategies;
+}
+
+GridSettings readGrid(Reader g, GridSettings grid)
+{
+    grid.stages = g.integer("stages", grid.stages, 1, 2000);
+    grid.lateralNodes = g.integer("lateral_nodes", grid.lateralNodes, 0, 500);
+    grid.lateralSpacing_nm = g.number("lateral_spacing_nm", grid.lateralSpacing_nm, 0.01, 600.0);
+    grid.maxLateralStep = g.integer("max_lateral_step", grid.maxLateralStep, 0, 100);
+    g.finish();
+    return grid;
+}
+
+SpeedLossSettings readSpeedLoss(Reader s, SpeedLossSettings loss)
+{
+    loss.cformK = s.number("cform_k", loss.cformK, 1e-3, 1e6);
+    loss.weatherDirection = s.choice("weather_direction", loss.weatherDirection, kDirections);
+    loss.clipGain = s.boolean("clip_gain", loss.clipGain);
+    s.finish();
+    return loss;
+}
+
+SeaLimits readLimits(Reader l)
+{
+    SeaLimits limits;
+    if (l.has("max_beaufort"))
+        limits.maxBeaufort = l.number("max_beaufort", 12.0, 0.0, 12.0);
+    if (l.has("max_wave_height_m"))
+        limits.maxWaveHeight_m = l.number("max_wave_height_m", 30.0, 0.0, 30.0);
+    l.finish();
+    return limits;
+}
+
+/// The model choices and the solve's settings: current, power, search, SFOC,
+/// gap, the fixed-speed policy at the rpm limit.
+void readModelChoices(Reader& r, Voyage& v)
+{
+    v.currentModel = r.choice("current_model", v.currentModel, kCurrentModels);
+    v.powerModel = r.choice("power_model", v.powerModel, kPowerModels);
+    v.search = r.choice("search", v.search, kSearchKinds);
+    v.sfoc_g_per_kWh = r.number("sfoc_g_per_kwh", v.sfoc_g_per_kWh, 1.0, 1000.0);
+    v.optimalityGap_pct = r.number("optimality_gap_pct", v.optimalityGap_pct, 0.0, 5.0);
+    const std::string policy = r.string("fixed_speed_at_rpm_limit", v.fixedSpeedClampAtRpmLimit ? "clamp" : "infeasible");
+    if (policy != "clamp" && policy != "infeasible")
+        r.fail("fixed_speed_at_rpm_limit", "expected \"clamp\" or \"infeasible\", got \"" + policy + "\"");
+    v.fixedSpeedClampAtRpmLimit = policy == "clamp";
+}
+
+void readLand(Reader& r, Voyage& v)
+{
+    v.land = r.string("land", v.land);
+    if (v.land.empty())
+        r.fail("land", "expected \"none\", \"default\" or the path of a vector file, got an empty string");
+    v.landSafetyDistance_nm = r.number("land_safety_distance_nm", v.landSafetyDistance_nm, 0.0, 200.0);
+}
+
+/// What no single key shows: the rpm range must give the ship a calm-water
+/// speed, and lie where its curves were fitted (unless it extrapolates).
+void requireShipCanSail(const Voyage& v, const std::string& where)
+{
+    for (double rpm : {v.rpm.min, v.rpm.max})
+        if (!(v.ship.calmSpeed_mps(rpm / 60.0) > 0.0))
+            throw InputError(where + ": rpm: the ship's calm-water speed at " + Reader::fmt(rpm) +
+                             " rpm is not positive; expected an rpm range where the ship moves");
+    requireFittedRanges(v.ship, shipDuty(v), where);
+}
+
+} // namespace
+
+Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
+{
+    Reader r(doc, "", where);
+    Voyage v;
+    v.preset = r.string("preset", "");
+    readEnds(r, v);
     v.timeLimit_h = r.number("time_limit_h", v.timeLimit_h, 1e-3, 24.0 * 366.0, true);
     if (r.has("ship"))
         v.ship = shipFromJson(r.raw("ship"), where + ": ship");
-    if (r.has("strategies")) {
-        const auto& s = r.raw("strategies");
-        if (!s.is_array() || s.empty())
-            r.fail("strategies", "expected a non-empty array of strategy names");
-        for (const auto& name : s) {
-            const std::optional<Strategy> strategy =
-                name.is_string() ? strategyFromName(name.get<std::string>()) : std::nullopt;
-            if (!strategy)
-                r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + allStrategyNamesText());
-            if (std::find(v.strategies.begin(), v.strategies.end(), *strategy) != v.strategies.end())
-                r.fail("strategies", "strategy " + name.dump() + " listed twice");
-            v.strategies.push_back(*strategy);
-        }
-    } else {
-        v.strategies = allStrategies();
-    }
+    v.strategies = readStrategies(r);
     if (r.has("speed_kn"))
         v.speed_kn = readRange(r.object("speed_kn"), v.speed_kn, 0.1, 60.0);
     if (r.has("rpm"))
         v.rpm = readRange(r.object("rpm"), v.rpm, 1.0, 1000.0);
-    if (r.has("grid")) {
-        Reader g = r.object("grid");
-        v.grid.stages = g.integer("stages", v.grid.stages, 1, 2000);
-        v.grid.lateralNodes = g.integer("lateral_nodes", v.grid.lateralNodes, 0, 500);
-        v.grid.lateralSpacing_nm = g.number("lateral_spacing_nm", v.grid.lateralSpacing_nm, 0.01, 600.0);
-        v.grid.maxLateralStep = g.integer("max_lateral_step", v.grid.maxLateralStep, 0, 100);
-        g.finish();
-    }
+    if (r.has("grid"))
+        v.grid = readGrid(r.object("grid"), v.grid);
     if (r.has("environment"))
         v.environment = readEnvironment(r.object("environment"));
     // model.md §3: with real data the direction comes from the data; the
     // presets' head sea is only the default of the analytic fields.
     if (v.environment.files())
         v.speedLoss.weatherDirection = WeatherDirection::Data;
-    if (r.has("speed_loss")) {
-        Reader s = r.object("speed_loss");
-        v.speedLoss.cformK = s.number("cform_k", v.speedLoss.cformK, 1e-3, 1e6);
-        v.speedLoss.weatherDirection = s.choice("weather_direction", v.speedLoss.weatherDirection, kDirections);
-        v.speedLoss.clipGain = s.boolean("clip_gain", v.speedLoss.clipGain);
-        s.finish();
-    }
-    v.currentModel = r.choice("current_model", v.currentModel, kCurrentModels);
-    v.powerModel = r.choice("power_model", v.powerModel, kPowerModels);
-    v.search = r.choice("search", v.search, kSearchKinds);
-    v.sfoc_g_per_kWh = r.number("sfoc_g_per_kwh", v.sfoc_g_per_kWh, 1.0, 1000.0);
-    v.optimalityGap_pct = r.number("optimality_gap_pct", v.optimalityGap_pct, 0.0, 5.0);
+    if (r.has("speed_loss"))
+        v.speedLoss = readSpeedLoss(r.object("speed_loss"), v.speedLoss);
+    readModelChoices(r, v);
     if (r.has("departure_time"))
         v.departureTime = readDepartureTime(r);
-    {
-        const std::string policy = r.string("fixed_speed_at_rpm_limit", v.fixedSpeedClampAtRpmLimit ? "clamp" : "infeasible");
-        if (policy != "clamp" && policy != "infeasible")
-            r.fail("fixed_speed_at_rpm_limit", "expected \"clamp\" or \"infeasible\", got \"" + policy + "\"");
-        v.fixedSpeedClampAtRpmLimit = policy == "clamp";
-    }
-    v.land = r.string("land", v.land);
-    if (v.land.empty())
-        r.fail("land", "expected \"none\", \"default\" or the path of a vector file, got an empty string");
-    v.landSafetyDistance_nm = r.number("land_safety_distance_nm", v.landSafetyDistance_nm, 0.0, 200.0);
-    if (r.has("limits")) {
-        Reader l = r.object("limits");
-        if (l.has("max_beaufort"))
-            v.limits.maxBeaufort = l.number("max_beaufort", 12.0, 0.0, 12.0);
-        if (l.has("max_wave_height_m"))
-            v.limits.maxWaveHeight_m = l.number("max_wave_height_m", 30.0, 0.0, 30.0);
-        l.finish();
-    }
+    readLand(r, v);
+    if (r.has("limits"))
+        v.limits = readLimits(r.object("limits"));
     r.finish();
-
-    // Rpm levels must give a calm-water speed: the curve must be defined there.
-    for (double rpm : {v.rpm.min, v.rpm.max})
-        if (!(v.ship.calmSpeed_mps(rpm / 60.0) > 0.0))
-            throw InputError(where + ": rpm: the ship's calm-water speed at " + Reader::fmt(rpm) +
-                             " rpm is not positive; expected an rpm range where the ship moves");
-    requireFittedRanges(v.ship, shipDuty(v), where);
+    requireShipCanSail(v, where);
     return v;
 }
 
