@@ -5,7 +5,6 @@
 #include "environment/GriddedField.h"
 #include "util/UtcTime.h"
 
-#include <nlohmann/json_fwd.hpp>
 
 #include <map>
 #include <memory>
@@ -37,7 +36,9 @@ enum class BeaufortScale {
 /// field holds its nearest valid time and the notes say so.
 enum class OutsideForecast { Error, Hold };
 
-/// Settings of a GriddedEnvironment, as the voyage file gives them:
+/// Settings of a GriddedEnvironment. The voyage file gives them (read by
+/// core/voyage, the one reader of the voyage file; plan/PreparedPassage's
+/// griddedOptions() turns them into these):
 ///
 ///     "departure_time": "2026-06-01T00:00:00Z",
 ///     "environment": {
@@ -69,13 +70,6 @@ struct GriddedEnvironmentOptions {
     /// The voyage's departure; when absent, the latest first valid time of
     /// the fields (so that all hold data at departure).
     std::optional<UtcSeconds> departureTime_utc;
-
-    /// From the "environment" object. Relative file names are taken relative
-    /// to baseDirectory (the voyage file's folder). "departure_time" is read
-    /// from the object too when present; otherwise pass the voyage's own.
-    /// Throws InputError naming the key and what was expected.
-    static GriddedEnvironmentOptions fromJson(const nlohmann::json& environment, const std::string& baseDirectory = "",
-                                              std::optional<std::string> departureTime = std::nullopt);
 };
 
 /// Both Beaufort figures at a point.

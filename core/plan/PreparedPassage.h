@@ -1,6 +1,7 @@
 #pragma once
 
 #include "environment/Environment.h"
+#include "environment/GriddedEnvironment.h"
 #include "util/UtcTime.h"
 #include "grid/RouteGrid.h"
 #include "land/LandMask.h"
@@ -106,6 +107,10 @@ using PreparedPassagePtr = std::shared_ptr<const PreparedPassage>;
 
 /// The environment a voyage asks for (paper analytic field, calm, files).
 EnvironmentPtr makeEnvironment(const Voyage& voyage);
+
+/// The forecast files' settings as GriddedEnvironment takes them: file names
+/// relative to the voyage file's folder, the voyage's departure.
+GriddedEnvironmentOptions griddedOptions(const ForecastFilesSettings& files, const Voyage& voyage);
 
 /// The environment seen from another departure time, without reading its
 /// files again; a field that does not change with time is the same at every

@@ -4,6 +4,7 @@
 #include "environment/ForecastFile.h"
 #include "environment/GriddedEnvironment.h"
 #include "util/Error.h"
+#include "support/ForecastOptions.h"
 #include "support/InputErrorOf.h"
 
 #include <gtest/gtest.h>
@@ -307,7 +308,7 @@ TEST(RealForecast, GfsWavePrimaryMeanPeriodIsTheWavePeriod)
 
     // Named, the wind-sea period is used instead, from the voyage's key.
     const nlohmann::json named = {{"files", {kGfsWave}}, {"variables", {{"wave_period", "WVPER"}}}};
-    const GriddedEnvironment windSea(GriddedEnvironmentOptions::fromJson(named));
+    const GriddedEnvironment windSea(passage::test::forecastOptions(named));
     EXPECT_EQ(windSea.field(ForecastRole::WavePeriod)->name(), kGfsWave + ":WVPER@1-SFC");
     // ... -b 12 -60 20 → 10.5299997329712; -b 12 -70 30 → 9999 (no wind sea there)
     EXPECT_NEAR(windSea.at({20.0, -60.0}, 0.0).wavePeriod_s, 10.5299997329712, kTol);

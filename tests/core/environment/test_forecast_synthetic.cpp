@@ -1,5 +1,6 @@
 // Files the tests write themselves through GDAL with known fields: the
 // value read back must be the analytic value.
+#include "support/ForecastOptions.h"
 #include "support/SyntheticForecast.h"
 
 #include "environment/ForecastFile.h"
@@ -198,7 +199,7 @@ TEST(SyntheticForecast, FromJsonWithExplicitVariableNames)
 
     const nlohmann::json unnamed = {{"source", "files"}, {"files", {"wind_u.nc", "wind_v.nc"}}};
     const std::string message = inputErrorOf([&] {
-        GriddedEnvironment env(GriddedEnvironmentOptions::fromJson(unnamed, dir, "2026-06-01T00:00:00Z"));
+        GriddedEnvironment env(passage::test::forecastOptions(unnamed, dir, "2026-06-01T00:00:00Z"));
     });
     EXPECT_NE(message.find("wind_u.nc: no wind, wave or current variable recognised"), std::string::npos) << message;
     EXPECT_NE(message.find("myu"), std::string::npos) << message;
@@ -208,7 +209,7 @@ TEST(SyntheticForecast, FromJsonWithExplicitVariableNames)
                                   {"variables", {{"wind_u", "myu"}, {"wind_v", "myv"}}},
                                   {"bn_from", "wind"},
                                   {"beaufort_scale", "continuous"}};
-    const GriddedEnvironment env(GriddedEnvironmentOptions::fromJson(named, dir, "2026-06-01T12:00:00Z"));
+    const GriddedEnvironment env(passage::test::forecastOptions(named, dir, "2026-06-01T12:00:00Z"));
     EXPECT_EQ(env.departureTime_utc(), kEpoch2026 + 12 * 3600);
     // Twelve hours after the first step: u = -10, an easterly.
     const Conditions c = env.at({50.0, -10.0}, 0.0);
@@ -217,15 +218,15 @@ TEST(SyntheticForecast, FromJsonWithExplicitVariableNames)
     EXPECT_EQ(env.sources().size(), 2u);
 
     const nlohmann::json badKey = {{"files", {"wind_u.nc"}}, {"variables", {{"wind_speed", "x"}}}};
-    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(badKey, dir); }).find("environment.variables.wind_speed"),
+    EXPECT_NE(inputErrorOf([&] { passage::test::forecastOptions(badKey, dir); }).find("environment.variables.wind_speed"),
               std::string::npos);
     const nlohmann::json badBn = {{"files", {"wind_u.nc"}}, {"bn_from", "swell"}};
-    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(badBn, dir); }).find("environment.bn_from"),
+    EXPECT_NE(inputErrorOf([&] { passage::test::forecastOptions(badBn, dir); }).find("environment.bn_from"),
               std::string::npos);
     const nlohmann::json noFiles = {{"source", "files"}};
-    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(noFiles, dir); }).find("environment.files"),
+    EXPECT_NE(inputErrorOf([&] { passage::test::forecastOptions(noFiles, dir); }).find("environment.files"),
               std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { GriddedEnvironmentOptions::fromJson(named, dir, "June 1st"); }).find("departure_time"),
+    EXPECT_NE(inputErrorOf([&] { passage::test::forecastOptions(named, dir, "June 1st"); }).find("departure_time"),
               std::string::npos);
 }
 

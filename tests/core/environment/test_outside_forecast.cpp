@@ -4,6 +4,7 @@
 // environment interface the planner, the sweep and the window use instead of
 // casting to GriddedEnvironment: coverage with a reason, valid times, the
 // field at another departure.
+#include "support/ForecastOptions.h"
 #include "support/SyntheticForecast.h"
 
 #include "environment/GriddedEnvironment.h"
@@ -176,17 +177,17 @@ TEST(OutsideForecast, HoldReadsTheNearestValidTimeAndSaysSo)
 TEST(OutsideForecast, VoyageFileKeyIsReadAndCheckedAndTheFieldMovesWithTheDeparture)
 {
     const nlohmann::json hold = {{"files", {kGfs}}, {"outside_forecast", "hold"}};
-    EXPECT_EQ(GriddedEnvironmentOptions::fromJson(hold).outsideForecast, OutsideForecast::Hold);
+    EXPECT_EQ(passage::test::forecastOptions(hold).outsideForecast, OutsideForecast::Hold);
     const nlohmann::json error = {{"files", {kGfs}}, {"outside_forecast", "error"}};
-    EXPECT_EQ(GriddedEnvironmentOptions::fromJson(error).outsideForecast, OutsideForecast::Error);
-    EXPECT_EQ(GriddedEnvironmentOptions::fromJson({{"files", {kGfs}}}).outsideForecast, OutsideForecast::Error);
+    EXPECT_EQ(passage::test::forecastOptions(error).outsideForecast, OutsideForecast::Error);
+    EXPECT_EQ(passage::test::forecastOptions({{"files", {kGfs}}}).outsideForecast, OutsideForecast::Error);
     const std::string bad =
-        inputErrorOf([] { GriddedEnvironmentOptions::fromJson({{"files", {kGfs}}, {"outside_forecast", "sometimes"}}); });
-    EXPECT_EQ(bad, "environment.outside_forecast: 'sometimes'; expected \"error\" or \"hold\"");
+        inputErrorOf([] { passage::test::forecastOptions({{"files", {kGfs}}, {"outside_forecast", "sometimes"}}); });
+    EXPECT_EQ(bad, "test voyage: environment.outside_forecast: expected one of \"error\", \"hold\", got \"sometimes\"");
 
     // atDeparture through the interface: the forecast at another start,
     // sharing what was read; an analytic field is itself at any departure.
-    const EnvironmentPtr gfs = std::make_shared<GriddedEnvironment>(GriddedEnvironmentOptions::fromJson(hold));
+    const EnvironmentPtr gfs = std::make_shared<GriddedEnvironment>(passage::test::forecastOptions(hold));
     const EnvironmentPtr later = gfs->atDeparture(kEpoch2026);
     EXPECT_NE(later, gfs);
     EXPECT_EQ(later->departureTime_utc(), std::optional<UtcSeconds>(kEpoch2026));
