@@ -24,6 +24,12 @@ StrategyResult evaluateRoute(const Voyage& voyageIn, const std::vector<LatLon>& 
                          "': expected fixed-rpm, fixed-speed or variable-rpm");
     if (!environment)
         throw InputError("evaluate route: no environment");
+    // As for a plan: the data must hold the track over the voyage's time
+    // window, or the route would be costed in a sea the files do not give.
+    // Here, not in one caller: the CLI's evaluate and the window's import
+    // both cost routes through this function.
+    const std::vector<std::string> coverageNotes =
+        environment->requireCoverage(track, 0.0, voyageIn.timeLimit_h * 3600.0);
 
     Voyage voyage = voyageIn;
     voyage.departure.position = track.front();
@@ -47,6 +53,7 @@ StrategyResult evaluateRoute(const Voyage& voyageIn, const std::vector<LatLon>& 
                                                                : Strategy::VariableRpm;
     StrategyResult r = solveStrategy(solved, ctx);
     r.strategy = strategy;
+    r.notes.insert(r.notes.begin(), coverageNotes.begin(), coverageNotes.end());
     return r;
 }
 
@@ -58,10 +65,6 @@ Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, Strategy strateg
     voyage.arrival = {track.lastName.empty() ? "end" : track.lastName, track.points.back()};
     voyage.strategies = {strategy};
     const EnvironmentPtr env = makeEnvironment(voyage);
-    // As for a plan: the data must hold the track over the voyage's time
-    // window, or the route would be costed in a sea the files do not give.
-    const std::vector<std::string> coverageNotes =
-        env->requireCoverage(track.points, 0.0, voyage.timeLimit_h * 3600.0);
     const StrategyResult r = evaluateRoute(voyage, track.points, strategy, env);
     const double limit_h = voyage.timeLimit_h;
 
@@ -70,7 +73,6 @@ Plan evaluateTrack(Voyage voyage, const TrackToEvaluate& track, Strategy strateg
     plan.environmentDescription = env->describe();
     plan.sources = env->sources();
     plan.notes = env->notes();
-    plan.notes.insert(plan.notes.end(), coverageNotes.begin(), coverageNotes.end());
     plan.notes.push_back("evaluated route: " + track.source + " (" + std::to_string(track.points.size()) + " waypoints)");
     if (r.feasible && r.eta_h > limit_h)
         plan.notes.push_back("the ETA " + std::to_string(static_cast<int>(std::ceil(r.eta_h))) +
