@@ -62,6 +62,9 @@ struct Coverage {
     /// When not ok: which field falls short, what it holds, what the voyage
     /// needs, and how to fix it.
     std::string reason;
+    /// When not ok: the shortfall is in time, not in area, so holding the
+    /// fields outside their valid times (outside_forecast "hold") mends it.
+    bool outsideValidTimes = false;
     /// When ok: what the plan's notes should say about it (a field held
     /// outside its valid times).
     std::vector<std::string> notes;

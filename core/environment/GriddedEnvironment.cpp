@@ -524,11 +524,11 @@ Coverage GriddedEnvironment::coverage(const std::vector<LatLon>& corridor, doubl
 {
     Coverage result;
     if (std::optional<std::string> shortfall = corridorShortfall(corridor))
-        return {false, std::move(*shortfall), {}};
+        return {false, std::move(*shortfall), false, {}};
     for (const auto& l : loaded_) {
         if (outsideForecast_ == OutsideForecast::Error) {
             if (std::optional<std::string> shortfall = timeShortfall(*l, fromTime_s, toTime_s))
-                return {false, std::move(*shortfall), {}};
+                return {false, std::move(*shortfall), true, {}};
         } else if (std::optional<std::string> note = holdNote(*l, fromTime_s, toTime_s)) {
             // One note per file: u and v of one message are held together.
             if (std::find(result.notes.begin(), result.notes.end(), *note) == result.notes.end())

@@ -323,31 +323,21 @@ void MainWindow::checkForecastCoverage(const core::Voyage& v)
     if (!env || !grid)
         return;
     QStringList notices = voyagePanel_->cautions();
-    try {
-        // The planner's own check, on the corridor it will use (sea nodes only).
-        for (const std::string& note :
-             env->requireCoverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0))
-            notices << QString::fromStdString(note);
-    } catch (const std::exception& e) {
-        const QString why = QString::fromStdString(e.what());
+    // The planner's own check, on the corridor it will use (sea nodes only).
+    const core::Coverage coverage =
+        env->coverage(core::seaCorridor(*grid, landMask_.get()), 0.0, v.timeLimit_h * 3600.0);
+    if (!coverage.ok) {
+        const QString why = QString::fromStdString(coverage.reason);
         voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1%2")
-                                      .arg(why, outsideValidTimes(*env, v) ? holdAdvice() : QString()),
+                                      .arg(why, coverage.outsideValidTimes ? holdAdvice() : QString()),
                                   true);
         statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(why), 10000);
         return;
     }
+    for (const std::string& note : coverage.notes)
+        notices << QString::fromStdString(note);
     if (!notices.isEmpty())
         voyagePanel_->showMessage(notices.join(QLatin1Char('\n')), false);
-}
-
-bool MainWindow::outsideValidTimes(const core::Environment& env, const core::Voyage& v)
-{
-    const std::optional<core::ValidTimes> valid = env.validTimes();
-    const std::optional<core::UtcSeconds> departure = env.departureTime_utc();
-    if (!valid || !departure || !v.environment.files())
-        return false;
-    const double from = double(*departure);
-    return !valid->contains(from, from + v.timeLimit_h * 3600.0);
 }
 
 QString MainWindow::holdAdvice() const

@@ -142,8 +142,6 @@ private:
     /// already shown when its end points and settings are the same, else a
     /// new one.
     void showPreviewGrid(const core::Voyage& voyage);
-    /// True when forecast files' valid times do not hold the voyage's window.
-    static bool outsideValidTimes(const core::Environment& environment, const core::Voyage& voyage);
     /// The sentence that names the hold checkbox as the way out.
     QString holdAdvice() const;
     /// The one valid time when every time-dependent field is a one-step file.
