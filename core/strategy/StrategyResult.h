@@ -65,6 +65,15 @@ struct LimitReport {
     double checkStep_h = kNaN;      ///< NaN for a static sea (checked once)
 };
 
+/// One point of a strategy's fuel against arrival-time curve: the least fuel
+/// of any route and engine setting of the grid arriving within
+/// `timeLimit_h`, and when that route arrives (at or before the limit).
+struct EtaPoint {
+    double timeLimit_h = kNaN;
+    double fuel_t = kNaN;
+    double eta_h = kNaN;
+};
+
 /// One strategy's answer.
 struct StrategyResult {
     Strategy strategy = Strategy::FixedSpeed;
@@ -97,6 +106,9 @@ struct StrategyResult {
     long long expandedNodes = 0;
     double solve_ms = 0.0;
     std::vector<Leg> legs;
+    /// The least fuel at each time limit the voyage's "eta_curve" asks for
+    /// (empty when it asks none); time limits no route meets are left out.
+    std::vector<EtaPoint> etaCurve;
     std::vector<std::string> notes;  ///< e.g. "BN > 6 met on 3 legs: outside Kwon's range"
 };
 

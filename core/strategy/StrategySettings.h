@@ -18,6 +18,19 @@ struct Range {
     std::vector<double> levels() const;
 };
 
+/// The voyage file's "eta_curve": the least fuel at every time limit
+/// from_h, from_h + step_h, ..., to_h, computed with the plan's own solve.
+/// Off when step_h is 0.
+struct EtaCurveSettings {
+    double from_h = 0.0;
+    double to_h = 0.0;
+    double step_h = 0.0;
+    bool enabled() const { return step_h > 0.0; }
+    /// The time limits asked, ascending.
+    std::vector<double> timeLimits_h() const;
+    bool operator==(const EtaCurveSettings&) const = default;
+};
+
 /// What a strategy solve reads from the voyage.
 struct StrategySettings {
     double timeLimit_h = 240.0;
@@ -26,6 +39,7 @@ struct StrategySettings {
     ShipModel ship;
     SearchSettings search;
     SeaLimits limits;
+    EtaCurveSettings etaCurve;
 };
 
 } // namespace passage::core

@@ -27,6 +27,7 @@ StrategySettings Voyage::strategySettings() const
     s.ship = ship;
     s.search = {search, optimalityGap_pct};
     s.limits = limits;
+    s.etaCurve = etaCurve;
     return s;
 }
 

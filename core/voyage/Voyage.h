@@ -82,6 +82,8 @@ struct Voyage {
     /// than twice it.
     double landSafetyDistance_nm = 2.0;
     SeaLimits limits;
+    /// "eta_curve": time limits at which the least fuel is also reported.
+    EtaCurveSettings etaCurve;
 
     /// What StrategySolver reads: time limit, speed and rpm ranges, ship, search, limits.
     StrategySettings strategySettings() const;
