@@ -14,7 +14,7 @@ void printUsage(std::ostream& out)
 {
     out << "usage: passage-cli plan [VOYAGE.json] [--preset NAME] [--json OUT.json] [--export-dir DIR]\n"
            "                        [--format rtz,gpx,geojson,kml,csv] [--strategy NAME]... [--set KEY=VALUE]...\n"
-           "                        [--quiet]\n"
+           "                        [--eta-curve FROM_H:TO_H:STEP_H] [--quiet]\n"
            "       passage-cli sweep --from TIME --to TIME --step HOURS [VOYAGE.json] [--strategy NAME]...\n"
            "                        [--set KEY=VALUE]... [--json OUT.json]\n"
            "       passage-cli evaluate ROUTE [--voyage V.json] --strategy fixed-rpm --rpm N\n"
@@ -28,6 +28,9 @@ void printUsage(std::ostream& out)
            "--set takes dotted keys of the voyage file, e.g. --set grid.stages=80 --set departure.port=CNSHA.\n"
            "Where the great circle crosses land the route follows the shortest sea route (through straits and\n"
            "the canals the ship fits); the great-circle strategies then sail it as base-route-fixed-speed/-rpm.\n"
+           "--eta-curve also reports, for every strategy, the least fuel at each time limit from FROM_H to\n"
+           "TO_H every STEP_H hours, from one search (the fuel against arrival-time curve).\n"
+           "Every answer is proven within optimality_gap_pct (default 0.1 %) of the optimum over the grid.\n"
            "Exit status: 0 planned, 2 bad input, 3 no route meets the constraints.\n";
 }
 

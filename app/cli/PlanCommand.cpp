@@ -13,9 +13,40 @@ namespace passage::cli {
 
 using namespace passage::core;
 
+namespace {
+
+/// --eta-curve FROM_H:TO_H:STEP_H as the voyage file's "eta_curve" settings,
+/// which check the values' ranges.
+std::vector<std::string> etaCurveSettings(const std::string& text)
+{
+    const auto wrong = [&] {
+        return InputError("--eta-curve: expected FROM_H:TO_H:STEP_H in hours, e.g. 200:280:1, got '" + text + "'");
+    };
+    std::vector<std::string> parts;
+    size_t start = 0;
+    for (size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1)
+        parts.push_back(text.substr(start, colon - start));
+    parts.push_back(text.substr(start));
+    if (parts.size() != 3)
+        throw wrong();
+    for (const std::string& p : parts) {
+        size_t used = 0;
+        try {
+            (void)std::stod(p, &used);
+        } catch (const std::exception&) {
+            throw wrong();
+        }
+        if (used != p.size())
+            throw wrong();
+    }
+    return {"eta_curve.from_h=" + parts[0], "eta_curve.to_h=" + parts[1], "eta_curve.step_h=" + parts[2]};
+}
+
+} // namespace
+
 int runPlan(std::vector<std::string> args)
 {
-    const VoyageArgs va = takeVoyageArgs(args);
+    VoyageArgs va = takeVoyageArgs(args);
     std::string jsonOut, exportDir, formats = "geojson,csv";
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -28,6 +59,9 @@ int runPlan(std::vector<std::string> args)
             formats = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
+        else if (s == "--eta-curve")
+            for (const std::string& setting : etaCurveSettings(optionValue(args, i)))
+                va.settings.push_back(setting);
         else
             refuseVoyageCommandArgument(s);
     }

@@ -70,6 +70,16 @@ nlohmann::json resultToJson(const StrategyResult& r)
     j["gap_pct"] = numberOrNull(r.gap_pct);
     j["expanded_nodes"] = r.expandedNodes;
     j["solve_ms"] = r.solve_ms;
+    if (!r.etaCurve.empty()) {
+        nlohmann::json curve = nlohmann::json::array();
+        for (const EtaPoint& p : r.etaCurve)
+            curve.push_back({{"time_limit_h", p.timeLimit_h},
+                             {"fuel_t", p.fuel_t},
+                             {"eta_h", p.eta_h},
+                             {"lower_bound_fuel_t", p.lowerBound_t},
+                             {"gap_pct", p.fuel_t > 0 ? 100.0 * (p.fuel_t - p.lowerBound_t) / p.fuel_t : 0.0}});
+        j["eta_curve"] = curve;
+    }
     j["notes"] = r.notes;
     nlohmann::json legs = nlohmann::json::array();
     for (const Leg& l : r.legs) {
@@ -178,11 +188,59 @@ std::string planTable(const Plan& plan)
                       cell(r.gap_pct, 3, 7).c_str(), r.expandedNodes);
         s << line;
     }
+    s << etaCurveTable(plan);
     for (const auto& n : plan.notes)
         s << "note: " << n << "\n";
     for (const auto& r : plan.results)
         for (const auto& n : r.notes)
             s << "note (" << r.name() << "): " << n << "\n";
+    return s.str();
+}
+
+namespace {
+
+std::string padLeft(const std::string& text, size_t width)
+{
+    return text.size() >= width ? text : std::string(width - text.size(), ' ') + text;
+}
+
+std::string padRight(const std::string& text, size_t width)
+{
+    return text.size() >= width ? text : text + std::string(width - text.size(), ' ');
+}
+
+} // namespace
+
+std::string etaCurveTable(const Plan& plan)
+{
+    std::vector<const StrategyResult*> withCurve;
+    std::vector<double> limits;
+    for (const auto& r : plan.results) {
+        if (r.etaCurve.empty())
+            continue;
+        withCurve.push_back(&r);
+        for (const EtaPoint& p : r.etaCurve)
+            limits.push_back(p.timeLimit_h);
+    }
+    if (withCurve.empty())
+        return "";
+    std::sort(limits.begin(), limits.end());
+    limits.erase(std::unique(limits.begin(), limits.end()), limits.end());
+    std::ostringstream s;
+    s << "\nleast fuel (t) by time limit (h); - where no route arrives in time\n" << padRight("limit h", 9);
+    for (const auto* r : withCurve)
+        s << padLeft(r->name(), std::max<size_t>(12, r->name().size() + 2));
+    s << "\n";
+    for (double limit : limits) {
+        s << padRight(fixedText(limit, 1), 9);
+        for (const auto* r : withCurve) {
+            const auto it = std::find_if(r->etaCurve.begin(), r->etaCurve.end(),
+                                         [&](const EtaPoint& p) { return p.timeLimit_h == limit; });
+            s << padLeft(it == r->etaCurve.end() ? "-" : fixedText(it->fuel_t, 1),
+                         std::max<size_t>(12, r->name().size() + 2));
+        }
+        s << "\n";
+    }
     return s.str();
 }
 

@@ -26,6 +26,9 @@ nlohmann::json environmentToJson(const Plan& plan);
 
 /// The paper-like comparison table (Table 5) as fixed-width text.
 std::string planTable(const Plan& plan);
+/// The fuel–ETA curves of the plan's results as a table (a row per time
+/// limit, a column per strategy); empty when no result has one.
+std::string etaCurveTable(const Plan& plan);
 
 /// Key/value provenance for exported route files: model settings and each
 /// data file with its SHA-256.

@@ -1,6 +1,7 @@
 #include "plan/StrategyRuns.h"
 
 #include "plan/DerivedResults.h"
+#include "util/NumberFormat.h"
 
 #include <algorithm>
 #include <atomic>
@@ -55,7 +56,7 @@ private:
         }
         StrategyContext ctx = context_;
         ctx.threads = threads;
-        ctx.progress = [this, i](double f) { return report(i, f); };
+        ctx.progress = [this, i](double f, double gap_pct) { return report(i, f, gap_pct); };
         try {
             solved_[i] = solveStrategy(strategy, ctx);
             std::lock_guard<std::mutex> lock(mutex_);
@@ -69,8 +70,9 @@ private:
         }
     }
 
-    /// Strategy i is `fraction` done: tell the caller the mean over all.
-    bool report(size_t i, double fraction)
+    /// Strategy i is `fraction` done: tell the caller the mean over all, and
+    /// the strategy with its gap as it closes ("variable-rpm, gap 0.42 %").
+    bool report(size_t i, double fraction, double gap_pct)
     {
         if (cancelled_.load())
             return false;
@@ -81,7 +83,10 @@ private:
         double total = 0.0;
         for (double x : fractions_)
             total += x;
-        const bool go = progress_(total / static_cast<double>(order_.size()), std::string(strategyName(order_[i])));
+        std::string what(strategyName(order_[i]));
+        if (std::isfinite(gap_pct))
+            what += ", gap " + fixedText(gap_pct, 2) + " %";
+        const bool go = progress_(total / static_cast<double>(order_.size()), what);
         if (!go)
             cancelled_.store(true);
         return go;

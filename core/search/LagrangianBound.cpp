@@ -120,6 +120,22 @@ void buildEnvelope(LagrangianBound& b, const std::vector<std::pair<double, std::
 
 } // namespace
 
+RelaxedPath relaxAt(const ArcCosts& c, double lambda)
+{
+    Relaxed r;
+    relax(c, lambda, 1.0, r);
+    RelaxedPath out;
+    out.lambda = lambda;
+    out.reduced_kg = r.toGo[static_cast<size_t>(c.graph().source())];
+    if (out.reduced_kg == kInfinity)
+        return out;
+    Walk w = walk(c, r);
+    out.time_s = w.time_s;
+    out.fuel_kg = w.fuel_kg;
+    out.path = std::move(w.path);
+    return out;
+}
+
 LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iterations,
                                        const std::function<bool()>& keepGoing)
 {

@@ -62,6 +62,19 @@ struct LagrangianBound {
     }
 };
 
+/// The cheapest path under fuel + λ·time over the costs' table: its value
+/// min(fuel + λ·time) from the departure, and the path's own time and fuel.
+/// For every time limit T, `reduced_kg − λ·T` is a lower bound on the least
+/// fuel arriving within T (the Lagrangian bound at λ).
+struct RelaxedPath {
+    double lambda = 0.0;
+    double reduced_kg = kInfinity;
+    double time_s = kInfinity;
+    double fuel_kg = kInfinity;
+    std::vector<PathStep> path;
+};
+RelaxedPath relaxAt(const ArcCosts& costs, double lambda);
+
 /// `keepGoing`, when given, is asked before every relaxation; when it
 /// returns false the bound stops where it is and `cancelled` is set.
 LagrangianBound computeLagrangianBound(const ArcCosts& costs, double timeLimit_s, int iterations = 50,

@@ -72,6 +72,8 @@ struct EtaPoint {
     double timeLimit_h = kNaN;
     double fuel_t = kNaN;
     double eta_h = kNaN;
+    /// No route of the grid arriving within the limit burns less.
+    double lowerBound_t = kNaN;
 };
 
 /// One strategy's answer.

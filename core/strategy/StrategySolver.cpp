@@ -2,6 +2,7 @@
 
 #include "geo/Geodesy.h"
 #include "search/ArcCosts.h"
+#include "search/BucketSearch.h"
 #include "search/LabelSearch.h"
 #include "search/LagrangianBound.h"
 #include "util/Error.h"
@@ -16,6 +17,13 @@ namespace passage::core {
 namespace {
 
 constexpr double kCo2PerFuel = 3.114;
+// The first rounds' buckets: the time limit in this many, then each round
+// four times finer, this many rounds before the exact label search.
+constexpr double kFirstBuckets = 8000.0;
+constexpr int kBucketRounds = 4;
+// The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
+// steps over three decades.
+constexpr int kCurveSweep = 48;
 
 enum class Held { Speed, Rpm };
 
@@ -25,13 +33,21 @@ struct LevelSolve {
     LagrangianBound bound;
 };
 
+/// The latest arrival any answer asks for: the time limit, or the end of
+/// the fuel–ETA curve when that is later.
+double horizon_s(const StrategySettings& v)
+{
+    const std::vector<double> curve = v.etaCurve.timeLimits_h();
+    return 3600.0 * std::max(v.timeLimit_h, curve.empty() ? 0.0 : curve.back());
+}
+
 std::vector<double> boundSampleTimes(const StrategySettings& v, const Environment& env)
 {
     if (!env.timeDependent())
         return {};
     std::vector<double> t;
     const double step_s = 3.0 * 3600.0;
-    for (double s = 0.0; s <= v.timeLimit_h * 3600.0 + step_s; s += step_s)
+    for (double s = 0.0; s <= horizon_s(v) + step_s; s += step_s)
         t.push_back(s);
     return t;
 }
@@ -47,6 +63,97 @@ std::vector<double> usableRpmLevels(const StrategySettings& v)
     }
     return out;
 }
+
+/// The fuel–ETA curve of one strategy, folded from the arrival fronts of
+/// one or more sets of costs (the rpm levels together, or each fixed level):
+/// at each time limit the least fuel of any front point arriving in time
+/// (a real route) and the least of the lower-bound fronts (none burns less).
+class CurveBuilder {
+public:
+    explicit CurveBuilder(const std::vector<double>& limits_h)
+    {
+        for (double h : limits_h)
+            limits_s_.push_back(h * 3600.0);
+        upper_.assign(limits_s_.size(), kInfinity);
+        eta_s_.assign(limits_s_.size(), kNaN);
+        lower_.assign(limits_s_.size(), kInfinity);
+    }
+
+    double horizon_s() const { return limits_s_.empty() ? 0.0 : limits_s_.back(); }
+
+    const std::vector<double>& limits_s() const { return limits_s_; }
+    double upper_kg(size_t i) const { return upper_[i]; }
+    /// For one set of costs bounded point by point (variable-rpm): limit i's
+    /// bound is `bound_kg`.
+    void setLower(size_t i, double bound_kg) { lower_[i] = bound_kg; }
+    const std::vector<double>& upper_kg() const { return upper_; }
+
+    /// The routes of an upper-bound front, at every limit they meet.
+    void addUpperFront(const BucketSearchResult& upper)
+    {
+        for (const auto& p : upper.front)
+            addRoute(p.fuel_kg, p.time_s);
+    }
+
+    /// A lower-bound front of one set of costs searched with labels dropped
+    /// that could not come under prune_kg[i] at limit i: where nothing
+    /// arrives in time, that is the set's bound.
+    void addLowerFront(const BucketSearchResult& lower, const std::vector<double>& prune_kg)
+    {
+        for (size_t i = 0; i < limits_s_.size(); ++i) {
+            double bound = prune_kg[i];
+            for (const auto& p : lower.front)
+                if (p.time_s <= limits_s_[i] * (1.0 + 1e-12))
+                    bound = std::min(bound, p.fuel_kg);
+            lower_[i] = std::min(lower_[i], bound);
+        }
+    }
+
+    /// A route found elsewhere (the strategy's answer) holds at every limit it meets.
+    void addRoute(double fuel_kg, double time_s)
+    {
+        for (size_t i = 0; i < limits_s_.size(); ++i)
+            if (time_s <= limits_s_[i] * (1.0 + 1e-12) && fuel_kg < upper_[i]) {
+                upper_[i] = fuel_kg;
+                eta_s_[i] = time_s;
+            }
+    }
+
+    /// Sets the bound of every limit to at most `bound_kg` (what the sets not
+    /// searched could burn at least).
+    void boundUnsearched(double bound_kg)
+    {
+        for (double& l : lower_)
+            l = std::min(l, bound_kg);
+    }
+
+    /// The most any point at or after `reachable_s` still burns (kInfinity
+    /// while one has no route).
+    double worstUpper_kg(double reachable_s) const
+    {
+        double worst = 0.0;
+        for (size_t i = 0; i < limits_s_.size(); ++i)
+            if (limits_s_[i] * (1.0 + 1e-12) >= reachable_s)
+                worst = std::max(worst, upper_[i]);
+        return worst;
+    }
+
+    std::vector<EtaPoint> points() const
+    {
+        std::vector<EtaPoint> out;
+        for (size_t i = 0; i < limits_s_.size(); ++i)
+            if (upper_[i] < kInfinity)
+                out.push_back({limits_s_[i] / 3600.0, upper_[i] / 1000.0, eta_s_[i] / 3600.0,
+                               std::min(lower_[i], upper_[i]) / 1000.0});
+        return out;
+    }
+
+private:
+    std::vector<double> limits_s_;
+    std::vector<double> upper_;
+    std::vector<double> eta_s_;
+    std::vector<double> lower_;
+};
 
 class Solver {
 public:
@@ -65,22 +172,9 @@ public:
         for (size_t i = 0; i < levels.size(); ++i) {
             report(0.6 * static_cast<double>(i) / static_cast<double>(levels.size()));
             const double level = levels[i];
-            if (held == Held::Speed && level * kMpsPerKnot * T_s_ < shortest_m * (1.0 - 1e-12))
-                continue; // even the great circle takes longer than the limit
-            LevelSolve s;
-            s.level = level;
-            // As for variable-rpm: on a forecast the table is sampled only
-            // over the times a ship can be on each edge.
-            s.costs = std::make_unique<ArcCosts>(graph, 1, evaluatorFor(held, level), timeDependent_,
-                                                 timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads,
-                                                 nullptr, keepGoing());
-            throwIfCancelled(s.costs->cancelled());
-            if (timeDependent_) {
-                const std::vector<double> rpmLevels = usableRpmLevels(v_);
-                tightenToWindows(*s.costs, (rpmLevels.empty() ? v_.rpm.max : rpmLevels.back()) / 60.0);
-            }
-            s.bound = computeLagrangianBound(*s.costs, T_s_, 50, keepGoing());
-            throwIfCancelled(s.bound.cancelled);
+            if (held == Held::Speed && level * kMpsPerKnot * horizon_s(v_) < shortest_m * (1.0 - 1e-12))
+                continue; // even the great circle takes longer than the limit (and the curve's end)
+            LevelSolve s = solveLevelTable(held, graph, level);
             solves.push_back(std::move(s));
         }
         StrategyResult r = emptyResult();
@@ -112,11 +206,25 @@ public:
                     order.push_back(&s);
             std::sort(order.begin(), order.end(),
                       [](auto* a, auto* b) { return a->bound.lowerBound_kg < b->bound.lowerBound_kg; });
+            // The bound over all levels is the least of each level's own: its
+            // Lagrangian bound when it is not searched (it cannot beat the
+            // incumbent by more than the gap), else what closing its gap proved.
+            double provenLower = kInfinity;
             for (size_t i = 0; i < order.size(); ++i) {
                 LevelSolve* s = order[i];
-                if (s->bound.lowerBound_kg >= incumbent * (1.0 - std::max(1e-9, v_.search.optimalityGap_pct / 100.0)))
-                    break;
-                report(0.6 + 0.4 * static_cast<double>(i) / static_cast<double>(order.size()));
+                if (s->bound.lowerBound_kg >= incumbent * (1.0 - std::max(1e-9, v_.search.optimalityGap_pct / 100.0))) {
+                    provenLower = std::min(provenLower, s->bound.lowerBound_kg);
+                    break; // the levels are in order of their bounds
+                }
+                const double fraction = 0.6 + 0.4 * static_cast<double>(i) / static_cast<double>(order.size());
+                report(fraction, gapOf(std::min(provenLower, s->bound.lowerBound_kg), incumbent));
+                if (v_.search.kind == SearchKind::Buckets) {
+                    const double before = incumbent;
+                    provenLower = std::min(provenLower, closeGap(*s->costs, s->bound, incumbent, bestPath, fraction, fraction));
+                    if (incumbent < before)
+                        best = s;
+                    continue;
+                }
                 LabelSearchResult found = search(*s->costs, s->bound, incumbent);
                 if (found.found && found.fuel_kg < incumbent) {
                     incumbent = found.fuel_kg;
@@ -124,6 +232,8 @@ public:
                     bestPath = found.path;
                 }
             }
+            if (v_.search.kind == SearchKind::Buckets)
+                lowerBound = std::min(provenLower, incumbent);
         } else {
             // Great circle: one path per level, so the level itself is the answer.
             for (auto& s : solves) {
@@ -139,10 +249,211 @@ public:
             }
             lowerBound = incumbent;
         }
+        finishFixed(r, held, best, bestPath, lowerBound);
+        if (v_.etaCurve.enabled())
+            r.etaCurve = fixedLevelCurve(r, graph, solves.size(), [&](size_t i) { return &solves[i]; });
+        keptSolves_ = std::move(solves); // lastCosts_ points into them
+        return r;
+    }
+
+    /// The variable-rpm curve from one sweep of the Lagrangian multiplier λ.
+    /// Each λ's relaxed path is a real route, and its line reduced − λ·T
+    /// bounds every limit T at once. λ is swept geometrically over the range
+    /// whose paths arrive between the curve's ends, then bisected between the
+    /// two paths that bracket each limit until that limit is within the gap;
+    /// a limit still not within it is solved on its own (closeGap).
+    std::vector<EtaPoint> variableRpmCurve(const ArcCosts& costs, const LagrangianBound& bound, double answer_kg,
+                                           double answer_s)
+    {
+        CurveBuilder curve(v_.etaCurve.timeLimits_h());
+        curve.addRoute(answer_kg, answer_s);
+        const std::vector<double>& limits = curve.limits_s();
+        std::vector<double> lower(limits.size(), -kInfinity);
+        std::vector<std::pair<double, double>> swept; // (λ, time of its path)
+        auto relaxed = [&](double lambda) {
+            throwIfCancelled(!keepGoing()());
+            const RelaxedPath p = relaxAt(costs, lambda);
+            if (p.reduced_kg == kInfinity)
+                return kInfinity;
+            for (size_t i = 0; i < limits.size(); ++i)
+                lower[i] = std::max(lower[i], p.reduced_kg - lambda * limits[i]);
+            double time_s = p.time_s, fuel_kg = p.fuel_kg;
+            if (!timeDependent_ || sailed(costs, p.path, time_s, fuel_kg))
+                curve.addRoute(fuel_kg, time_s);
+            swept.emplace_back(lambda, p.time_s);
+            return p.time_s;
+        };
+        const double tol = v_.search.optimalityGap_pct / 100.0;
+        auto within = [&](size_t i) { return curve.upper_kg(i) < kInfinity && lower[i] >= curve.upper_kg(i) * (1.0 - tol); };
+        relaxed(0.0);
+        double top = std::max(bound.lambda, 1e-9);
+        for (int i = 0; i < 60 && relaxed(top) > limits.front(); ++i)
+            top *= 2.0;
+        for (int k = 0; k <= kCurveSweep; ++k)
+            relaxed(top * std::pow(1e-3, static_cast<double>(k) / kCurveSweep));
+        for (size_t i = 0; i < limits.size(); ++i) {
+            // The smallest λ whose path meets the limit and the largest that does not.
+            double meets = top, late = 0.0;
+            for (const auto& [lambda, time_s] : swept) {
+                if (time_s <= limits[i] * (1.0 + 1e-12))
+                    meets = std::min(meets, lambda);
+                else
+                    late = std::max(late, lambda);
+            }
+            for (int k = 0; k < 12 && !within(i) && meets > late * (1.0 + 1e-9); ++k) {
+                const double mid = 0.5 * (late + meets);
+                if (relaxed(mid) <= limits[i] * (1.0 + 1e-12))
+                    meets = mid;
+                else
+                    late = mid;
+            }
+        }
+        for (size_t i = 0; i < limits.size(); ++i) {
+            if (!within(i) && bound.leastTime_s <= limits[i]) {
+                const LagrangianBound at = computeLagrangianBound(costs, limits[i], 50, keepGoing());
+                throwIfCancelled(at.cancelled);
+                double best = curve.upper_kg(i);
+                std::vector<PathStep> path;
+                const double proven = closeGap(costs, at, best, path, lastFraction_, lastFraction_, limits[i]);
+                lower[i] = std::max(lower[i], proven);
+                if (!path.empty()) {
+                    double time_s = 0.0, fuel_kg = 0.0;
+                    if (sailed(costs, path, time_s, fuel_kg))
+                        curve.addRoute(fuel_kg, time_s);
+                }
+            }
+            curve.setLower(i, lower[i]);
+        }
+        return curve.points();
+    }
+
+    /// The path sailed at the times the ship is on each leg.
+    bool sailed(const ArcCosts& costs, const std::vector<PathStep>& path, double& time_s, double& fuel_kg) const
+    {
+        time_s = 0.0;
+        fuel_kg = 0.0;
+        for (const auto& s : path) {
+            double dt = 0.0, df = 0.0;
+            if (!costs.evaluate(s.edge, s.option, time_s, dt, df))
+                return false;
+            time_s += dt;
+            fuel_kg += df;
+        }
+        return true;
+    }
+
+    /// fixed-speed and fixed-rpm over the full grid with the bucket search.
+    /// On every edge, at any departure time, a higher level burns no less
+    /// fuel (LegModel: fuel per leg grows with rpm and with speed made good)
+    /// and takes no longer. So the levels are solved upwards from the lowest
+    /// that can meet the time limit (found by bisection), and no level need
+    /// be solved once one's least fuel with no time limit cannot beat the
+    /// incumbent by the gap: every level above burns at least that much.
+    StrategyResult fixedLevelAscending(Held held, const RouteGraph& graph)
+    {
+        const std::vector<double> levels = held == Held::Speed ? v_.speed_kn.levels() : usableRpmLevels(v_);
+        std::vector<LevelSolve> solves(levels.size());
+        auto solved = [&](size_t i) -> LevelSolve& {
+            if (!solves[i].costs)
+                solves[i] = solveLevelTable(held, graph, levels[i]);
+            return solves[i];
+        };
+        size_t lo = 0, hi = levels.size(); // the first level that meets the limit is in [lo, hi]
+        const double shortest_m = graph.grid().greatCircleDistance_m();
+        while (held == Held::Speed && lo < hi && levels[lo] * kMpsPerKnot * T_s_ < shortest_m * (1.0 - 1e-12))
+            ++lo; // even the great circle takes longer than the limit
+        while (lo < hi) {
+            const size_t mid = lo + (hi - lo) / 2;
+            report(0.1, kNaN);
+            if (solved(mid).bound.timeFeasible)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        StrategyResult r = emptyResult();
+        if (lo == levels.size()) {
+            r.infeasibleReason = infeasibleReason(held, levels, graph);
+            return r;
+        }
+        const double tol = v_.search.optimalityGap_pct / 100.0;
+        double incumbent = kInfinity, lowerBound = kInfinity;
+        const LevelSolve* best = nullptr;
+        std::vector<PathStep> bestPath;
+        for (size_t i = lo; i < levels.size(); ++i) {
+            LevelSolve& s = solved(i);
+            const double unlimited = s.bound.leastFuelToGo_kg[static_cast<size_t>(graph.source())];
+            if (incumbent < kInfinity && unlimited >= incumbent * (1.0 - tol)) {
+                lowerBound = std::min(lowerBound, unlimited);
+                break;
+            }
+            if (!s.bound.timeFeasible)
+                continue;
+            const double start = timeDependent_ ? costedIfInTime(*s.costs, s.bound.upperBoundPath) : s.bound.upperBound_kg;
+            if (start < incumbent) {
+                incumbent = start;
+                best = &s;
+                bestPath = s.bound.upperBoundPath;
+            }
+            const double before = incumbent;
+            const double fraction = 0.2 + 0.8 * static_cast<double>(i - lo) / static_cast<double>(levels.size() - lo);
+            lowerBound = std::min(lowerBound, closeGap(*s.costs, s.bound, incumbent, bestPath, fraction, fraction));
+            if (incumbent < before)
+                best = &s;
+        }
+        finishFixed(r, held, best, bestPath, std::min(lowerBound, incumbent));
+        if (v_.etaCurve.enabled())
+            r.etaCurve = fixedLevelCurve(r, graph, levels.size(), [&](size_t i) { return &solved(i); });
+        keptSolves_ = std::move(solves); // lastCosts_ points into them
+        return r;
+    }
+
+    /// The fixed-level curve: the least over the levels at each time limit.
+    /// Levels are taken upwards from the lowest that arrives by the curve's
+    /// end, until one's least fuel with no time limit is no less than what
+    /// every reachable point already burns (no level above can then help).
+    std::vector<EtaPoint> fixedLevelCurve(const StrategyResult& r, const RouteGraph& graph, size_t count,
+                                          const std::function<LevelSolve*(size_t)>& levelAt)
+    {
+        CurveBuilder curve(v_.etaCurve.timeLimits_h());
+        if (r.feasible)
+            curve.addRoute(r.fuel_t * 1000.0, r.eta_h * 3600.0);
+        auto leastTime = [&](size_t i) {
+            const LevelSolve* s = levelAt(i);
+            return s ? s->bound.leastTime_s : kInfinity;
+        };
+        if (count == 0)
+            return {};
+        const double reachable_s = leastTime(count - 1); // the top level is the fastest
+        size_t lo = 0, hi = count;
+        while (lo < hi) {
+            const size_t mid = lo + (hi - lo) / 2;
+            if (leastTime(mid) <= curve.horizon_s())
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        for (size_t i = lo; i < count; ++i) {
+            const LevelSolve* s = levelAt(i);
+            if (!s || s->bound.leastTime_s == kInfinity)
+                continue;
+            const double unlimited = s->bound.leastFuelToGo_kg[static_cast<size_t>(graph.source())];
+            const double worst = curve.worstUpper_kg(reachable_s);
+            if (unlimited >= worst) {
+                curve.boundUnsearched(unlimited);
+                break;
+            }
+            addCurveFronts(curve, *s->costs, s->bound, worst);
+        }
+        return curve.points();
+    }
+
+    void finishFixed(StrategyResult& r, Held held, const LevelSolve* best, const std::vector<PathStep>& bestPath,
+                     double lowerBound)
+    {
         if (!best) {
             r.infeasibleReason = "no path meets the time limit of " + fixedText(v_.timeLimit_h, 1) +
                                  " h with the sea met on the way";
-            return r;
+            return;
         }
         fill(r, *best->costs, bestPath, lowerBound);
         if (held == Held::Speed)
@@ -152,10 +463,25 @@ public:
         lastLevel_ = best->level;
         lastPath_ = bestPath;
         lastCosts_ = best->costs.get();
-        for (auto& s : solves)
-            if (s.costs.get() == lastCosts_)
-                keptCosts_ = std::move(s.costs);
-        return r;
+    }
+
+    /// One level's table (a forecast's sampled only over the times a ship
+    /// can be on each edge, as for variable-rpm) and its Lagrangian bound.
+    LevelSolve solveLevelTable(Held held, const RouteGraph& graph, double level)
+    {
+        LevelSolve s;
+        s.level = level;
+        s.costs = std::make_unique<ArcCosts>(graph, 1, evaluatorFor(held, level), timeDependent_,
+                                             timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads,
+                                             nullptr, keepGoing());
+        throwIfCancelled(s.costs->cancelled());
+        if (timeDependent_) {
+            const std::vector<double> rpmLevels = usableRpmLevels(v_);
+            tightenToWindows(*s.costs, (rpmLevels.empty() ? v_.rpm.max : rpmLevels.back()) / 60.0);
+        }
+        s.bound = computeLagrangianBound(*s.costs, T_s_, 50, keepGoing());
+        throwIfCancelled(s.bound.cancelled);
+        return s;
     }
 
     StrategyResult variableRpm(const SolvedPath* seed, SolvedPath* solved)
@@ -225,10 +551,15 @@ public:
             }
         }
         report(0.4);
-        LabelSearchResult found = search(*costs, bound, incumbent);
-        if (found.found && found.fuel_kg < incumbent) {
-            incumbent = found.fuel_kg;
-            bestPath = found.path;
+        double lowerBound = bound.lowerBound_kg;
+        if (v_.search.kind == SearchKind::Buckets) {
+            lowerBound = closeGap(*costs, bound, incumbent, bestPath, 0.4, 1.0);
+        } else {
+            LabelSearchResult found = search(*costs, bound, incumbent);
+            if (found.found && found.fuel_kg < incumbent) {
+                incumbent = found.fuel_kg;
+                bestPath = found.path;
+            }
         }
         if (incumbent == kInfinity) {
             r.infeasibleReason = exhausted_ ? "the search stopped at its label limit before finding a path that meets "
@@ -236,7 +567,10 @@ public:
                                             : "no path meets the time limit of " + fixedText(v_.timeLimit_h, 1) + " h";
             return r;
         }
-        fill(r, *costs, bestPath, bound.lowerBound_kg);
+        fill(r, *costs, bestPath, lowerBound);
+        if (v_.etaCurve.enabled()) {
+            r.etaCurve = variableRpmCurve(*costs, bound, incumbent, r.eta_h * 3600.0);
+        }
         if (solved) {
             solved->edges.clear();
             solved->rpm.clear();
@@ -268,6 +602,108 @@ public:
     }
 
 private:
+    /// Brackets the optimum over one set of costs (one level, or every rpm
+    /// level) between a real path and a lower bound, refining the time
+    /// buckets until the bound proves the incumbent within the optimality
+    /// gap: each round finds the best path it can (upper-bound mode) and a
+    /// bound no path can beat (lower-bound mode), both pruned against the
+    /// incumbent. Raises `incumbent` and `bestPath` when it finds a cheaper
+    /// path; returns a lower bound on these costs' optimum, or on the
+    /// incumbent's less the gap when nothing here can beat it by more.
+    /// Progress runs from `from` to `to`.
+    double closeGap(const ArcCosts& costs, const LagrangianBound& bound, double& incumbent,
+                    std::vector<PathStep>& bestPath, double from, double to)
+    {
+        return closeGap(costs, bound, incumbent, bestPath, from, to, T_s_);
+    }
+
+    /// closeGap() for another time limit (a point of the fuel–ETA curve).
+    double closeGap(const ArcCosts& costs, const LagrangianBound& bound, double& incumbent,
+                    std::vector<PathStep>& bestPath, double from, double to, double limit_s)
+    {
+        const double tol = v_.search.optimalityGap_pct / 100.0;
+        double lower = bound.lowerBound_kg;
+        auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
+        double resolution_s = limit_s / kFirstBuckets;
+        // One round always runs: the bound may prove the start within the gap,
+        // but the buckets usually find a better path at little cost.
+        for (int round = 0; round < kBucketRounds && (round == 0 || !closed()); ++round) {
+            report(from + (to - from) * round / kBucketRounds, gapOf(lower, incumbent));
+            BucketSearchOptions o;
+            o.timeLimit_s = limit_s;
+            o.resolution_s = resolution_s;
+            o.bound = &bound;
+            o.prune_kg = incumbent;
+            o.keepGoing = keepGoing();
+            const BucketSearchResult upper = bucketSearch(costs, o);
+            throwIfCancelled(upper.cancelled);
+            expanded_ += upper.labels;
+            if (upper.found && upper.fuel_kg < incumbent) {
+                incumbent = upper.fuel_kg;
+                bestPath = upper.path;
+            }
+            if (closed())
+                break;
+            o.lowerBound = true;
+            o.prune_kg = incumbent;
+            const BucketSearchResult low = bucketSearch(costs, o);
+            throwIfCancelled(low.cancelled);
+            expanded_ += low.labels;
+            lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
+            resolution_s /= 4.0;
+        }
+        if (closed() || incumbent == kInfinity)
+            return lower;
+        // The buckets did not close it: the exact label search, pruned
+        // against the incumbent less the gap, does.
+        LabelSearchResult found = search(costs, bound, incumbent, SearchKind::AStar, limit_s);
+        if (found.found && found.fuel_kg < incumbent) {
+            incumbent = found.fuel_kg;
+            bestPath = found.path;
+        }
+        if (!found.exhausted)
+            lower = std::max(lower, std::min(incumbent, incumbent * (1.0 - tol)));
+        return std::min(lower, incumbent);
+    }
+
+    /// Adds one set of costs' fronts to the curve, up to the curve's last
+    /// time limit. A coarse pass first finds a route at every limit it can;
+    /// the fine passes then drop labels that cannot beat the route at any
+    /// limit they can still meet (or `prune_kg`).
+    void addCurveFronts(CurveBuilder& curve, const ArcCosts& costs, const LagrangianBound& bound, double prune_kg)
+    {
+        if (bound.leastTime_s > curve.horizon_s())
+            return; // also when no path at all: the bound then has no fuel to go
+        BucketSearchOptions o;
+        o.timeLimit_s = curve.horizon_s();
+        o.bound = &bound;
+        o.prune_kg = prune_kg;
+        o.keepGoing = keepGoing();
+        for (double buckets : {kFirstBuckets / 4.0, kFirstBuckets * 4.0}) {
+            o.resolution_s = curve.horizon_s() / buckets;
+            o.curveLimits_s = curve.limits_s();
+            o.curveUpper_kg = curve.upper_kg();
+            const BucketSearchResult upper = bucketSearch(costs, o);
+            throwIfCancelled(upper.cancelled);
+            expanded_ += upper.labels;
+            curve.addUpperFront(upper);
+        }
+        o.lowerBound = true;
+        o.curveUpper_kg = curve.upper_kg();
+        const BucketSearchResult lower = bucketSearch(costs, o);
+        throwIfCancelled(lower.cancelled);
+        expanded_ += lower.labels;
+        std::vector<double> pruned = o.curveUpper_kg;
+        for (double& p : pruned)
+            p = std::min(p, prune_kg);
+        curve.addLowerFront(lower, pruned);
+    }
+
+    static double gapOf(double lower, double upper)
+    {
+        return upper < kInfinity && upper > 0 ? 100.0 * std::max(0.0, upper - lower) / upper : kNaN;
+    }
+
     /// With a sea that changes in time the bound's relaxed path is costed on
     /// the optimistic table; sailed at the times the ship is really on each
     /// leg it is a true upper bound when it still meets the limit, and the
@@ -321,7 +757,7 @@ private:
                     std::min(toGo[static_cast<size_t>(v)], fastest.tableTime_s(e, 0) + toGo[static_cast<size_t>(g.edge(e).to)]);
         std::vector<double> latest(n);
         for (size_t v = 0; v < n; ++v)
-            latest[v] = T_s_ - toGo[v];
+            latest[v] = horizon_s(v_) - toGo[v];
         windowsGraph_ = &g;
         windowsRps_ = topRps;
         earliest_ = std::move(earliest);
@@ -342,9 +778,15 @@ private:
 
     LabelSearchResult search(const ArcCosts& costs, const LagrangianBound& bound, double incumbent)
     {
+        return search(costs, bound, incumbent, v_.search.kind, T_s_);
+    }
+
+    LabelSearchResult search(const ArcCosts& costs, const LagrangianBound& bound, double incumbent, SearchKind kind,
+                             double limit_s)
+    {
         LabelSearchOptions o;
-        o.kind = v_.search.kind;
-        o.timeLimit_s = T_s_;
+        o.kind = kind;
+        o.timeLimit_s = limit_s;
         o.bound = &bound;
         o.pruneWithBound = v_.search.kind != SearchKind::PaperAStar;
         o.incumbent_kg = v_.search.kind == SearchKind::PaperAStar ? kInfinity : incumbent;
@@ -364,7 +806,7 @@ private:
     /// Asked by long loops (tables, bounds, the search), from any thread.
     std::function<bool()> keepGoing() const
     {
-        return [this] { return !ctx_.progress || ctx_.progress(lastFraction_); };
+        return [this] { return !ctx_.progress || ctx_.progress(lastFraction_, lastGap_pct_); };
     }
 
     static void throwIfCancelled(bool cancelled)
@@ -373,10 +815,11 @@ private:
             throw SolveCancelled{};
     }
 
-    void report(double fraction)
+    void report(double fraction, double gap_pct = kNaN)
     {
         lastFraction_ = fraction;
-        if (ctx_.progress && !ctx_.progress(fraction))
+        lastGap_pct_ = gap_pct;
+        if (ctx_.progress && !ctx_.progress(fraction, gap_pct))
             throw SolveCancelled{};
     }
 
@@ -469,10 +912,11 @@ private:
     long long expanded_ = 0;
     bool exhausted_ = false;
     double lastFraction_ = 0.0;
+    double lastGap_pct_ = kNaN;
     double lastLevel_ = 0.0;
     std::vector<PathStep> lastPath_;
     const ArcCosts* lastCosts_ = nullptr;
-    std::unique_ptr<ArcCosts> keptCosts_;
+    std::vector<LevelSolve> keptSolves_;
     const RouteGraph* windowsGraph_ = nullptr;
     double windowsRps_ = 0.0;
     std::vector<double> earliest_;
@@ -491,11 +935,12 @@ StrategyResult solveStrategy(Strategy strategy, const StrategyContext& ctx, cons
     const RouteGraph& graph = onGreatCircle ? *ctx.greatCircleGraph : *ctx.routeGraph;
     switch (heldLevel(strategy)) {
     case HeldLevel::Speed:
-        r = s.fixedLevel(Held::Speed, graph, !onGreatCircle);
+    case HeldLevel::Rpm: {
+        const Held held = heldLevel(strategy) == HeldLevel::Speed ? Held::Speed : Held::Rpm;
+        r = !onGreatCircle && ctx.settings.search.kind == SearchKind::Buckets ? s.fixedLevelAscending(held, graph)
+                                                                            : s.fixedLevel(held, graph, !onGreatCircle);
         break;
-    case HeldLevel::Rpm:
-        r = s.fixedLevel(Held::Rpm, graph, !onGreatCircle);
-        break;
+    }
     case HeldLevel::VariesRpm:
         r = s.variableRpm(seed, solved);
         break;

@@ -22,8 +22,10 @@ struct StrategyContext {
     const RouteGraph* routeGraph = nullptr;        ///< the full grid
     const RouteGraph* greatCircleGraph = nullptr;  ///< lateral 0 only
     int threads = 1;
-    /// fraction in [0,1] of this strategy; return false to cancel.
-    std::function<bool(double fraction)> progress;
+    /// fraction in [0,1] of this strategy, and the gap between the best path
+    /// so far and the lower bound (percent of the path's fuel; NaN before
+    /// there is one); return false to cancel.
+    std::function<bool(double fraction, double gap_pct)> progress;
 };
 
 /// A solved path with the level it was sailed at, kept so that a later

@@ -61,11 +61,11 @@ struct Voyage {
     SpeedLossSettings speedLoss;
     CurrentModel currentModel = CurrentModel::Exact;
     PowerModel powerModel = PowerModel::Propeller;
-    SearchKind search = SearchKind::AStar;
+    SearchKind search = SearchKind::Buckets;
     double sfoc_g_per_kWh = 170.0;
     /// The search stops once its answer is proven within this fraction
     /// (percent) of the optimum over the discretisation; 0 = exact.
-    double optimalityGap_pct = 0.0;
+    double optimalityGap_pct = 0.1;
     /// fixed-speed where no rpm in range holds the speed: true sails that
     /// leg at the rpm limit (the speed the engine can give), false makes
     /// the leg unusable at that speed.

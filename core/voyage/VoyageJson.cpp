@@ -33,7 +33,7 @@ const EnumName<WeatherDirection> kDirections[] = {
 const EnumName<CurrentModel> kCurrentModels[] = {{CurrentModel::Exact, "exact"}, {CurrentModel::PaperLinear, "paper-linear"}};
 const EnumName<PowerModel> kPowerModels[] = {{PowerModel::Propeller, "propeller"}, {PowerModel::Paper, "paper"}};
 const EnumName<SearchKind> kSearchKinds[] = {
-    {SearchKind::AStar, "astar"}, {SearchKind::Dijkstra, "dijkstra"}, {SearchKind::PaperAStar, "paper-astar"}};
+    {SearchKind::Buckets, "buckets"}, {SearchKind::AStar, "astar"}, {SearchKind::Dijkstra, "dijkstra"}, {SearchKind::PaperAStar, "paper-astar"}};
 const EnumName<AngleUnit> kAngleUnits[] = {{AngleUnit::Degrees, "degrees"}, {AngleUnit::Radians, "radians"}};
 const EnumName<BeaufortSource> kBeaufortSources[] = {
     {BeaufortSource::Auto, "auto"}, {BeaufortSource::Wind, "wind"}, {BeaufortSource::Waves, "waves"}};
@@ -573,6 +573,23 @@ SpeedLossSettings readSpeedLoss(Reader s, SpeedLossSettings loss)
     return loss;
 }
 
+/// "eta_curve": {"from_h", "to_h", "step_h"}, all required, from < to, at
+/// most 2000 points (each is a time limit the curve reports).
+EtaCurveSettings readEtaCurve(Reader c)
+{
+    EtaCurveSettings curve;
+    curve.from_h = c.number("from_h", 0.0, 1e-3, 24.0 * 366.0, true);
+    curve.to_h = c.number("to_h", 0.0, 1e-3, 24.0 * 366.0, true);
+    curve.step_h = c.number("step_h", 0.0, 0.01, 24.0 * 366.0, true);
+    if (curve.to_h <= curve.from_h)
+        c.fail("to_h", "expected more than from_h (" + Reader::fmt(curve.from_h) + " h), got " + Reader::fmt(curve.to_h));
+    if ((curve.to_h - curve.from_h) / curve.step_h > 2000.0)
+        c.fail("step_h", "expected at most 2000 steps from from_h to to_h, got " +
+                             Reader::fmt(std::floor((curve.to_h - curve.from_h) / curve.step_h)));
+    c.finish();
+    return curve;
+}
+
 SeaLimits readLimits(Reader l)
 {
     SeaLimits limits;
@@ -652,6 +669,8 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
         v.seaRoute = readSeaRoute(r.object("sea_route"));
     if (r.has("limits"))
         v.limits = readLimits(r.object("limits"));
+    if (r.has("eta_curve"))
+        v.etaCurve = readEtaCurve(r.object("eta_curve"));
     r.finish();
     requireShipCanSail(v, where);
     return v;
@@ -708,6 +727,8 @@ nlohmann::json voyageToJson(const Voyage& v)
     if (v.limits.maxWaveHeight_m)
         limits["max_wave_height_m"] = *v.limits.maxWaveHeight_m;
     j["limits"] = limits;
+    if (v.etaCurve.enabled())
+        j["eta_curve"] = {{"from_h", v.etaCurve.from_h}, {"to_h", v.etaCurve.to_h}, {"step_h", v.etaCurve.step_h}};
     return j;
 }
 
@@ -814,7 +835,8 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
             std::string slashed = path;
             std::replace(slashed.begin(), slashed.end(), '.', '/');
             const nlohmann::json::json_pointer pointer("/" + slashed);
-            if (!sections.contains(pointer) || !sections.at(pointer).is_object())
+            const bool optionalSection = path == "eta_curve"; // written only when asked for
+            if (!optionalSection && (!sections.contains(pointer) || !sections.at(pointer).is_object()))
                 throw InputError("--set '" + setting + "': unknown key '" + path + "'");
             (*node)[part] = nlohmann::json::object();
         }

@@ -298,7 +298,8 @@ QWidget* VoyagePanel::buildModelBox()
     addItems(powerModel_, {{"propeller (all strategies)", int(core::PowerModel::Propeller)},
                            {"paper eq. 27 for fixed speed", int(core::PowerModel::Paper)}});
     search_ = addCombo(form, QStringLiteral("Search"), {});
-    addItems(search_, {{"A* (admissible)", int(core::SearchKind::AStar)},
+    addItems(search_, {{"time buckets, proven within the gap", int(core::SearchKind::Buckets)},
+                       {"A* (admissible)", int(core::SearchKind::AStar)},
                        {"Dijkstra", int(core::SearchKind::Dijkstra)},
                        {"paper's A*", int(core::SearchKind::PaperAStar)}});
     return box;

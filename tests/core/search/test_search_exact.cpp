@@ -2,6 +2,7 @@
 // every route and every rpm choice.
 #include "environment/PaperEnvironment.h"
 #include "search/ArcCosts.h"
+#include "search/BucketSearch.h"
 #include "search/LabelSearch.h"
 #include "search/LagrangianBound.h"
 #include "sailing/LegModel.h"
@@ -110,6 +111,76 @@ TEST_P(ExactSearch, EveryKindMatchesBruteForceAndTheBoundHolds)
     const LabelSearchResult p = labelSearch(*c->costs, paper);
     ASSERT_TRUE(p.found);
     EXPECT_GE(p.fuel_kg, truth * (1.0 - 1e-12));
+}
+
+// The bucket search's two modes bracket the brute-force optimum at any bucket
+// width, and meet it when buckets are narrower than labels are apart.
+TEST_P(ExactSearch, BucketModesBracketBruteForceAndMeetItWhenFine)
+{
+    auto c = smallCase(1000.0);
+    const double T = GetParam() * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const double truth = bruteForce(*c->costs, T);
+    const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+    for (double resolution_s : {3600.0, 360.0, 36.0, 1.0}) {
+        for (double prune : {kInfinity, truth * 1.01}) {
+            SCOPED_TRACE("buckets of " + std::to_string(resolution_s) + " s, prune at " + std::to_string(prune));
+            BucketSearchOptions o;
+            o.timeLimit_s = T;
+            o.resolution_s = resolution_s;
+            o.bound = &b;
+            o.prune_kg = prune;
+            const BucketSearchResult upper = bucketSearch(*c->costs, o);
+            o.lowerBound = true;
+            const BucketSearchResult lower = bucketSearch(*c->costs, o);
+            ASSERT_TRUE(upper.found);
+            ASSERT_TRUE(lower.found);
+            EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
+            EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
+            // The upper mode's path is real: sailed, it burns and takes what it says.
+            double f = 0.0, t = 0.0;
+            for (const auto& s : upper.path) {
+                f += c->costs->tableFuel_kg(s.edge, s.option);
+                t += c->costs->tableTime_s(s.edge, s.option);
+            }
+            EXPECT_NEAR(f, upper.fuel_kg, 1e-6);
+            EXPECT_NEAR(t, upper.time_s, 1e-6);
+            EXPECT_LE(t, T * (1.0 + 1e-12));
+            if (resolution_s == 1.0) {
+                EXPECT_NEAR(upper.fuel_kg, truth, truth * 1e-9);
+                EXPECT_NEAR(lower.fuel_kg, truth, truth * 1e-9);
+            }
+        }
+    }
+}
+
+// Without fuel pruning the arrival's front is the fuel against arrival-time
+// curve: at each time limit within it, its least fuel arriving in time is the
+// brute-force optimum for that limit.
+TEST(ExactSearch, TheArrivalFrontIsTheOptimumAtEveryTimeLimit)
+{
+    auto c = smallCase(1000.0);
+    const double least = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const double T = 1.6 * least;
+    const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+    BucketSearchOptions o;
+    o.timeLimit_s = T;
+    o.resolution_s = 1.0;
+    o.bound = &b;
+    const BucketSearchResult r = bucketSearch(*c->costs, o);
+    ASSERT_GT(r.front.size(), 5U);
+    for (size_t i = 1; i < r.front.size(); ++i) {
+        EXPECT_GT(r.front[i].time_s, r.front[i - 1].time_s);
+        EXPECT_LT(r.front[i].fuel_kg, r.front[i - 1].fuel_kg);
+    }
+    for (double factor : {1.0, 1.05, 1.12, 1.3, 1.6}) {
+        const double limit = factor * least;
+        double fromFront = kInfinity;
+        for (const auto& p : r.front)
+            if (p.time_s <= limit * (1.0 + 1e-12))
+                fromFront = std::min(fromFront, p.fuel_kg);
+        const double truth = bruteForce(*c->costs, limit);
+        EXPECT_NEAR(fromFront, truth, truth * 1e-9) << "at " << factor << " x the least time";
+    }
 }
 
 // Time limits as multiples of the least time: from tight (near the top rpm

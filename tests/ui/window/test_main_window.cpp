@@ -125,7 +125,9 @@ TEST(MainWindow, LandAndCoastDistanceFromThePanelReachTheRun)
     ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
     const core::StrategyResult* variable = w.plan()->find("variable-rpm");
     ASSERT_NE(variable, nullptr);
-    EXPECT_NEAR(variable->relativeFuel_pct, 82.86, 0.005);
+    // Proven within the default optimality gap of 0.1 % (0.08 points here).
+    EXPECT_NEAR(variable->relativeFuel_pct, 82.86, 0.09);
+    EXPECT_LE(variable->gap_pct, 0.1);
     for (const std::string& note : w.plan()->notes)
         EXPECT_EQ(note.find("land:"), std::string::npos) << note;
 }

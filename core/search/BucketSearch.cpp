@@ -1,0 +1,262 @@
+#include "search/BucketSearch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace passage::core {
+namespace {
+
+// A label: how one node was reached. Candidates waiting in a node's buckets
+// and the labels kept have the same shape.
+struct Label {
+    double time_s = kInfinity;
+    double fuel_kg = kInfinity;
+    int parent = -1;
+    int edge = -1;
+    int option = -1;
+};
+
+// The buckets of one node, over the window of times a ship can be there:
+// dense, with the list of those filled so the sweep visits only them.
+struct NodeBuckets {
+    long long base = 0;            // the bucket index of slots[0]
+    std::vector<Label> slots;
+    std::vector<int> filled;
+};
+
+class BucketSearch {
+public:
+    BucketSearch(const ArcCosts& costs, const BucketSearchOptions& options)
+        : costs_(costs), graph_(costs.graph()), o_(options), T_s_(options.timeLimit_s * (1.0 + 1e-12)),
+          lambda_(options.bound->lambda), earliest_s_(leastTimeFromSource(costs)), nodes_(static_cast<size_t>(graph_.nodeCount())),
+          dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options()))
+    {
+    }
+
+    BucketSearchResult run()
+    {
+        prepareCurveCut();
+        const int source = graph_.source();
+        if (o_.bound->leastTimeToGo_s[static_cast<size_t>(source)] > T_s_)
+            return result_;
+        offer(source, {0.0, 0.0, -1, -1, -1});
+        for (int v = 0; v < graph_.nodeCount(); ++v) {
+            if ((v & 63) == 0 && o_.keepGoing && !o_.keepGoing()) {
+                result_.cancelled = true;
+                return result_;
+            }
+            sweep(v);
+        }
+        return result_;
+    }
+
+private:
+    NodeBuckets& bucketsOf(int node)
+    {
+        NodeBuckets& b = nodes_[static_cast<size_t>(node)];
+        if (b.slots.empty()) {
+            const double latest_s = T_s_ - o_.bound->leastTimeToGo_s[static_cast<size_t>(node)];
+            b.base = bucketIndex(std::max(0.0, earliest_s_[static_cast<size_t>(node)]));
+            const long long last = bucketIndex(std::max(0.0, latest_s));
+            b.slots.assign(static_cast<size_t>(std::max(0LL, last - b.base) + 1), Label{});
+        }
+        return b;
+    }
+
+    long long bucketIndex(double time_s) const { return static_cast<long long>(std::floor(time_s / o_.resolution_s)); }
+
+    /// A candidate label at `node`: kept in its bucket when it improves it.
+    void offer(int node, const Label& c)
+    {
+        NodeBuckets& b = bucketsOf(node);
+        const long long k = std::clamp(bucketIndex(c.time_s) - b.base, 0LL, static_cast<long long>(b.slots.size()) - 1);
+        Label& s = b.slots[static_cast<size_t>(k)];
+        if (s.fuel_kg == kInfinity)
+            b.filled.push_back(static_cast<int>(k));
+        if (o_.lowerBound) {
+            // The bucket's label takes the least time and the least fuel of all.
+            if (c.fuel_kg < s.fuel_kg) {
+                const double t = std::min(s.time_s, c.time_s);
+                s = c;
+                s.time_s = t;
+            } else {
+                s.time_s = std::min(s.time_s, c.time_s);
+            }
+        } else if (s.fuel_kg == kInfinity || c.fuel_kg + lambda_ * c.time_s < s.fuel_kg + lambda_ * s.time_s) {
+            s = c;
+        }
+    }
+
+    /// Whether a candidate is worth offering: not already beaten in its
+    /// bucket, and able to come under prune_kg with the fuel still to burn.
+    bool worthOffering(int node, double time_s, double fuel_kg)
+    {
+        NodeBuckets& b = bucketsOf(node);
+        const long long k = std::clamp(bucketIndex(time_s) - b.base, 0LL, static_cast<long long>(b.slots.size()) - 1);
+        const Label& s = b.slots[static_cast<size_t>(k)];
+        if (s.fuel_kg <= fuel_kg && s.time_s <= time_s)
+            return false;
+        if (!o_.lowerBound && s.fuel_kg + lambda_ * s.time_s <= fuel_kg + lambda_ * time_s)
+            return false;
+        if (o_.useFuelBound && fuel_kg + o_.bound->fuelToGoBound(node, o_.timeLimit_s - time_s) >= o_.prune_kg)
+            return false;
+        return true;
+    }
+
+    /// The node's labels are final: keep those no earlier bucket dominates,
+    /// expand each, and free the buckets.
+    void sweep(int v)
+    {
+        NodeBuckets& b = nodes_[static_cast<size_t>(v)];
+        if (b.filled.empty())
+            return;
+        std::sort(b.filled.begin(), b.filled.end());
+        double leastFuel = kInfinity;
+        const bool atTarget = v == graph_.target();
+        for (int k : b.filled) {
+            const Label s = b.slots[static_cast<size_t>(k)];
+            if (s.fuel_kg >= leastFuel)
+                continue;
+            leastFuel = s.fuel_kg;
+            const int id = static_cast<int>(labels_.size());
+            labels_.push_back(s);
+            if (atTarget)
+                result_.front.push_back({s.time_s, s.fuel_kg});
+            else
+                expand(id, v);
+        }
+        if (atTarget)
+            finish();
+        std::vector<Label>().swap(b.slots);
+        std::vector<int>().swap(b.filled);
+        result_.labels = static_cast<long long>(labels_.size());
+    }
+
+    void expand(int id, int v)
+    {
+        const Label from = labels_[static_cast<size_t>(id)];
+        for (int e = graph_.outBegin(v); e < graph_.outEnd(v); ++e)
+            expandEdge(id, from, e);
+    }
+
+    void expandEdge(int id, const Label& from, int e)
+    {
+        const int w = graph_.edge(e).to;
+        const double rest_s = o_.bound->leastTimeToGo_s[static_cast<size_t>(w)];
+        const double* timeRow = costs_.timeRow(e);
+        const double* fuelRow = costs_.fuelRow(e);
+        const bool fuelCut = o_.useFuelBound && o_.prune_kg < kInfinity;
+        const double lambda = fuelCut ? o_.bound->lambda : 0.0;
+        const double cut = fuelCut ? o_.bound->reducedToGo[static_cast<size_t>(w)] - lambda * o_.timeLimit_s : 0.0;
+        const double reduced = o_.bound->reducedToGo.empty() ? 0.0 : o_.bound->reducedToGo[static_cast<size_t>(w)];
+        auto passes = [&](double t, double f) {
+            return t + rest_s <= T_s_ && f < o_.prune_kg && (!fuelCut || f + cut + lambda * t < o_.prune_kg) &&
+                   mayImproveCurve(t + rest_s, f + reduced + lambda_ * t);
+        };
+        if (costs_.timeDependent()) {
+            // The table is optimistic: when no option passes on it, none will.
+            bool any = false;
+            for (int k = 0; k < costs_.options() && !any; ++k)
+                any = timeRow[k] < kInfinity && passes(from.time_s + timeRow[k], from.fuel_kg + fuelRow[k]);
+            if (!any)
+                return;
+            costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
+            timeRow = dynamicTime_s_.data();
+            fuelRow = dynamicFuel_kg_.data();
+        }
+        for (int k = 0; k < costs_.options(); ++k) {
+            if (timeRow[k] == kInfinity)
+                continue;
+            ++result_.relaxations;
+            const double t = from.time_s + timeRow[k];
+            const double f = from.fuel_kg + fuelRow[k];
+            if (!passes(t, f) || !worthOffering(w, t, f))
+                continue;
+            offer(w, {t, f, id, e, k});
+        }
+    }
+
+    /// With a curve to improve: the largest, over the limits from each one
+    /// on, of (fuel found + λ·limit); a label whose line value at the
+    /// arrival (fuel + reduced fuel to go + λ·time) reaches it at every
+    /// limit it can meet cannot improve any.
+    void prepareCurveCut()
+    {
+        const auto& limits = o_.curveLimits_s;
+        curveSuffixMax_.assign(limits.size(), kInfinity);
+        double running = -kInfinity;
+        for (size_t i = limits.size(); i-- > 0;) {
+            running = std::max(running, o_.curveUpper_kg[i] + lambda_ * limits[i]);
+            curveSuffixMax_[i] = running;
+        }
+    }
+
+    bool mayImproveCurve(double earliestArrival_s, double lineValue) const
+    {
+        if (curveSuffixMax_.empty() || o_.bound->reducedToGo.empty())
+            return true;
+        const auto& limits = o_.curveLimits_s;
+        const auto it = std::lower_bound(limits.begin(), limits.end(), earliestArrival_s * (1.0 - 1e-12));
+        if (it == limits.end())
+            return false; // meets no limit of the curve
+        return lineValue < curveSuffixMax_[static_cast<size_t>(it - limits.begin())];
+    }
+
+    /// The arrival's front is complete: its last label burns the least.
+    void finish()
+    {
+        if (result_.front.empty())
+            return;
+        result_.found = true;
+        const int best = static_cast<int>(labels_.size()) - 1;
+        result_.fuel_kg = labels_[static_cast<size_t>(best)].fuel_kg;
+        result_.time_s = labels_[static_cast<size_t>(best)].time_s;
+        for (int id = best; labels_[static_cast<size_t>(id)].parent >= 0; id = labels_[static_cast<size_t>(id)].parent)
+            result_.path.push_back({labels_[static_cast<size_t>(id)].edge, labels_[static_cast<size_t>(id)].option});
+        std::reverse(result_.path.begin(), result_.path.end());
+    }
+
+    const ArcCosts& costs_;
+    const RouteGraph& graph_;
+    const BucketSearchOptions& o_;
+    const double T_s_;
+    // Upper-bound mode keeps, of the labels in one bucket, the one least in
+    // fuel + λ·time: with the bound's multiplier λ (fuel per second saved)
+    // that is the one worth most to the rest of the voyage; keeping the
+    // least fuel alone would keep the latest and drift late stage by stage.
+    const double lambda_;
+    const std::vector<double> earliest_s_;
+    std::vector<NodeBuckets> nodes_;
+    std::vector<Label> labels_;
+    std::vector<double> dynamicTime_s_, dynamicFuel_kg_;
+    std::vector<double> curveSuffixMax_;
+    BucketSearchResult result_;
+};
+
+} // namespace
+
+std::vector<double> leastTimeFromSource(const ArcCosts& costs)
+{
+    const RouteGraph& g = costs.graph();
+    std::vector<double> earliest(static_cast<size_t>(g.nodeCount()), kInfinity);
+    earliest[static_cast<size_t>(g.source())] = 0.0;
+    for (int v = 0; v < g.nodeCount(); ++v) {
+        const double t0 = earliest[static_cast<size_t>(v)];
+        if (t0 == kInfinity)
+            continue;
+        for (int e = g.outBegin(v); e < g.outEnd(v); ++e) {
+            const double* row = costs.timeRow(e);
+            const double fastest = *std::min_element(row, row + costs.options());
+            double& w = earliest[static_cast<size_t>(g.edge(e).to)];
+            w = std::min(w, t0 + fastest);
+        }
+    }
+    return earliest;
+}
+
+BucketSearchResult bucketSearch(const ArcCosts& costs, const BucketSearchOptions& options)
+{
+    return BucketSearch(costs, options).run();
+}
+
+} // namespace passage::core

@@ -1,0 +1,75 @@
+#pragma once
+
+#include "search/ArcCosts.h"
+#include "search/LagrangianBound.h"
+
+#include <functional>
+#include <vector>
+
+namespace passage::core {
+
+/// One label of the arrival's Pareto front: a way to arrive at `time_s`
+/// burning `fuel_kg`, and no way arrives no later on less.
+struct FrontPoint {
+    double time_s = 0.0;
+    double fuel_kg = 0.0;
+};
+
+/// Settings of one bucketSearch() run.
+struct BucketSearchOptions {
+    double timeLimit_s = 0.0;
+    /// The width of a time bucket. At a node only the least-fuel label of
+    /// each bucket is kept, and a bucket is dropped when an earlier one burns
+    /// no more.
+    double resolution_s = 360.0;
+    /// false: each bucket keeps its least-fuel label with that label's own
+    /// time, so every path found is a real one (an upper bound).
+    /// true: each bucket keeps a label with the least time and the least fuel
+    /// of all that fell in it; that label dominates all of them, so the best
+    /// at the arrival is a lower bound on the optimum over the graph (exact
+    /// for a sea that does not change in time; with one that does, it holds
+    /// where arriving earlier on less fuel is never worse).
+    bool lowerBound = false;
+    /// Labels that cannot come under this fuel (the bound's fuel to go added)
+    /// are dropped; kInfinity for none.
+    double prune_kg = kInfinity;
+    /// Required: its least time to go (always) and its fuel-to-go envelope
+    /// (when `useFuelBound`).
+    const LagrangianBound* bound = nullptr;
+    bool useFuelBound = true;
+    /// For a fuel–ETA curve: time limits (ascending) and the fuel a route
+    /// already found burns at each. A label is dropped when, at every limit
+    /// it can still meet, the bound's line (its multiplier λ) shows it cannot
+    /// come under that fuel. Empty for none.
+    std::vector<double> curveLimits_s;
+    std::vector<double> curveUpper_kg;
+    /// Called every few hundred nodes; return false to cancel.
+    std::function<bool()> keepGoing;
+};
+
+struct BucketSearchResult {
+    bool found = false;          ///< some label reached the arrival in time under prune_kg
+    bool cancelled = false;
+    double fuel_kg = kInfinity;  ///< the least at the arrival within the time limit
+    double time_s = kInfinity;
+    std::vector<PathStep> path;  ///< of that label (upper-bound mode: a real path)
+    /// The arrival's front, time ascending and fuel descending, for the fuel
+    /// against arrival-time curve.
+    std::vector<FrontPoint> front;
+    long long labels = 0;        ///< labels kept and expanded
+    long long relaxations = 0;   ///< edge options tried
+};
+
+/// Time-limited least-fuel path by dynamic programming over (node, arrival
+/// time bucket) in the stage order of the graph: every node's labels are
+/// final once the stage before it is done, so each is expanded once, and
+/// the work grows with edges × options × the buckets a node's labels occupy
+/// (few, once the bound and `prune_kg` have cut those that cannot win).
+/// Paired, the two modes bracket the optimum: see StrategySolver.
+BucketSearchResult bucketSearch(const ArcCosts& costs, const BucketSearchOptions& options);
+
+/// The least time from the departure to each node on the costs' table (a
+/// lower bound on the real time when the table is optimistic).
+std::vector<double> leastTimeFromSource(const ArcCosts& costs);
+
+} // namespace passage::core
