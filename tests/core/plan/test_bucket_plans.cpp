@@ -1,0 +1,128 @@
+// The time-bucket search against the exact label searches on whole plans,
+// and the fuel–ETA curve against separate solves.
+#include "plan/Planner.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+using namespace passage::core;
+
+namespace {
+
+Voyage preset(const std::string& name, const std::vector<std::string>& settings = {})
+{
+    nlohmann::json doc = voyagePresetJson(name);
+    for (const auto& s : settings)
+        applySetting(doc, s);
+    return voyageFromJson(doc, "test");
+}
+
+std::map<std::string, StrategyResult> byName(const Plan& p)
+{
+    std::map<std::string, StrategyResult> m;
+    for (const auto& r : p.results)
+        m[r.name()] = r;
+    return m;
+}
+
+// Two answers of the same problem, each proven within `gap` of the optimum:
+// each burns no less than the other's lower bound, and so they differ by at
+// most the gap.
+void expectAgreeWithin(const StrategyResult& a, const StrategyResult& b, double gap_pct, const std::string& what)
+{
+    ASSERT_TRUE(a.feasible) << what;
+    ASSERT_TRUE(b.feasible) << what;
+    EXPECT_GE(a.fuel_t, b.lowerBoundFuel_t * (1.0 - 1e-9)) << what;
+    EXPECT_GE(b.fuel_t, a.lowerBoundFuel_t * (1.0 - 1e-9)) << what;
+    EXPECT_NEAR(a.fuel_t, b.fuel_t, b.fuel_t * gap_pct / 100.0) << what;
+}
+
+} // namespace
+
+// On the paper cases the exact searches and the bucket search agree within
+// the tolerance, for all five strategies, and the bucket search's own gap
+// is within it.
+TEST(BucketPlans, PaperCaseAgreesWithTheExactSearches)
+{
+    for (const char* name : {"paper", "paper-smooth"}) {
+        const auto buckets = byName(Planner(preset(name, {"search=buckets", "optimality_gap_pct=0.1"})).run());
+        const auto astar = byName(Planner(preset(name, {"search=astar", "optimality_gap_pct=0"})).run());
+        ASSERT_EQ(buckets.size(), 5U);
+        for (const auto& [strategy, r] : buckets) {
+            const std::string what = std::string(name) + " " + strategy;
+            EXPECT_LE(r.gap_pct, 0.1 + 1e-9) << what;
+            EXPECT_LE(r.lowerBoundFuel_t, r.fuel_t) << what;
+            // The exact answers are the optimum: the bound may not pass them.
+            EXPECT_LE(r.lowerBoundFuel_t, astar.at(strategy).fuel_t * (1.0 + 1e-9)) << what;
+            EXPECT_NEAR(r.fuel_t, astar.at(strategy).fuel_t, astar.at(strategy).fuel_t * 0.001) << what;
+        }
+    }
+    // Dijkstra on the paper case (on paper-smooth its unguided search runs
+    // into the label limit: the reason for the bucket search).
+    const auto astar = byName(Planner(preset("paper", {"search=astar", "optimality_gap_pct=0"})).run());
+    const auto dijkstra = byName(Planner(preset("paper", {"search=dijkstra", "optimality_gap_pct=0"})).run());
+    for (const auto& [strategy, r] : astar)
+        EXPECT_NEAR(r.fuel_t, dijkstra.at(strategy).fuel_t, 1e-6) << strategy;
+}
+
+// The paper's five results (model.md §10, README) come out of the default
+// solver as they do from the exact one.
+TEST(BucketPlans, PaperCaseKeepsItsPrintedResults)
+{
+    const auto r = byName(Planner(preset("paper")).run());
+    EXPECT_NEAR(r.at("fixed-speed").fuel_t, 1010.9, 0.05);
+    EXPECT_NEAR(r.at("fixed-rpm").fuel_t, 1014.8, 0.05);
+    EXPECT_NEAR(r.at("variable-rpm").fuel_t, 1002.9, 0.05);
+    EXPECT_NEAR(r.at("great-circle-fixed-speed").fuel_t, 1165.3, 0.05);
+    EXPECT_NEAR(r.at("great-circle-fixed-rpm").fuel_t, 1171.9, 0.05);
+}
+
+// A finer grid than the default is still proven within the gap, by the
+// bucket search rather than the label limit (which once stopped 160 stages).
+TEST(BucketPlans, FinerGridsAreProvenWithinTheGap)
+{
+    const Plan p = Planner(preset("paper", {"grid.stages=160"})).run();
+    for (const auto& r : p.results) {
+        EXPECT_TRUE(r.feasible) << r.name();
+        EXPECT_LE(r.gap_pct, 0.1 + 1e-9) << r.name();
+        for (const auto& note : r.notes)
+            EXPECT_EQ(note.find("label limit"), std::string::npos) << r.name() << ": " << note;
+    }
+}
+
+// The curve: a point per time limit, non-increasing in the limit, each
+// within its own gap, and agreeing with a separate solve at that limit.
+TEST(BucketPlans, EtaCurveIsNonIncreasingAndMatchesSeparateSolves)
+{
+    const Plan curved = Planner(preset("paper", {"eta_curve.from_h=210", "eta_curve.to_h=270", "eta_curve.step_h=5"})).run();
+    const auto byStrategy = byName(curved);
+    for (const auto& [name, r] : byStrategy) {
+        ASSERT_EQ(r.etaCurve.size(), 13U) << name;
+        for (size_t i = 0; i < r.etaCurve.size(); ++i) {
+            const EtaPoint& p = r.etaCurve[i];
+            EXPECT_NEAR(p.timeLimit_h, 210.0 + 5.0 * static_cast<double>(i), 1e-9) << name;
+            EXPECT_LE(p.eta_h, p.timeLimit_h + 1e-9) << name;
+            EXPECT_LE(p.lowerBound_t, p.fuel_t) << name;
+            if (i > 0)
+                EXPECT_LE(p.fuel_t, r.etaCurve[i - 1].fuel_t + 1e-9) << name << " at " << p.timeLimit_h << " h";
+        }
+        // At the voyage's own limit the curve holds the answer itself.
+        EXPECT_NEAR(r.etaCurve[6].timeLimit_h, 240.0, 1e-9);
+        EXPECT_LE(r.etaCurve[6].fuel_t, r.fuel_t + 1e-9) << name;
+    }
+    for (double limit : {220.0, 255.0}) {
+        const auto separate = byName(Planner(preset("paper", {"time_limit_h=" + std::to_string(limit)})).run());
+        const size_t i = static_cast<size_t>((limit - 210.0) / 5.0);
+        for (const auto& [name, r] : byStrategy) {
+            const EtaPoint& p = r.etaCurve[i];
+            const StrategyResult& s = separate.at(name);
+            const std::string what = name + " at " + std::to_string(limit) + " h";
+            ASSERT_TRUE(s.feasible) << what;
+            // Each is a real route the other's bound may not undercut.
+            EXPECT_GE(p.fuel_t, s.lowerBoundFuel_t * (1.0 - 1e-9)) << what;
+            EXPECT_GE(s.fuel_t, p.lowerBound_t * (1.0 - 1e-9)) << what;
+            EXPECT_NEAR(p.fuel_t, s.fuel_t, s.fuel_t * 0.005) << what;
+        }
+    }
+}
