@@ -10,6 +10,9 @@ passage_add_test(NAME test_ui_window
           window/test_forecast_window.cpp window/test_port_search.cpp window/test_sea_route_window.cpp
           ${PASSAGE_SYNTHETIC_FORECAST} ${PASSAGE_QT_TEST_MAIN}
   LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
+passage_add_test(NAME test_ui_panels
+  SOURCES panels/test_eta_chart.cpp ${PASSAGE_QT_TEST_MAIN}
+  LIBS passage_ui Qt6::Test GUI)
 # The window's planning state is Qt-free: built from its source with core
 # alone (no Qt on the include path), so a Qt include there fails to build.
 passage_add_test(NAME test_ui_window_planning_state

@@ -105,6 +105,12 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     legs_->horizontalHeader()->setStretchLastSection(true);
 
     chart_ = new RouteChart;
+    etaChart_ = new EtaChart;
+    chartTabs_ = new QTabWidget;
+    chartTabs_->setObjectName(QStringLiteral("chartTabs"));
+    chartTabs_->setDocumentMode(true);
+    chartTabs_->addTab(chart_, QStringLiteral("rpm and speed"));
+    chartTabs_->addTab(etaChart_, QStringLiteral("Fuel against arrival time"));
     notes_ = new QLabel;
     notes_->setWordWrap(true);
     notes_->setStyleSheet(QStringLiteral("color: #444;"));
@@ -116,7 +122,7 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     tables->setStretchFactor(1, 1);
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(tables);
-    split->addWidget(chart_);
+    split->addWidget(chartTabs_);
     split->setStretchFactor(0, 2);
     split->setStretchFactor(1, 1);
     // Room for the five strategies of the comparison at once; the legs scroll.
@@ -254,8 +260,10 @@ void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan)
         for (const std::string& n : plan_->notes)
             notes << inPanelWords(n, gcIsBase);
         notes_->setText(notes.join(QStringLiteral("  ·  ")));
+        etaChart_->setResults(plan_->results, plan_->voyage.timeLimit_h, gcIsBase);
     } else {
         notes_->clear();
+        etaChart_->clear();
     }
     selected_.clear();
     if (plan_)

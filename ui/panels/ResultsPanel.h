@@ -1,9 +1,11 @@
 #pragma once
 
+#include "panels/EtaChart.h"
 #include "panels/RouteChart.h"
 #include "plan/Planner.h"
 
 #include <QLabel>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QWidget>
 
@@ -13,7 +15,8 @@
 namespace passage::ui {
 
 /// The answers of a run: the comparison of strategies (the paper's Table 5),
-/// the legs of the selected route, and its rpm/speed chart.
+/// the legs of the selected route, and beside them, in tabs, its rpm/speed
+/// chart and every strategy's fuel against arrival-time curve.
 class ResultsPanel : public QWidget {
     Q_OBJECT
 public:
@@ -31,6 +34,9 @@ public:
     QTableWidget* comparisonTable() const { return comparison_; }
     QTableWidget* legTable() const { return legs_; }
     RouteChart* chart() const { return chart_; }
+    EtaChart* etaChart() const { return etaChart_; }
+    /// The tabs holding chart() and etaChart().
+    QTabWidget* chartTabs() const { return chartTabs_; }
     QLabel* staleBanner() const { return stale_; }
     /// The plan's notes under the tables (held forecasts, extrapolated curves, land).
     QLabel* notesLabel() const { return notes_; }
@@ -62,6 +68,8 @@ private:
     QTableWidget* comparison_;
     QTableWidget* legs_;
     RouteChart* chart_;
+    EtaChart* etaChart_;
+    QTabWidget* chartTabs_;
 };
 
 /// A number with fixed decimals, or "—" when it is not finite.
