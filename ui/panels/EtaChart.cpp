@@ -16,6 +16,9 @@ namespace passage::ui {
 
 namespace {
 
+constexpr double kCurveWidth = 1.6;
+constexpr double kSelectedWidth = 3.2;
+
 QString trimmed(double value, int decimals)
 {
     return QString::fromStdString(core::trimmedFixedText(value, decimals));
@@ -82,6 +85,7 @@ EtaChart::EtaChart(QWidget* parent)
     // No animation: screenshots must show the final picture at once.
     chart->setAnimationOptions(QChart::NoAnimation);
     chart->setMargins(QMargins(4, 4, 4, 4));
+    chart->setBackgroundRoundness(0.0);
     // Qt's legend elides the names to one row in a narrow chart; the label
     // above it wraps them instead.
     chart->legend()->hide();
@@ -123,10 +127,12 @@ EtaChart::EtaChart(QWidget* parent)
 
 QString EtaChart::noCurveText()
 {
+    // One line per step, so the command and the key do not break where the label wraps.
     return QStringLiteral(
-        "Fuel against arrival time: no curve in this plan. To ask for one, open a voyage file with "
-        "\"eta_curve\": {\"from_h\": 200, \"to_h\": 280, \"step_h\": 1}, or run "
-        "passage-cli plan --eta-curve 200:280:1.");
+        "No fuel against arrival-time curve in this plan.\n"
+        "To ask for one, open a voyage file with\n"
+        "\"eta_curve\": {\"from_h\":200, \"to_h\":280, \"step_h\":1}\n"
+        "or run: passage-cli plan --eta-curve 200:280:1");
 }
 
 void EtaChart::clear()
@@ -178,7 +184,23 @@ void EtaChart::setResults(const std::vector<core::StrategyResult>& results, doub
     fitAxes(timeLimit_h);
     placeLimitLine(timeLimit_h);
     legend_->setText(legendEntries_.join(QStringLiteral(" &nbsp; ")));
+    applySelection();
     setCurrentWidget(chartPage_);
+}
+
+void EtaChart::setSelectedStrategy(const std::string& strategy)
+{
+    selected_ = strategy;
+    applySelection();
+}
+
+void EtaChart::applySelection()
+{
+    for (int i = 0; i < curves_.size(); ++i) {
+        QPen pen = curves_[i]->pen();
+        pen.setWidthF(strategies_[std::size_t(i)] == selected_ ? kSelectedWidth : kCurveWidth);
+        curves_[i]->setPen(pen);
+    }
 }
 
 void EtaChart::addCurve(const core::StrategyResult& r, bool baseRouteIsGreatCircle)
@@ -190,7 +212,7 @@ void EtaChart::addCurve(const core::StrategyResult& r, bool baseRouteIsGreatCirc
     line->setName(label);
     // Dashed like the base route the great-circle baselines sail on the map.
     const bool dashed = MapStyle::isGreatCircleStrategy(r.name());
-    line->setPen(QPen(colour, 2.0, dashed ? Qt::DashLine : Qt::SolidLine));
+    line->setPen(QPen(colour, kCurveWidth, dashed ? Qt::DashLine : Qt::SolidLine));
     legendEntries_ << legendEntry(label, colour, dashed);
     for (const core::EtaPoint& p : r.etaCurve)
         line->append(p.timeLimit_h, p.fuel_t);

@@ -36,6 +36,9 @@ public:
     void setResults(const std::vector<core::StrategyResult>& results, double timeLimit_h,
                     bool baseRouteIsGreatCircle = true);
     void clear();
+    /// Draws `strategy`'s curve (a file name, "variable-rpm") thicker than
+    /// the others, as the map draws the selected route; kept across setResults.
+    void setSelectedStrategy(const std::string& strategy);
 
     /// True when at least one curve is drawn (the chart page is shown).
     bool showsCurves() const;
@@ -81,7 +84,10 @@ private:
     QValueAxis* fuelAxis_;
     QLineSeries* limitLine_;
     QGraphicsSimpleTextItem* limitLabel_;
+    void applySelection();
+
     double timeLimit_h_ = core::kNaN;
+    std::string selected_;
     std::vector<std::string> strategies_;
     QStringList labels_;
     QStringList legendEntries_;

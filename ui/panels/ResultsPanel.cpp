@@ -319,6 +319,7 @@ void ResultsPanel::fillLegs()
         }
     }
     chart_->setResult(r, !plan_ || plan_->baseRouteIsGreatCircle);
+    etaChart_->setSelectedStrategy(selected_);
     setTime_h(time_h_);
 }
 

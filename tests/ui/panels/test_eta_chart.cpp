@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QSignalSpy>
+#include <QToolTip>
 #include <QtCharts/QChart>
 #include <QtTest/QTest>
 #include <gtest/gtest.h>
@@ -130,6 +131,35 @@ TEST(EtaChart, MarksTheVoyagesLimitAndEachAnswerAtIt)
     EXPECT_DOUBLE_EQ(chart.timeAxis()->max(), 280.0);
 }
 
+TEST(EtaChart, TheSelectedStrategysCurveIsThicker)
+{
+    EtaChart chart;
+    chart.setSelectedStrategy("fixed-rpm");
+    chart.setResults(twoCurves(), 240.0);
+    ASSERT_EQ(chart.curves().size(), 2);
+    EXPECT_GT(chart.curves()[1]->pen().widthF(), chart.curves()[0]->pen().widthF()) << "kept from before the results";
+    chart.setSelectedStrategy("variable-rpm");
+    EXPECT_GT(chart.curves()[0]->pen().widthF(), chart.curves()[1]->pen().widthF());
+    EXPECT_EQ(chart.curves()[0]->pen().style(), Qt::SolidLine);
+}
+
+TEST(EtaChart, HoveringNamesTheNearestSampleOrTheAnswer)
+{
+    EtaChart chart;
+    chart.resize(500, 300);
+    chart.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&chart));
+    chart.setResults(twoCurves(), 240.0);
+    // 258 h lies between the samples at 240 and 260 h, nearer 260.
+    emit chart.curves()[0]->hovered(QPointF(258.0, 980.0), true);
+    EXPECT_EQ(QToolTip::text(), QStringLiteral("Variable rpm within 260 h: 975.0 t, arrives at 259.9 h"));
+    emit chart.limitPoints()[1]->hovered(QPointF(240.0, 1010.9), true);
+    EXPECT_EQ(QToolTip::text(), QStringLiteral("Fixed rpm at the voyage's limit 240 h: 1010.9 t, arrives at 238.2 h"));
+    emit chart.limitPoints()[1]->hovered(QPointF(240.0, 1010.9), false);
+    // Qt hides a tooltip after a short delay.
+    EXPECT_TRUE(QTest::qWaitFor([] { return !QToolTip::isVisible(); }, 2000)) << "leaving the point hides it";
+}
+
 TEST(EtaChart, AnInfeasibleAnswerHasNoPointButKeepsItsCurve)
 {
     std::vector<core::StrategyResult> results = twoCurves();
@@ -182,6 +212,9 @@ TEST(EtaChart, TheResultsPanelFeedsItThePlansCurvesAndLimit)
     EXPECT_EQ(chart->curves().size(), 2);
     EXPECT_DOUBLE_EQ(chart->limitLine_h(), 250.0);
     EXPECT_EQ(chart->limitLabelText(), QStringLiteral("limit 250 h"));
+    // Choosing a row in the table picks the curve out.
+    panel.selectStrategy("fixed-rpm");
+    EXPECT_GT(chart->curves()[1]->pen().widthF(), chart->curves()[0]->pen().widthF());
     panel.setPlan(nullptr);
     EXPECT_FALSE(chart->showsCurves());
 }
@@ -225,8 +258,12 @@ TEST(EtaChart, InTheWindowAt1366x768ItIsDrawnWhereItsSeriesSay)
     ASSERT_TRUE(done.wait(60000));
     ASSERT_TRUE(done.first().first().toBool()) << w.lastError().toStdString();
     ResultsPanel* panel = w.resultsPanel();
-    panel->setPlan(withHandMadeCurves(*w.plan()));
+    // The window's own plan has no curve (no eta_curve asked): the sentence.
     panel->chartTabs()->setCurrentWidget(panel->etaChart());
+    settle();
+    EXPECT_FALSE(panel->etaChart()->showsCurves());
+    ASSERT_TRUE(w.grab().toImage().save(pngPath("eta_chart_window_no_curve_1366x768")));
+    panel->setPlan(withHandMadeCurves(*w.plan()));
     settle();
     const QImage window = w.grab().toImage();
     ASSERT_TRUE(window.save(pngPath("eta_chart_window_1366x768")));
