@@ -138,7 +138,6 @@ QString EtaChart::noCurveText()
 void EtaChart::clear()
 {
     removeCurves();
-    timeLimit_h_ = core::kNaN;
     limitLine_->clear();
     limitLabel_->setText(QString());
     setCurrentWidget(noCurve_);
@@ -168,19 +167,16 @@ void EtaChart::setResults(const std::vector<core::StrategyResult>& results, doub
                           bool baseRouteIsGreatCircle)
 {
     clear();
+    std::vector<const core::StrategyResult*> drawn;
     for (const core::StrategyResult& r : results)
-        if (!r.etaCurve.empty())
-            addCurve(r, baseRouteIsGreatCircle);
-    if (curves_.isEmpty())
+        if (addCurve(r, baseRouteIsGreatCircle))
+            drawn.push_back(&r);
+    if (drawn.empty())
         return;
     // Added after every line, so no other strategy's line covers a point.
-    int curve = 0;
-    for (const core::StrategyResult& r : results)
-        if (!r.etaCurve.empty()) {
-            limitPoints_ << addLimitPoint(r, labels_[curve], MapStyle::strategyColour(r.name()), timeLimit_h);
-            ++curve;
-        }
-    timeLimit_h_ = timeLimit_h;
+    for (std::size_t i = 0; i < drawn.size(); ++i)
+        limitPoints_ << addLimitPoint(*drawn[i], labels_[qsizetype(i)], MapStyle::strategyColour(drawn[i]->name()),
+                                      timeLimit_h);
     fitAxes(timeLimit_h);
     placeLimitLine(timeLimit_h);
     legend_->setText(legendEntries_.join(QStringLiteral(" &nbsp; ")));
@@ -203,8 +199,14 @@ void EtaChart::applySelection()
     }
 }
 
-void EtaChart::addCurve(const core::StrategyResult& r, bool baseRouteIsGreatCircle)
+bool EtaChart::addCurve(const core::StrategyResult& r, bool baseRouteIsGreatCircle)
 {
+    std::vector<core::EtaPoint> samples;
+    for (const core::EtaPoint& p : r.etaCurve)
+        if (std::isfinite(p.timeLimit_h) && std::isfinite(p.fuel_t))
+            samples.push_back(p);
+    if (samples.empty())
+        return false;
     QChart* chart = view_->chart();
     const QString label = MapStyle::strategyLabel(r.name(), baseRouteIsGreatCircle);
     const QColor colour = MapStyle::strategyColour(r.name());
@@ -214,10 +216,10 @@ void EtaChart::addCurve(const core::StrategyResult& r, bool baseRouteIsGreatCirc
     const bool dashed = MapStyle::isGreatCircleStrategy(r.name());
     line->setPen(QPen(colour, kCurveWidth, dashed ? Qt::DashLine : Qt::SolidLine));
     legendEntries_ << legendEntry(label, colour, dashed);
-    for (const core::EtaPoint& p : r.etaCurve)
+    for (const core::EtaPoint& p : samples)
         line->append(p.timeLimit_h, p.fuel_t);
     // Few samples: show them, so a reader does not take the line between for computed values.
-    line->setPointsVisible(r.etaCurve.size() <= 25);
+    line->setPointsVisible(samples.size() <= 25);
     chart->addSeries(line);
     line->attachAxis(timeAxis_);
     line->attachAxis(fuelAxis_);
@@ -232,7 +234,8 @@ void EtaChart::addCurve(const core::StrategyResult& r, bool baseRouteIsGreatCirc
     curves_ << line;
     strategies_.push_back(r.name());
     labels_ << label;
-    samples_.push_back(r.etaCurve);
+    samples_.push_back(std::move(samples));
+    return true;
 }
 
 QScatterSeries* EtaChart::addLimitPoint(const core::StrategyResult& r, const QString& label, const QColor& colour,

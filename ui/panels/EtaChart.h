@@ -30,8 +30,9 @@ class EtaChart : public QStackedWidget {
 public:
     explicit EtaChart(QWidget* parent = nullptr);
 
-    /// Draws the curves of `results` (those without one are left out) and
-    /// marks `timeLimit_h`, the limit the results were planned for.
+    /// Draws the curves of `results` (those without one are left out, as are
+    /// samples that are not finite) and marks `timeLimit_h`, the limit the
+    /// results were planned for (none when it is not finite).
     /// `baseRouteIsGreatCircle`: the plan's, for the strategies' names.
     void setResults(const std::vector<core::StrategyResult>& results, double timeLimit_h,
                     bool baseRouteIsGreatCircle = true);
@@ -66,7 +67,8 @@ public:
 
 private:
     void removeCurves();
-    void addCurve(const core::StrategyResult& result, bool baseRouteIsGreatCircle);
+    /// Adds `result`'s line from its finite samples; false when it has none.
+    bool addCurve(const core::StrategyResult& result, bool baseRouteIsGreatCircle);
     /// The point of `result`'s own answer at the voyage's limit (none when infeasible).
     QScatterSeries* addLimitPoint(const core::StrategyResult& result, const QString& label, const QColor& colour,
                                   double timeLimit_h);
@@ -86,7 +88,6 @@ private:
     QGraphicsSimpleTextItem* limitLabel_;
     void applySelection();
 
-    double timeLimit_h_ = core::kNaN;
     std::string selected_;
     std::vector<std::string> strategies_;
     QStringList labels_;

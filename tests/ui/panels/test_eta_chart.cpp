@@ -173,6 +173,21 @@ TEST(EtaChart, AnInfeasibleAnswerHasNoPointButKeepsItsCurve)
     EXPECT_EQ(chart.limitPoints()[1]->count(), 0);
 }
 
+TEST(EtaChart, SamplesThatAreNotNumbersAreLeftOut)
+{
+    std::vector<core::StrategyResult> results = twoCurves();
+    results[0].etaCurve[1].fuel_t = core::kNaN;
+    for (core::EtaPoint& p : results[2].etaCurve)
+        p.timeLimit_h = core::kNaN;
+    EtaChart chart;
+    chart.setResults(results, 240.0);
+    ASSERT_EQ(chart.curves().size(), 1) << "fixed-rpm has no sample left";
+    EXPECT_EQ(chart.strategies(), std::vector<std::string>{"variable-rpm"});
+    ASSERT_EQ(chart.curves()[0]->count(), 4);
+    EXPECT_EQ(chart.curves()[0]->at(1), QPointF(240.0, 1002.9));
+    EXPECT_EQ(chart.limitPoints().size(), 1);
+}
+
 TEST(EtaChart, WithoutCurvesSaysHowToAskForOne)
 {
     EtaChart chart;
