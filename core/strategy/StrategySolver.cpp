@@ -21,6 +21,7 @@ constexpr double kCo2PerFuel = 3.114;
 // four times finer, this many rounds before the exact label search.
 constexpr double kFirstBuckets = 8000.0;
 constexpr int kBucketRounds = 4;
+constexpr double kTimeDependentBucket_s = 360.0;
 // The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
 // steps over three decades.
 constexpr int kCurveSweep = 48;
@@ -624,11 +625,17 @@ private:
         const double tol = v_.search.optimalityGap_pct / 100.0;
         double lower = bound.lowerBound_kg;
         auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
-        double resolution_s = limit_s / kFirstBuckets;
+        // With a sea that changes in time every label looks the weather up
+        // again for each edge, so buckets are kept at 0.1 h and refined once:
+        // there the bound is the optimistic table's and the lower-bound mode
+        // holds only where arriving earlier is never worse, so finer buckets
+        // cannot prove much more (the gap reported is what they did prove).
+        double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
+        const int rounds = timeDependent_ ? 2 : kBucketRounds;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
-        for (int round = 0; round < kBucketRounds && (round == 0 || !closed()); ++round) {
-            report(from + (to - from) * round / kBucketRounds, gapOf(lower, incumbent));
+        for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
+            report(from + (to - from) * round / rounds, gapOf(lower, incumbent));
             BucketSearchOptions o;
             o.timeLimit_s = limit_s;
             o.resolution_s = resolution_s;
@@ -652,8 +659,8 @@ private:
             lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
             resolution_s /= 4.0;
         }
-        if (closed() || incumbent == kInfinity)
-            return lower;
+        if (closed() || incumbent == kInfinity || timeDependent_)
+            return std::min(lower, incumbent);
         // The buckets did not close it: the exact label search, pruned
         // against the incumbent less the gap, does.
         LabelSearchResult found = search(costs, bound, incumbent, SearchKind::AStar, limit_s);

@@ -3,6 +3,7 @@
 // 80 stages × 21 nodes a side, variable rpm at 0.5 rpm steps.
 //   build/tests/bench/bench_forecast --benchmark_repetitions=3
 //   /usr/bin/time -v build/tests/bench/bench_forecast --benchmark_repetitions=3
+//   BENCH_SEARCH=astar build/tests/bench/bench_forecast   (the voyage's "search" for comparison)
 #include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
@@ -10,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 using namespace passage::core;
@@ -60,6 +62,8 @@ Voyage forecastVoyage()
     doc["environment"] = {{"source", "files"}, {"files", forecastFiles()}, {"bn_from", "wind"}};
     doc["speed_loss"]["weather_direction"] = "data";
     doc["departure_time"] = "2026-06-01T00:00:00Z";
+    if (const char* search = std::getenv("BENCH_SEARCH"))
+        doc["search"] = search;
     return voyageFromJson(doc, "bench_forecast");
 }
 

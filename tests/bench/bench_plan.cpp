@@ -1,8 +1,15 @@
-// Speed of the planner on the paper case, and how it grows with the grid.
-//   build/release/tests/bench/bench_plan --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Speed of the planner on the paper case, and how it grows with the grid:
+// stages, lateral nodes and steps, rpm steps; and the fuel–ETA curve against
+// separate solves. Counters: edges × options of the full grid (the growth
+// fit is done by tests/bench/fit_growth.py over the JSON output), labels,
+// the largest gap and the peak memory of the process so far.
+//   build/release/tests/bench/bench_plan --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/release/tests/bench/bench_plan --benchmark_format=json | python3 tests/bench/fit_growth.py
 #include "plan/Planner.h"
 
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 using namespace passage::core;
 
@@ -16,17 +23,45 @@ Voyage paperVoyage(const std::vector<std::string>& settings)
     return voyageFromJson(doc, "bench");
 }
 
+double peakMemory_MB()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+/// Edges of the full grid × the options of the largest strategy (rpm levels).
+double edgesTimesOptions(const Planner& planner)
+{
+    const Voyage& v = planner.voyage();
+    return static_cast<double>(planner.passage()->routeGraph().edgeCount()) * static_cast<double>(v.rpm.levels().size());
+}
+
 void runPlan(benchmark::State& state, const Voyage& v)
 {
     long long expanded = 0;
+    double worstGap = 0.0, size = 0.0;
+    bool limited = false;
     for (auto _ : state) {
-        const Plan p = Planner(v).run();
+        const Planner planner(v);
+        const Plan p = planner.run();
         expanded = 0;
-        for (const auto& r : p.results)
+        worstGap = 0.0;
+        for (const auto& r : p.results) {
             expanded += r.expandedNodes;
+            worstGap = std::max(worstGap, r.gap_pct);
+            for (const auto& n : r.notes)
+                limited = limited || n.find("label limit") != std::string::npos;
+        }
+        size = edgesTimesOptions(planner);
         benchmark::DoNotOptimize(p.results.data());
     }
+    if (limited)
+        state.SkipWithError("a search stopped at its label limit");
     state.counters["expanded"] = static_cast<double>(expanded);
+    state.counters["edges_x_options"] = size;
+    state.counters["gap_pct"] = worstGap;
+    state.counters["peak_MB"] = peakMemory_MB();
 }
 
 } // namespace
@@ -49,15 +84,63 @@ static void BM_PaperCaseStages(benchmark::State& state)
 {
     runPlan(state, paperVoyage({"grid.stages=" + std::to_string(state.range(0))}));
 }
-BENCHMARK(BM_PaperCaseStages)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaperCaseStages)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Growth with lateral nodes a side (40 stages; spacing scaled so the corridor keeps its width).
-static void BM_PaperCaseLateralNodes(benchmark::State& state)
+// Lateral nodes a side × the largest lateral step, 40 stages, the corridor
+// kept at ±300 nm.
+static void BM_PaperCaseLateralAndStep(benchmark::State& state)
 {
     const int n = static_cast<int>(state.range(0));
     runPlan(state, paperVoyage({"grid.lateral_nodes=" + std::to_string(n),
-                                "grid.lateral_spacing_nm=" + std::to_string(300.0 / n)}));
+                                "grid.lateral_spacing_nm=" + std::to_string(300.0 / n),
+                                "grid.max_lateral_step=" + std::to_string(state.range(1))}));
 }
-BENCHMARK(BM_PaperCaseLateralNodes)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaperCaseLateralAndStep)->ArgsProduct({{10, 20, 40}, {2, 4, 6}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// rpm steps 0.5 (51 levels) and 0.1 (251 levels); the argument is tenths of rpm.
+static void BM_PaperCaseRpmStep(benchmark::State& state)
+{
+    runPlan(state, paperVoyage({"rpm.step=" + std::to_string(static_cast<double>(state.range(0)) / 10.0)}));
+}
+BENCHMARK(BM_PaperCaseRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The grid: paper-smooth, variable rpm, 20 nodes a side 10 nm apart, step 4.
+static void BM_PaperSmoothFineVariableRpm(benchmark::State& state)
+{
+    runPlan(state, paperVoyage({"preset=paper-smooth", "speed_loss.cform_k=22", "environment.bn_angle_unit=degrees",
+                                "strategies=[\"variable-rpm\"]", "grid.lateral_nodes=20", "grid.lateral_spacing_nm=10",
+                                "grid.max_lateral_step=4"}));
+}
+BENCHMARK(BM_PaperSmoothFineVariableRpm)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The documented size: 400 stages × 40 nodes a side × step 6 × 51 rpm levels.
+static void BM_DocumentedLargestGrid(benchmark::State& state)
+{
+    runPlan(state, paperVoyage({"strategies=[\"variable-rpm\"]", "grid.stages=400", "grid.lateral_nodes=40",
+                                "grid.lateral_spacing_nm=7.5", "grid.max_lateral_step=6"}));
+}
+BENCHMARK(BM_DocumentedLargestGrid)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The paper case's fuel–ETA curve, 200 h to 280 h every 1 h, all five
+// strategies, against the same 81 time limits solved one by one on the
+// same prepared passage.
+static void BM_EtaCurve81(benchmark::State& state)
+{
+    const Voyage v = paperVoyage({"eta_curve.from_h=200", "eta_curve.to_h=280", "eta_curve.step_h=1"});
+    const Planner planner(v);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(planner.run().results.data());
+    state.counters["peak_MB"] = peakMemory_MB();
+}
+BENCHMARK(BM_EtaCurve81)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Separate81(benchmark::State& state)
+{
+    const Planner planner(paperVoyage({}));
+    for (auto _ : state)
+        for (int h = 200; h <= 280; ++h)
+            benchmark::DoNotOptimize(planner.passage()->solve({}, static_cast<double>(h)).results.data());
+}
+BENCHMARK(BM_Separate81)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();
