@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <mutex>
 
 using namespace passage::core;
 
@@ -124,5 +125,30 @@ TEST(BucketPlans, EtaCurveIsNonIncreasingAndMatchesSeparateSolves)
             EXPECT_GE(s.fuel_t, p.lowerBound_t * (1.0 - 1e-9)) << what;
             EXPECT_NEAR(p.fuel_t, s.fuel_t, s.fuel_t * 0.005) << what;
         }
+    }
+}
+
+// Progress says each strategy's gap as it closes ("variable-rpm, gap 0.42 %",
+// the text the window's progress bar shows): never rising, and never below
+// the gap the result ends with.
+TEST(BucketPlans, ProgressReportsTheGapAsItCloses)
+{
+    std::map<std::string, std::vector<double>> gaps;
+    std::mutex mutex;
+    const Plan p = Planner(preset("paper-smooth", {"grid.stages=80"})).run([&](double, const std::string& what) {
+        const auto at = what.find(", gap ");
+        if (at != std::string::npos) {
+            std::lock_guard<std::mutex> lock(mutex);
+            gaps[what.substr(0, at)].push_back(std::stod(what.substr(at + 6)));
+        }
+        return true;
+    });
+    ASSERT_TRUE(gaps.count("variable-rpm")) << "no gap reported for variable-rpm";
+    for (const auto& [name, seen] : gaps) {
+        const StrategyResult* r = p.find(name);
+        ASSERT_NE(r, nullptr) << name;
+        for (size_t i = 1; i < seen.size(); ++i)
+            EXPECT_LE(seen[i], seen[i - 1] + 0.005) << name; // printed to 0.01 %
+        EXPECT_GE(seen.front() + 0.005, r->gap_pct) << name;
     }
 }
