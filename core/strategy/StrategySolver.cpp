@@ -717,16 +717,9 @@ private:
     /// exact search then prunes against it from the start.
     double costedIfInTime(const ArcCosts& costs, const std::vector<PathStep>& path) const
     {
-        if (path.empty())
-            return kInfinity;
         double t = 0.0, fuel = 0.0;
-        for (const auto& s : path) {
-            double dt = 0.0, df = 0.0;
-            if (!costs.evaluate(s.edge, s.option, t, dt, df))
-                return kInfinity;
-            t += dt;
-            fuel += df;
-        }
+        if (path.empty() || !sailed(costs, path, t, fuel))
+            return kInfinity;
         return t <= T_s_ * (1.0 + 1e-12) ? fuel : kInfinity;
     }
 
@@ -746,17 +739,7 @@ private:
         }
         const ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, boundTimes_, ctx_.threads);
         const size_t n = static_cast<size_t>(g.nodeCount());
-        std::vector<double> earliest(n, kInfinity), toGo(n, kInfinity);
-        earliest[static_cast<size_t>(g.source())] = 0.0;
-        for (int v = 0; v < g.nodeCount(); ++v) {
-            const double t0 = earliest[static_cast<size_t>(v)];
-            if (t0 == kInfinity)
-                continue;
-            for (int e = g.outBegin(v); e < g.outEnd(v); ++e) {
-                double& w = earliest[static_cast<size_t>(g.edge(e).to)];
-                w = std::min(w, t0 + fastest.tableTime_s(e, 0));
-            }
-        }
+        std::vector<double> earliest = leastTimeFromSource(fastest), toGo(n, kInfinity);
         toGo[static_cast<size_t>(g.target())] = 0.0;
         for (int v = g.nodeCount() - 1; v >= 0; --v)
             for (int e = g.outBegin(v); e < g.outEnd(v); ++e)

@@ -73,6 +73,15 @@ static void BM_PaperCaseAllFive(benchmark::State& state)
 }
 BENCHMARK(BM_PaperCaseAllFive)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same five solves over a passage prepared once (land, grid, land-checked legs).
+static void BM_PaperCaseSolveOnly(benchmark::State& state)
+{
+    const Planner planner(paperVoyage({}));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(planner.run().results.data());
+}
+BENCHMARK(BM_PaperCaseSolveOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 static void BM_PaperSmoothAllFive(benchmark::State& state)
 {
     runPlan(state, paperVoyage({"preset=paper-smooth", "speed_loss.cform_k=22", "environment.bn_angle_unit=degrees"}));
