@@ -9,6 +9,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include <sys/resource.h>
 
 using namespace passage::core;
@@ -151,5 +155,28 @@ static void BM_Separate81(benchmark::State& state)
             benchmark::DoNotOptimize(planner.passage()->solve({}, static_cast<double>(h)).results.data());
 }
 BENCHMARK(BM_Separate81)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// Cancel latency: the time from asking a solve to stop until it returns,
+// asked 300 ms into the documented largest grid's solve (its table is then
+// being built) and 6 s in (bound and search). The counter cancel_ms is the
+// longest of the runs.
+static void BM_CancelLatency(benchmark::State& state)
+{
+    const Planner planner(paperVoyage({"strategies=[\"variable-rpm\"]", "grid.stages=400", "grid.lateral_nodes=40",
+                                       "grid.lateral_spacing_nm=7.5", "grid.max_lateral_step=6"}));
+    double worst_ms = 0.0;
+    for (auto _ : state) {
+        std::atomic<bool> stop{false};
+        std::chrono::steady_clock::time_point asked;
+        std::thread solve([&] { benchmark::DoNotOptimize(planner.run([&](double, const std::string&) { return !stop.load(); })); });
+        std::this_thread::sleep_for(std::chrono::milliseconds(state.range(0)));
+        asked = std::chrono::steady_clock::now();
+        stop.store(true);
+        solve.join();
+        worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count());
+    }
+    state.counters["cancel_ms"] = worst_ms;
+}
+BENCHMARK(BM_CancelLatency)->Arg(300)->Arg(6000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 BENCHMARK_MAIN();
