@@ -45,7 +45,10 @@ int main(int argc, char** argv)
     const QCommandLineOption time(QStringLiteral("time"),
                                   QStringLiteral("Time shown on the map, hours after departure (weather and ships)."),
                                   QStringLiteral("HOURS"));
-    parser.addOptions({screenshot, voyage, size, optimise, mapOnly, time});
+    const QCommandLineOption chart(QStringLiteral("chart"),
+                                   QStringLiteral("Chart shown in the screenshot: rpm (default) or eta (fuel against arrival time)."),
+                                   QStringLiteral("rpm|eta"), QStringLiteral("rpm"));
+    parser.addOptions({screenshot, voyage, size, optimise, mapOnly, time, chart});
     parser.addPositionalArgument(QStringLiteral("files"),
                                  QStringLiteral("Forecasts (.grib2, .nc, ...), a voyage (.json) or routes to open, "
                                                 "as if dropped on the window."),
@@ -72,6 +75,11 @@ int main(int argc, char** argv)
         options.mapOnly = parser.isSet(mapOnly);
         options.files = parser.positionalArguments();
         options.time_h = timeShown;
+        if (parser.value(chart) != QStringLiteral("rpm") && parser.value(chart) != QStringLiteral("eta")) {
+            std::fprintf(stderr, "passage: --chart %s: expected rpm or eta\n", qPrintable(parser.value(chart)));
+            return 2;
+        }
+        options.etaChart = parser.value(chart) == QStringLiteral("eta");
         if (!options.size.isValid()) {
             std::fprintf(stderr, "passage: --size %s: expected WIDTHxHEIGHT, each 200 to 8000 pixels\n",
                          qPrintable(parser.value(size)));
@@ -82,8 +90,8 @@ int main(int argc, char** argv)
         std::fprintf(status == 0 ? stdout : stderr, "passage: %s\n", qPrintable(message));
         return status;
     }
-    if (parser.isSet(optimise) || parser.isSet(mapOnly) || parser.isSet(size)) {
-        std::fprintf(stderr, "passage: --optimise, --map-only and --size go with --screenshot\n");
+    if (parser.isSet(optimise) || parser.isSet(mapOnly) || parser.isSet(size) || parser.isSet(chart)) {
+        std::fprintf(stderr, "passage: --optimise, --map-only, --size and --chart go with --screenshot\n");
         return 2;
     }
 

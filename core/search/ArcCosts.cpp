@@ -11,9 +11,12 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
     : graph_(&graph), options_(options), evaluator_(std::move(evaluator)), batch_(std::move(batch)),
       timeDependent_(timeDependent)
 {
+    // Left unset here and filled edge by edge by the workers, which ask to
+    // go on as they do: on the largest grids setting the whole table first
+    // took longer than a cancel may (a cancelled table is never read).
     const size_t n = static_cast<size_t>(graph.edgeCount()) * static_cast<size_t>(options);
-    time_.assign(n, kInfinity);
-    fuel_.assign(n, kInfinity);
+    time_.reset(new double[n]);
+    fuel_.reset(new double[n]);
     std::vector<double> times = timeDependent && !boundTimes_s.empty() ? boundTimes_s : std::vector<double>{0.0};
     // Every 32nd edge of a thread asks whether to go on.
     auto stop = [&](int e, int first, int step) {
@@ -27,8 +30,10 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
         if (batch_) {
             std::vector<LegOutcome> out(static_cast<size_t>(options_));
             for (int e = first; e < graph.edgeCount() && !stop(e, first, step); e += step) {
-                double* bestT = time_.data() + slot(e, 0);
-                double* bestF = fuel_.data() + slot(e, 0);
+                double* bestT = time_.get() + slot(e, 0);
+                double* bestF = fuel_.get() + slot(e, 0);
+                std::fill(bestT, bestT + options_, kInfinity);
+                std::fill(bestF, bestF + options_, kInfinity);
                 for (double t : times) {
                     batch_(graph.geometry(e), t, out.data());
                     for (int o = 0; o < options_; ++o) {
@@ -92,8 +97,8 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
             const int from = graph_->edge(e).from;
             const double lo = earliest_s[static_cast<size_t>(from)];
             const double hi = latest_s[static_cast<size_t>(from)];
-            double* bestT = time_.data() + slot(e, 0);
-            double* bestF = fuel_.data() + slot(e, 0);
+            double* bestT = time_.get() + slot(e, 0);
+            double* bestF = fuel_.get() + slot(e, 0);
             std::fill(bestT, bestT + options_, kInfinity);
             std::fill(bestF, bestF + options_, kInfinity);
             if (!(lo <= hi))

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace passage::core {
@@ -45,8 +46,8 @@ public:
     double tableTime_s(int edge, int option) const { return time_[slot(edge, option)]; }
     double tableFuel_kg(int edge, int option) const { return fuel_[slot(edge, option)]; }
     /// The table rows of an edge (options() values each), for tight loops.
-    const double* timeRow(int edge) const { return time_.data() + slot(edge, 0); }
-    const double* fuelRow(int edge) const { return fuel_.data() + slot(edge, 0); }
+    const double* timeRow(int edge) const { return time_.get() + slot(edge, 0); }
+    const double* fuelRow(int edge) const { return fuel_.get() + slot(edge, 0); }
     /// With a sea that changes in time: recompute the optimistic table of
     /// each edge over only the sampled times at which a ship can leave its
     /// first node, [earliest_s, latest_s] of that node (plus the samples
@@ -74,8 +75,8 @@ private:
     BatchEvaluator batch_;
     bool timeDependent_;
     std::atomic<bool> cancelled_{false};
-    std::vector<double> time_;
-    std::vector<double> fuel_;
+    std::unique_ptr<double[]> time_;
+    std::unique_ptr<double[]> fuel_;
 };
 
 /// A path through the graph: the edges taken and the option of each.

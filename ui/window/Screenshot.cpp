@@ -1,5 +1,8 @@
 #include "window/Screenshot.h"
 
+#include "panels/EtaChart.h"
+#include "panels/ResultsPanel.h"
+
 #include "window/MainWindow.h"
 
 #include <QApplication>
@@ -68,6 +71,8 @@ int takeScreenshot(const ScreenshotOptions& options, QString* message)
     }
     if (options.time_h)
         window.timeBar()->setTime_h(*options.time_h);
+    if (options.etaChart)
+        window.resultsPanel()->chartTabs()->setCurrentWidget(window.resultsPanel()->etaChart());
     QImage image;
     if (options.mapOnly) {
         window.map()->resize(options.size);

@@ -18,6 +18,9 @@ struct ScreenshotOptions {
     QStringList files;
     /// The time shown on the time bar, hours after departure.
     std::optional<double> time_h;
+    /// The results panel's chart shown: false the rpm chart, true the fuel
+    /// against arrival-time curve.
+    bool etaChart = false;
 };
 
 /// `passage --screenshot`: builds the real window (or only its map) off
