@@ -36,6 +36,30 @@ struct PlanArea {
     std::vector<std::vector<LatLon>> rings;   ///< outer ring, then holes
 };
 
+/// One round of refining a result (plan/Refinement.h): the grid it solved
+/// on and what came of it.
+struct RefinementRound {
+    int stages = 0;
+    int lateralNodes = 0;             ///< per side
+    double lateralSpacing_nm = 0.0;
+    /// The previous answer's route costed on this round's finer legs (the
+    /// two fuels are of the same legs, the previous answer's own are not).
+    double previousFuel_t = kNaN;
+    double solvedFuel_t = kNaN;       ///< the round's own answer; NaN when it found none
+    double fuel_t = kNaN;             ///< kept: the lesser of the two
+    double change_pct = 0.0;          ///< fuel_t against previousFuel_t, ≤ 0
+};
+
+/// What refinement did to one strategy's result.
+struct ResultRefinement {
+    Strategy strategy = Strategy::FixedSpeed;
+    double coarseFuel_t = kNaN;       ///< the result of the voyage's own grid
+    std::vector<RefinementRound> rounds;
+    /// Why it stopped before max_rounds (a round gained less than the
+    /// tolerance, the refined corridor left the forecast); empty when not.
+    std::string stoppedBecause;
+};
+
 /// Everything a run produced. Writers and map layers read this, never
 /// recompute it.
 struct Plan {
@@ -62,7 +86,17 @@ struct Plan {
     /// fuel (solved whether requested or not); NaN when infeasible.
     double referenceFuel_t = kNaN;
     bool cancelled = false;
+    /// One per result that was refined (the voyage's "refinement").
+    std::vector<ResultRefinement> refinements;
 
+    /// The refinement of a planned strategy's result; null when not refined.
+    const ResultRefinement* refinementOf(Strategy strategy) const
+    {
+        for (const ResultRefinement& r : refinements)
+            if (r.strategy == strategy)
+                return &r;
+        return nullptr;
+    }
     const StrategyResult* find(Strategy strategy) const;
     /// By the name written to files: "fixed-rpm", or an imported route's name.
     const StrategyResult* find(const std::string& name) const;

@@ -1,5 +1,7 @@
 #include "plan/PlanJson.h"
 
+#include "plan/Refinement.h"
+
 #include "geo/Geodesy.h"
 
 #include "util/NumberFormat.h"
@@ -147,8 +149,11 @@ nlohmann::json planToJson(const Plan& plan)
     for (const auto& l : plan.limits)
         j["limits"].push_back(limitToJson(l));
     j["results"] = nlohmann::json::array();
-    for (const auto& r : plan.results)
+    for (const auto& r : plan.results) {
         j["results"].push_back(resultToJson(r));
+        if (const ResultRefinement* f = r.importedName.empty() ? plan.refinementOf(r.strategy) : nullptr)
+            j["results"].back()["refinement"] = refinementToJson(*f);
+    }
     return j;
 }
 

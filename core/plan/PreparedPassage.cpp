@@ -8,6 +8,7 @@
 #include "environment/PaperEnvironment.h"
 #include "geo/Geodesy.h"
 #include "plan/LimitReports.h"
+#include "plan/Refinement.h"
 #include "plan/StrategyRuns.h"
 #include "ship/FittedRangeCheck.h"
 #include "sailing/LegModel.h"
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,9 @@ namespace {
 
 /// A closed canal or strait is noted when the base route passes within this.
 constexpr double kClosureNoteRadius_nm = 600.0;
+
+/// The part of a refined solve's progress the coarse solves take.
+constexpr double kCoarseShareOfRefinedSolve = 0.25;
 
 /// The land file a voyage names, resolved against its folder; empty for none.
 std::string landPath(const Voyage& v)
@@ -305,6 +310,22 @@ std::string PreparedPassage::unreachableReason(Strategy strategy) const
     return {};
 }
 
+RefinementContext PreparedPassage::refinementContext(const Voyage& voyage, const StrategyContext& coarse) const
+{
+    RefinementContext c;
+    c.voyage = &voyage;
+    c.land = land_;
+    c.environment = environment_;
+    const BaseLine& line = base_.line;
+    for (size_t i = 0; i < line.points.size(); ++i)
+        if (i == 0 || i + 1 == line.points.size() || (!line.pinned.empty() && line.pinned[i]))
+            c.pinned.push_back(line.points[i]);
+    c.coarseShape = grid_->shape();
+    c.solve = coarse;
+    c.solve.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 8U));
+    return c;
+}
+
 Plan PreparedPassage::solve(const ProgressCallback& progress) const
 {
     return solve(voyage_.strategies, voyage_.timeLimit_h, progress);
@@ -356,8 +377,15 @@ Plan PreparedPassage::solve(const std::vector<Strategy>& strategies, double time
     context.legs = &legs;
     context.routeGraph = full_.get();
     context.greatCircleGraph = centre_.get();
-    std::optional<std::vector<StrategyResult>> solved = solveStrategies(order, unreachable, context, progress);
-    if (!solved) {
+    // With refinement the coarse solves are the first quarter of the work.
+    const bool refine = plan.voyage.refinement.enabled();
+    const double coarseShare = refine ? kCoarseShareOfRefinedSolve : 1.0;
+    ProgressCallback coarseProgress = progress;
+    if (progress && refine)
+        coarseProgress = [&](double f, const std::string& what) { return progress(f * coarseShare, what); };
+    std::optional<std::vector<StrategyResult>> solved = solveStrategies(order, unreachable, context, coarseProgress);
+    if (!solved || (refine && !refineResults(*solved, refinementContext(plan.voyage, context), progress, coarseShare,
+                                             plan.refinements))) {
         plan.cancelled = true;
         return plan;
     }

@@ -8,6 +8,7 @@
 #include "plan/BaseRoute.h"
 #include "plan/Plan.h"
 #include "search/RouteGraph.h"
+#include "strategy/StrategySolver.h"
 #include "voyage/Voyage.h"
 
 #include <memory>
@@ -16,6 +17,8 @@
 #include <vector>
 
 namespace passage::core {
+
+struct RefinementContext;
 
 /// Everything built from a voyage before any strategy is solved: the
 /// environment, the land mask, the grid, the two route graphs (the full
@@ -94,6 +97,9 @@ private:
     std::vector<std::string> notesBeforeSolving(const std::vector<std::string>& coverageNotes) const;
     /// Why a strategy cannot be solved on these graphs, empty when it can.
     std::string unreachableReason(Strategy strategy) const;
+    /// What refining this passage's results needs: the voyage solved, its
+    /// land, base-line pins and grid shape, the coarse solve's context.
+    RefinementContext refinementContext(const Voyage& voyage, const StrategyContext& coarse) const;
     /// "base route: the shortest sea route, 10 234 nm; ...; grid of ..."
     std::string baseRouteNote() const;
 

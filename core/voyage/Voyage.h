@@ -42,6 +42,18 @@ struct SeaRouteSettings {
     bool operator==(const SeaRouteSettings&) const = default;
 };
 
+/// The voyage file's "refinement": after the coarse solve, each strategy that
+/// chooses its route (fixed-speed, fixed-rpm, variable-rpm) is solved again
+/// on a finer, narrower grid around its own answer, round after round, until
+/// a round lowers the fuel by less than tolerance_pct or max_rounds have run
+/// (plan/Refinement.h). max_rounds 0 turns it off, as the paper presets do so
+/// that they print the paper's figures.
+struct RefinementSettings {
+    int maxRounds = 3;
+    double tolerance_pct = 0.01;
+    bool enabled() const { return maxRounds > 0; }
+    bool operator==(const RefinementSettings&) const = default;
+};
 
 /// A validated voyage: every field in range. Units as named.
 struct Voyage {
@@ -84,6 +96,7 @@ struct Voyage {
     SeaLimits limits;
     /// "eta_curve": time limits at which the least fuel is also reported.
     EtaCurveSettings etaCurve;
+    RefinementSettings refinement;
 
     /// What StrategySolver reads: time limit, speed and rpm ranges, ship, search, limits.
     StrategySettings strategySettings() const;

@@ -584,6 +584,15 @@ SeaLimits readLimits(Reader l)
     return limits;
 }
 
+RefinementSettings readRefinement(Reader f)
+{
+    RefinementSettings refinement;
+    refinement.maxRounds = f.integer("max_rounds", refinement.maxRounds, 0, 10);
+    refinement.tolerance_pct = f.number("tolerance_pct", refinement.tolerance_pct, 0.0, 100.0);
+    f.finish();
+    return refinement;
+}
+
 /// The model choices and the solve's settings: current, power, search, SFOC,
 /// gap, the fixed-speed policy at the rpm limit.
 void readModelChoices(Reader& r, Voyage& v)
@@ -652,6 +661,8 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
         v.seaRoute = readSeaRoute(r.object("sea_route"));
     if (r.has("limits"))
         v.limits = readLimits(r.object("limits"));
+    if (r.has("refinement"))
+        v.refinement = readRefinement(r.object("refinement"));
     r.finish();
     requireShipCanSail(v, where);
     return v;
@@ -708,6 +719,7 @@ nlohmann::json voyageToJson(const Voyage& v)
     if (v.limits.maxWaveHeight_m)
         limits["max_wave_height_m"] = *v.limits.maxWaveHeight_m;
     j["limits"] = limits;
+    j["refinement"] = {{"max_rounds", v.refinement.maxRounds}, {"tolerance_pct", v.refinement.tolerance_pct}};
     return j;
 }
 
@@ -723,6 +735,8 @@ nlohmann::json voyagePresetJson(const std::string& name)
     v.arrival = {"San Francisco", {37.75, -122.70}};
     v.strategies = allStrategies();
     v.grid = paperGridSettings();
+    // The paper solved its grid once: the presets print its figures.
+    v.refinement.maxRounds = 0;
     if (name == "paper-smooth") {
         v.speedLoss.cformK = 22.0;
         std::get<PaperFieldSettings>(v.environment.field).bnAngleUnit = AngleUnit::Degrees;

@@ -16,7 +16,7 @@ passage_add_test(NAME test_core_voyage SOURCES voyage/test_voyage.cpp voyage/tes
 passage_add_test(NAME test_core_plan
   SOURCES plan/test_planner.cpp plan/test_ship_position.cpp plan/test_prepared_passage.cpp
           plan/test_current_times.cpp plan/test_land_routes.cpp plan/test_wave_limits.cpp
-          plan/test_sea_route_pairs.cpp
+          plan/test_sea_route_pairs.cpp plan/test_refinement.cpp
           ${PASSAGE_SYNTHETIC_FORECAST}
   LIBS GDAL::GDAL)
 passage_add_test(NAME test_core_routefiles
