@@ -253,7 +253,9 @@ void expectNoCheaperPerturbation(const std::string& name, const std::string& pla
 
 TEST(RefinementPerturbation, PaperSmooth)
 {
-    const std::string args = "--preset paper-smooth --set refinement.max_rounds=2";
+    // rpm in 2.5 steps (11 levels): on this flat field the label search of
+    // today costs a perturbed 80-leg chain in 10–37 s at the preset's 0.5.
+    const std::string args = "--preset paper-smooth --set refinement.max_rounds=2 --set rpm.step=2.5";
     expectNoCheaperPerturbation("paper_smooth", args, args);
 }
 
