@@ -47,7 +47,12 @@ struct RefinementRound {
     double previousFuel_t = kNaN;
     double solvedFuel_t = kNaN;       ///< the round's own answer; NaN when it found none
     double fuel_t = kNaN;             ///< kept: the lesser of the two
-    double change_pct = 0.0;          ///< fuel_t against previousFuel_t, ≤ 0
+    /// fuel_t against the previous round's (the coarse answer's), each on
+    /// its own legs: what the answer's figure gained; refinement stops when
+    /// it gains less than the tolerance. Positive when finer legs find the
+    /// sea worse than the coarse legs sampled it.
+    double change_pct = 0.0;
+    double sameLegsChange_pct = 0.0;  ///< fuel_t against previousFuel_t, ≤ 0
 };
 
 /// What refinement did to one strategy's result.

@@ -100,7 +100,7 @@ RoundGraph roundGraph(const std::vector<LatLon>& route, const ResolvedGrid& shap
 std::string changeText(double change_pct)
 {
     const std::string text = fixedText(std::fabs(change_pct), 3) + " %";
-    return change_pct < 0.0 ? "\u2212" + text : text;
+    return change_pct < 0.0 ? "\u2212" + text : "+" + text;
 }
 
 std::string refinementNote(const ResultRefinement& record)
@@ -110,6 +110,9 @@ std::string refinementNote(const ResultRefinement& record)
     for (size_t i = 0; i < n; ++i)
         note += (i ? ", " : "") + changeText(record.rounds[i].change_pct);
     if (n > 0) {
+        note += "; against the previous route on the same legs: ";
+        for (size_t i = 0; i < n; ++i)
+            note += (i ? ", " : "") + changeText(record.rounds[i].sameLegsChange_pct);
         const RefinementRound& last = record.rounds.back();
         note += " (last grid " + std::to_string(last.stages) + " stages, " + std::to_string(last.lateralNodes) +
                 " nodes a side " + fixedText(last.lateralSpacing_nm, 2) + " nm apart)";
@@ -259,14 +262,16 @@ std::optional<StrategyResult> refineResult(const StrategyResult& coarse, const R
             break;
         }
         RefinementRound r{g.grid->stages(), shape.lateralNodes, shape.lateralSpacing_nm, previous.fuel_t,
-                          solved.feasible ? solved.fuel_t : kNaN, previous.fuel_t, 0.0};
+                          solved.feasible ? solved.fuel_t : kNaN, previous.fuel_t};
+        const double before_t = best.fuel_t;
         if (solved.feasible && solved.fuel_t < previous.fuel_t) {
             r.fuel_t = solved.fuel_t;
-            r.change_pct = 100.0 * (solved.fuel_t - previous.fuel_t) / previous.fuel_t;
             best = std::move(solved);
         } else {
             best = std::move(previous);
         }
+        r.change_pct = 100.0 * (r.fuel_t - before_t) / before_t;
+        r.sameLegsChange_pct = 100.0 * (r.fuel_t - r.previousFuel_t) / r.previousFuel_t;
         record.rounds.push_back(r);
         if (-r.change_pct < settings.tolerance_pct) {
             if (round < settings.maxRounds)
@@ -316,7 +321,8 @@ nlohmann::json refinementToJson(const ResultRefinement& refinement)
                           {"previous_fuel_t", r.previousFuel_t},
                           {"solved_fuel_t", std::isfinite(r.solvedFuel_t) ? nlohmann::json(r.solvedFuel_t) : nlohmann::json()},
                           {"fuel_t", r.fuel_t},
-                          {"change_pct", r.change_pct}});
+                          {"change_pct", r.change_pct},
+                          {"same_legs_change_pct", r.sameLegsChange_pct}});
     nlohmann::json j = {{"coarse_fuel_t", refinement.coarseFuel_t}, {"rounds", rounds}};
     if (!refinement.stoppedBecause.empty())
         j["stopped_because"] = refinement.stoppedBecause;

@@ -58,10 +58,13 @@ std::shared_ptr<const RouteGrid> refinedGrid(const std::vector<LatLon>& route, c
 /// route again on its own finer legs (with one sample of the sea per leg, a
 /// coarse leg's cost is not that of the same water on finer legs), solves
 /// the refined corridor, and keeps the cheaper of the two: a round never
-/// makes the answer worse on the legs it is reported on. The result
+/// makes the answer worse on the legs it is reported on. A round's gain,
+/// held against the tolerance, is of the kept figure against the previous
+/// round's, each on its own legs. The result
 /// carries the last kept round's bound and gap (over its own grid), the
-/// solve time and expanded nodes of all rounds, and a note ("refined 3
-/// rounds: −0.210 %, −0.040 %, −0.004 % ..."); `record` gets each round.
+/// solve time and expanded nodes of all rounds, and a note ("refined 2
+/// rounds: −4.508 %, −0.252 %; against the previous route on the same legs:
+/// −8.226 %, −3.965 % ..."); `record` gets each round.
 /// Nullopt when progress(fraction of this refinement) returned false.
 std::optional<StrategyResult> refineResult(const StrategyResult& coarse, const RefinementContext& context,
                                            ResultRefinement& record, const std::function<bool(double)>& progress);

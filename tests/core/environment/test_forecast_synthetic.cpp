@@ -343,7 +343,9 @@ nlohmann::json threeLegVoyage(const std::string& file, double arrivalLat)
             {"strategies", {"fixed-rpm"}},
             {"land", "none"},
             {"grid", {{"stages", 3}, {"lateral_nodes", 0}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 0}}},
-            {"environment", {{"source", "files"}, {"files", {file}}, {"outside_forecast", "hold"}}}};
+            {"environment", {{"source", "files"}, {"files", {file}}, {"outside_forecast", "hold"}}},
+            // Three legs of known midpoints: this grid's, not a refined one's.
+            {"refinement", {{"max_rounds", 0}}}};
 }
 
 } // namespace

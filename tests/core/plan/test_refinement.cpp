@@ -43,16 +43,19 @@ nlohmann::json readJson(const std::filesystem::path& path)
     return nlohmann::json::parse(in);
 }
 
-Voyage presetWithRefinement(const std::string& preset, int maxRounds)
+Voyage presetWithRefinement(const std::string& preset, int maxRounds, double rpmStep = 0.5)
 {
     nlohmann::json j = voyagePresetJson(preset);
     j["refinement"] = {{"max_rounds", maxRounds}, {"tolerance_pct", 0.01}};
+    j["rpm"]["step"] = rpmStep;
     return voyageFromJson(j, preset);
 }
 
 TEST(Refinement, PaperSmoothVariableRpmIsNoWorseAndEachRoundIsReported)
 {
-    const Voyage refined = presetWithRefinement("paper-smooth", 2);
+    // One round: today's label search takes 12–26 s for a second round's
+    // 160 stages of this flat field.
+    const Voyage refined = presetWithRefinement("paper-smooth", 1);
     const PreparedPassagePtr passage = PreparedPassage::prepare(refined);
     const Plan plan = passage->solve({Strategy::VariableRpm}, refined.timeLimit_h);
     const Plan coarse = PreparedPassage::prepare(presetWithRefinement("paper-smooth", 0))
@@ -66,17 +69,22 @@ TEST(Refinement, PaperSmoothVariableRpmIsNoWorseAndEachRoundIsReported)
     EXPECT_NEAR(f->coarseFuel_t, c->fuel_t, 1e-9);
     EXPECT_LE(r->fuel_t, c->fuel_t);
     ASSERT_FALSE(f->rounds.empty());
-    ASSERT_LE(f->rounds.size(), 2U);
+    ASSERT_EQ(f->rounds.size(), 1U);
     // Each round is reported against the previous answer costed on its own
     // legs, and keeps the cheaper. On the smooth field the coarse route on
     // legs half as long can keep the coarse rpm on both halves, in about the
     // same sea: it costs no more than the coarse answer.
     EXPECT_LE(f->rounds.front().previousFuel_t, c->fuel_t * (1.0 + 1e-4));
+    double before_t = c->fuel_t;
     for (const RefinementRound& round : f->rounds) {
         EXPECT_LE(round.fuel_t, round.previousFuel_t);
         EXPECT_LE(round.fuel_t, round.solvedFuel_t);
-        EXPECT_NEAR(round.change_pct, 100.0 * (round.fuel_t - round.previousFuel_t) / round.previousFuel_t, 1e-9);
+        EXPECT_NEAR(round.sameLegsChange_pct, 100.0 * (round.fuel_t - round.previousFuel_t) / round.previousFuel_t, 1e-9);
+        EXPECT_NEAR(round.change_pct, 100.0 * (round.fuel_t - before_t) / before_t, 1e-9);
+        before_t = round.fuel_t;
     }
+    // More rpm changes along the same great circle: 898.0 t → 896.3 t.
+    EXPECT_LT(f->rounds.front().change_pct, -0.1);
     EXPECT_NEAR(r->fuel_t, f->rounds.back().fuel_t, 1e-9);
     // The first round doubles the 40 stages (a leg cut in two at most) and
     // has a third of the 30 nm spacing.
@@ -253,9 +261,10 @@ void expectNoCheaperPerturbation(const std::string& name, const std::string& pla
 
 TEST(RefinementPerturbation, PaperSmooth)
 {
-    // rpm in 2.5 steps (11 levels): on this flat field the label search of
-    // today costs a perturbed 80-leg chain in 10–37 s at the preset's 0.5.
-    const std::string args = "--preset paper-smooth --set refinement.max_rounds=2 --set rpm.step=2.5";
+    // One round, rpm in 2.5 steps (11 levels): on this flat field the label
+    // search of today costs a perturbed 80-leg chain in 10–37 s at the
+    // preset's 0.5, and a second round's 160 stages in 12–26 s.
+    const std::string args = "--preset paper-smooth --set refinement.max_rounds=1 --set rpm.step=2.5";
     expectNoCheaperPerturbation("paper_smooth", args, args);
 }
 

@@ -74,7 +74,9 @@ nlohmann::json voyageOver(const std::vector<std::string>& files)
             {"grid", {{"stages", 10}, {"lateral_nodes", 6}, {"lateral_spacing_nm", 15.0}, {"max_lateral_step", 1}}},
             {"environment",
              {{"source", "files"}, {"files", files}, {"samples_per_leg", kSamplesPerLeg}, {"outside_forecast", "hold"}}},
-            {"departure_time", "2026-06-01T00:00:00Z"}};
+            {"departure_time", "2026-06-01T00:00:00Z"},
+            // The checks read the legs and stages of this grid itself.
+            {"refinement", {{"max_rounds", 0}}}};
 }
 
 /// The highest wave height at the points where the planner samples a leg
