@@ -100,6 +100,8 @@ RoundGraph roundGraph(const std::vector<LatLon>& route, const ResolvedGrid& shap
 std::string changeText(double change_pct)
 {
     const std::string text = fixedText(std::fabs(change_pct), 3) + " %";
+    if (std::fabs(change_pct) < 0.0005)
+        return text; // no sign on a change that rounds to nothing
     return change_pct < 0.0 ? "\u2212" + text : "+" + text;
 }
 
