@@ -164,12 +164,12 @@ std::optional<RoundAnswers> solveRound(Strategy strategy, const RoundGraph& g, c
     try {
         ctx.routeGraph = &chain;
         ctx.greatCircleGraph = &chain;
-        ctx.progress = [&](double f) { return progress(0.2 * f); };
+        ctx.progress = [&](double f, double) { return progress(0.2 * f); };
         answers.previous = solveStrategy(alongOneLine(strategy), ctx);
         answers.previous.strategy = strategy;
         ctx.routeGraph = g.graph.get();
         ctx.greatCircleGraph = g.graph.get();
-        ctx.progress = [&](double f) { return progress(0.2 + 0.8 * f); };
+        ctx.progress = [&](double f, double) { return progress(0.2 + 0.8 * f); };
         answers.solved = solveStrategy(strategy, ctx);
     } catch (const SolveCancelled&) {
         return std::nullopt;

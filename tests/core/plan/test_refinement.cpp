@@ -261,16 +261,14 @@ void expectNoCheaperPerturbation(const std::string& name, const std::string& pla
 
 TEST(RefinementPerturbation, PaperSmooth)
 {
-    // One round, rpm in 2.5 steps (11 levels): on this flat field the label
-    // search of today costs a perturbed 80-leg chain in 10–37 s at the
-    // preset's 0.5, and a second round's 160 stages in 12–26 s.
-    const std::string args = "--preset paper-smooth --set refinement.max_rounds=1 --set rpm.step=2.5";
+    // The default refinement (3 rounds at most) on the preset's grid and rpm steps.
+    const std::string args = "--preset paper-smooth --set refinement.max_rounds=3";
     expectNoCheaperPerturbation("paper_smooth", args, args);
 }
 
 TEST(RefinementPerturbation, Paper)
 {
-    const std::string args = "--preset paper --set refinement.max_rounds=2";
+    const std::string args = "--preset paper --set refinement.max_rounds=3";
     expectNoCheaperPerturbation("paper", args, args);
 }
 
@@ -281,7 +279,7 @@ TEST(RefinementPerturbation, GfsForecast)
     j.erase("preset");
     j["environment"] = {{"files", {kGfs}}, {"outside_forecast", "hold"}};
     j["speed_loss"].erase("weather_direction");
-    j["refinement"] = {{"max_rounds", 1}, {"tolerance_pct", 0.01}};
+    j["refinement"] = {{"max_rounds", 3}, {"tolerance_pct", 0.01}};
     const std::filesystem::path voyage = dir / "gfs.json";
     std::ofstream(voyage) << j.dump(2);
     expectNoCheaperPerturbation("gfs", voyage.string(), "--voyage " + voyage.string());
