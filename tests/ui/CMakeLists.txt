@@ -8,6 +8,7 @@ passage_add_test(NAME test_ui_map
 passage_add_test(NAME test_ui_window
   SOURCES window/test_main_window.cpp window/test_route_import.cpp window/test_optimise_job.cpp
           window/test_forecast_window.cpp window/test_port_search.cpp window/test_sea_route_window.cpp
+          window/test_sea_route_panel.cpp
           ${PASSAGE_SYNTHETIC_FORECAST} ${PASSAGE_QT_TEST_MAIN}
   LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
 passage_add_test(NAME test_ui_panels

@@ -59,6 +59,7 @@ const std::vector<PanelField>& panelFields()
         {"limits.max_wave_height_m", "Max wave height", "Weather and limits"},
         {"max_beaufort", "Max Beaufort", "Weather and limits"},
         {"max_wave_height_m", "Max wave height", "Weather and limits"},
+        {"sea_route.closed", "Closed to the route", "Sea route"},
     };
     return fields;
 }

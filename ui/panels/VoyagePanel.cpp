@@ -61,6 +61,12 @@ VoyagePanel::VoyagePanel(const core::PortList& ports, QWidget* parent)
     auto* column = new QVBoxLayout(content);
     column->setContentsMargins(0, 0, 0, 0);
     column->addWidget(buildVoyageBox());
+    seaRoute_ = new SeaRouteBox(ports_);
+    connect(seaRoute_, &SeaRouteBox::edited, this, [this] {
+        if (!loading_)
+            emit edited();
+    });
+    column->addWidget(seaRoute_);
     column->addWidget(buildWeatherBox());
     column->addWidget(buildRangesBox());
     column->addWidget(buildShipBox());
@@ -487,6 +493,7 @@ void VoyagePanel::setVoyage(const core::Voyage& v)
         preset_->setCurrentIndex(presetIndex);
     departure_->setPort(v.departure);
     arrival_->setPort(v.arrival);
+    seaRoute_->setSeaRoute(v.via, v.seaRoute.closed);
     field(QStringLiteral("Time limit"))->setValue(v.timeLimit_h);
     const std::vector<core::Strategy>& chosen = v.strategies;
     for (auto& [name, check] : strategies_) {
@@ -643,6 +650,8 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
     core::Voyage v = base_;
     v.departure = *departure_->port();
     v.arrival = *arrival_->port();
+    v.via = seaRoute_->via();
+    v.seaRoute.closed = seaRoute_->closed();
     v.timeLimit_h = num("Time limit");
     v.strategies.clear();
     for (const auto& info : core::kStrategies)
@@ -722,6 +731,18 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
             *problemsOut = QStringList{QString::fromStdString(e.what())};
         return std::nullopt;
     }
+}
+
+QCheckBox* VoyagePanel::strategyCheck(const std::string& name) const
+{
+    const auto it = strategies_.find(name);
+    return it == strategies_.end() ? nullptr : it->second;
+}
+
+void VoyagePanel::setBaseRouteIsGreatCircle(bool isGreatCircle)
+{
+    for (auto& [name, check] : strategies_)
+        check->setText(MapStyle::strategyLabel(name, isGreatCircle));
 }
 
 void VoyagePanel::setRunning(bool running)

@@ -2,6 +2,7 @@
 
 #include "panels/NumberField.h"
 #include "panels/PositionEditor.h"
+#include "panels/SeaRouteBox.h"
 #include "voyage/Voyage.h"
 
 #include <QCheckBox>
@@ -74,6 +75,14 @@ public:
     /// listed is not added twice) and switches the environment to them.
     /// Emits nothing; the window checks the files before it calls this.
     void addForecastFiles(const QStringList& paths);
+    /// Via-points and closed canals and straits (Voyage::via, seaRoute.closed).
+    SeaRouteBox* seaRouteBox() const { return seaRoute_; }
+    /// The strategy checkbox of a strategy name ("great-circle-fixed-rpm").
+    QCheckBox* strategyCheck(const std::string& name) const;
+    /// Names the two baselines after the last plan's base route: "Great
+    /// circle, fixed speed" when it is the great circle, else "Base route,
+    /// fixed speed" (MapStyle::strategyLabel).
+    void setBaseRouteIsGreatCircle(bool isGreatCircle);
     /// The number field for a setting, by its label (e.g. "Time limit"); for tests.
     NumberField* field(const QString& what) const;
 
@@ -116,6 +125,7 @@ private:
     QComboBox* shipPreset_ = nullptr;
     std::map<QString, NumberField*> fields_;
     std::map<std::string, QCheckBox*> strategies_;
+    SeaRouteBox* seaRoute_ = nullptr;
     QComboBox* environmentSource_ = nullptr;
     QListWidget* forecastFiles_ = nullptr;
     QPushButton* removeForecast_ = nullptr;

@@ -340,6 +340,7 @@ void MainWindow::showBaseRoute(const core::Plan* plan, const core::RouteGrid& gr
     map_->setSeaRouteFeatures(planned ? plan->canals : std::vector<core::PlanCanal>(),
                               planned ? plan->closedAreas : std::vector<core::PlanArea>());
     layers_->setBaseRouteIsGreatCircle(isGreatCircle);
+    voyagePanel_->setBaseRouteIsGreatCircle(isGreatCircle);
 }
 
 void MainWindow::checkForecastCoverage(const core::Voyage& v)
