@@ -123,6 +123,7 @@ QWidget* SeaRouteBox::buildViaRow()
     add_->setObjectName(QStringLiteral("addVia"));
     remove_ = new QPushButton(QStringLiteral("Remove"));
     remove_->setObjectName(QStringLiteral("removeVia"));
+    remove_->setToolTip(QStringLiteral("Remove the selected via-points (the last one when none is selected)"));
     list_ = new QListWidget;
     list_->setObjectName(QStringLiteral("viaList"));
     list_->setAccessibleName(QStringLiteral("Via-points"));
