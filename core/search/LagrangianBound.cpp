@@ -195,7 +195,7 @@ LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iteratio
         lo = hi;
         hi *= 2.0;
     }
-    for (int i = 0; i < iterations && (hi - lo) > 1e-12 * hi && !stop(); ++i) {
+    for (int i = 0; i < iterations && (hi - lo) > 1e-6 * hi && !stop(); ++i) {
         const double mid = 0.5 * (lo + hi);
         relax(c, mid, 1.0, r);
         if (consider(mid, r) <= T)
