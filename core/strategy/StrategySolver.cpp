@@ -99,15 +99,19 @@ public:
     /// A lower-bound front of one set of costs searched with labels dropped
     /// that could not come under prune_kg[i] at limit i: where nothing
     /// arrives in time, that is the set's bound.
-    void addLowerFront(const BucketSearchResult& lower, const std::vector<double>& prune_kg)
+    /// Returns the set's bound at each limit.
+    std::vector<double> addLowerFront(const BucketSearchResult& lower, const std::vector<double>& prune_kg)
     {
+        std::vector<double> bounds(limits_s_.size());
         for (size_t i = 0; i < limits_s_.size(); ++i) {
             double bound = prune_kg[i];
             for (const auto& p : lower.front)
                 if (p.time_s <= limits_s_[i] * (1.0 + 1e-12))
                     bound = std::min(bound, p.fuel_kg);
             lower_[i] = std::min(lower_[i], bound);
+            bounds[i] = bound;
         }
+        return bounds;
     }
 
     /// A route found elsewhere (the strategy's answer) holds at every limit it meets.
@@ -433,6 +437,8 @@ public:
             else
                 lo = mid + 1;
         }
+        std::vector<std::pair<const LevelSolve*, std::vector<double>>> searched;
+        double unsearched = kInfinity;
         for (size_t i = lo; i < count; ++i) {
             const LevelSolve* s = levelAt(i);
             if (!s || s->bound.leastTime_s == kInfinity)
@@ -440,12 +446,51 @@ public:
             const double unlimited = s->bound.leastFuelToGo_kg[static_cast<size_t>(graph.source())];
             const double worst = curve.worstUpper_kg(reachable_s);
             if (unlimited >= worst) {
-                curve.boundUnsearched(unlimited);
+                unsearched = unlimited;
                 break;
             }
-            addCurveFronts(curve, *s->costs, s->bound, worst);
+            std::vector<double> bounds = addCurveFronts(curve, *s->costs, s->bound, worst);
+            if (!bounds.empty())
+                searched.emplace_back(s, std::move(bounds));
         }
+        closeCurveGaps(curve, searched, unsearched);
         return curve.points();
+    }
+
+    /// The fronts' lower mode is loose on one-option graphs (labels of
+    /// paths a little longer merge with shorter ones): at each limit still
+    /// outside the gap, every level whose bound there lets it beat the
+    /// route by more than the gap is solved at that limit alone (closeGap),
+    /// which raises its bound or finds the cheaper route. The limit's bound
+    /// is then the least over the levels, `unsearched` for those above.
+    void closeCurveGaps(CurveBuilder& curve, std::vector<std::pair<const LevelSolve*, std::vector<double>>>& searched,
+                        double unsearched)
+    {
+        const double tol = v_.search.optimalityGap_pct / 100.0;
+        const std::vector<double>& limits = curve.limits_s();
+        for (size_t i = 0; i < limits.size(); ++i) {
+            auto least = [&] {
+                double l = unsearched;
+                for (const auto& [level, bounds] : searched)
+                    l = std::min(l, bounds[i]);
+                return l;
+            };
+            for (auto& [level, bounds] : searched) {
+                const double upper = curve.upper_kg(i);
+                if (upper == kInfinity || least() >= upper * (1.0 - tol) || bounds[i] >= upper * (1.0 - tol) ||
+                    level->bound.leastTime_s > limits[i])
+                    continue;
+                const LagrangianBound at = computeLagrangianBound(*level->costs, limits[i], 50, keepGoing());
+                throwIfCancelled(at.cancelled);
+                double best = upper;
+                std::vector<PathStep> path;
+                bounds[i] = std::max(bounds[i], closeGap(*level->costs, at, best, path, lastFraction_, lastFraction_, limits[i]));
+                double time_s = 0.0, fuel_kg = 0.0;
+                if (!path.empty() && sailed(*level->costs, path, time_s, fuel_kg))
+                    curve.addRoute(fuel_kg, time_s);
+            }
+            curve.setLower(i, least());
+        }
     }
 
     void finishFixed(StrategyResult& r, Held held, const LevelSolve* best, const std::vector<PathStep>& bestPath,
@@ -677,10 +722,12 @@ private:
     /// time limit. A coarse pass first finds a route at every limit it can;
     /// the fine passes then drop labels that cannot beat the route at any
     /// limit they can still meet (or `prune_kg`).
-    void addCurveFronts(CurveBuilder& curve, const ArcCosts& costs, const LagrangianBound& bound, double prune_kg)
+    /// Returns the set's bound at each limit (empty when it arrives by none).
+    std::vector<double> addCurveFronts(CurveBuilder& curve, const ArcCosts& costs, const LagrangianBound& bound,
+                                       double prune_kg)
     {
         if (bound.leastTime_s > curve.horizon_s())
-            return; // also when no path at all: the bound then has no fuel to go
+            return {}; // also when no path at all: the bound then has no fuel to go
         BucketSearchOptions o;
         o.timeLimit_s = curve.horizon_s();
         o.bound = &bound;
@@ -703,7 +750,7 @@ private:
         std::vector<double> pruned = o.curveUpper_kg;
         for (double& p : pruned)
             p = std::min(p, prune_kg);
-        curve.addLowerFront(lower, pruned);
+        return curve.addLowerFront(lower, pruned);
     }
 
     static double gapOf(double lower, double upper)

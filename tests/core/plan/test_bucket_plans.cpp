@@ -93,7 +93,7 @@ TEST(BucketPlans, FinerGridsAreProvenWithinTheGap)
 }
 
 // The curve: a point per time limit, non-increasing in the limit, each
-// within its own gap, and agreeing with a separate solve at that limit.
+// proven within the gap, and agreeing with a separate solve at that limit.
 TEST(BucketPlans, EtaCurveIsNonIncreasingAndMatchesSeparateSolves)
 {
     const Plan curved = Planner(preset("paper", {"eta_curve.from_h=210", "eta_curve.to_h=270", "eta_curve.step_h=5"})).run();
@@ -105,6 +105,8 @@ TEST(BucketPlans, EtaCurveIsNonIncreasingAndMatchesSeparateSolves)
             EXPECT_NEAR(p.timeLimit_h, 210.0 + 5.0 * static_cast<double>(i), 1e-9) << name;
             EXPECT_LE(p.eta_h, p.timeLimit_h + 1e-9) << name;
             EXPECT_LE(p.lowerBound_t, p.fuel_t) << name;
+            // Each point is proven within the default gap of 0.1 %.
+            EXPECT_GE(p.lowerBound_t, p.fuel_t * (1.0 - 0.001) - 1e-9) << name << " at " << p.timeLimit_h << " h";
             if (i > 0)
                 EXPECT_LE(p.fuel_t, r.etaCurve[i - 1].fuel_t + 1e-9) << name << " at " << p.timeLimit_h << " h";
         }
