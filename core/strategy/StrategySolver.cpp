@@ -314,19 +314,8 @@ public:
             }
         }
         for (size_t i = 0; i < limits.size(); ++i) {
-            if (!within(i) && bound.leastTime_s <= limits[i]) {
-                const LagrangianBound at = computeLagrangianBound(costs, limits[i], 50, keepGoing());
-                throwIfCancelled(at.cancelled);
-                double best = curve.upper_kg(i);
-                std::vector<PathStep> path;
-                const double proven = closeGap(costs, at, best, path, lastFraction_, lastFraction_, limits[i]);
-                lower[i] = std::max(lower[i], proven);
-                if (!path.empty()) {
-                    double time_s = 0.0, fuel_kg = 0.0;
-                    if (sailed(costs, path, time_s, fuel_kg))
-                        curve.addRoute(fuel_kg, time_s);
-                }
-            }
+            if (!within(i) && bound.leastTime_s <= limits[i])
+                lower[i] = std::max(lower[i], solveAtLimit(curve, costs, i));
             curve.setLower(i, lower[i]);
         }
         return curve.points();
@@ -457,6 +446,23 @@ public:
         return curve.points();
     }
 
+    /// One point of the curve solved on its own with these costs (closeGap at
+    /// its limit, against the route it has): a cheaper route found joins the
+    /// curve; returns the costs' proven bound at that limit.
+    double solveAtLimit(CurveBuilder& curve, const ArcCosts& costs, size_t i)
+    {
+        const double limit_s = curve.limits_s()[i];
+        const LagrangianBound at = computeLagrangianBound(costs, limit_s, 50, keepGoing());
+        throwIfCancelled(at.cancelled);
+        double best = curve.upper_kg(i);
+        std::vector<PathStep> path;
+        const double proven = closeGap(costs, at, best, path, lastFraction_, lastFraction_, limit_s);
+        double time_s = 0.0, fuel_kg = 0.0;
+        if (!path.empty() && sailed(costs, path, time_s, fuel_kg))
+            curve.addRoute(fuel_kg, time_s);
+        return proven;
+    }
+
     /// The fronts' lower mode is loose on one-option graphs (labels of
     /// paths a little longer merge with shorter ones): at each limit still
     /// outside the gap, every level whose bound there lets it beat the
@@ -480,14 +486,7 @@ public:
                 if (upper == kInfinity || least() >= upper * (1.0 - tol) || bounds[i] >= upper * (1.0 - tol) ||
                     level->bound.leastTime_s > limits[i])
                     continue;
-                const LagrangianBound at = computeLagrangianBound(*level->costs, limits[i], 50, keepGoing());
-                throwIfCancelled(at.cancelled);
-                double best = upper;
-                std::vector<PathStep> path;
-                bounds[i] = std::max(bounds[i], closeGap(*level->costs, at, best, path, lastFraction_, lastFraction_, limits[i]));
-                double time_s = 0.0, fuel_kg = 0.0;
-                if (!path.empty() && sailed(*level->costs, path, time_s, fuel_kg))
-                    curve.addRoute(fuel_kg, time_s);
+                bounds[i] = std::max(bounds[i], solveAtLimit(curve, *level->costs, i));
             }
             curve.setLower(i, least());
         }
