@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <mutex>
 
 namespace passage::core {
 namespace {
@@ -18,14 +17,6 @@ namespace {
 constexpr double kCanalCutWidth_m = 300.0;
 /// How far an end may be moved to reach the sea, nm.
 constexpr double kMaxEndMove_nm = 30.0;
-
-const SeaPassages& shippedPassages()
-{
-    static std::once_flag once;
-    static SeaPassages passages;
-    std::call_once(once, [] { passages = SeaPassages::load(defaultSeaPassagesPath()); });
-    return passages;
-}
 
 ShipDimensions dimensionsOf(const ShipModel& ship)
 {
@@ -131,7 +122,7 @@ double distance_nm(const LatLon& a, const LatLon& b)
 VoyageSea prepareVoyageSea(const Voyage& v, const LandMaskPtr& shippedLand)
 {
     VoyageSea sea;
-    const SeaPassages& passages = shippedPassages();
+    const SeaPassages& passages = SeaPassages::shipped();
     PassageClosures closures;
     try {
         closures = closuresFor(passages, dimensionsOf(v.ship), v.seaRoute.closed);

@@ -274,6 +274,12 @@ SeaPassages SeaPassages::parse(const std::string& jsonText, const std::string& s
     return passages;
 }
 
+const SeaPassages& SeaPassages::shipped()
+{
+    static const SeaPassages passages = load(defaultSeaPassagesPath());
+    return passages;
+}
+
 SeaPassages SeaPassages::load(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);

@@ -84,6 +84,9 @@ public:
     /// Throws InputError naming the file and the key path at fault
     /// ("passages.json: canals[1].path[3].lat: expected a number in -90..90").
     static SeaPassages load(const std::string& path);
+    /// The shipped resources/sea/passages.json, read once per process
+    /// (throws as load() does; a later call tries again).
+    static const SeaPassages& shipped();
     /// From JSON text already read; `sourceName` is used in error messages.
     static SeaPassages parse(const std::string& jsonText, const std::string& sourceName);
 

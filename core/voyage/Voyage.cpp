@@ -18,6 +18,24 @@ std::string_view EnvironmentSettings::sourceName() const
     return names[field.index()];
 }
 
+Port portOf(const PortEntry& entry)
+{
+    Port p;
+    p.name = entry.name;
+    p.position = entry.approach;
+    p.code = entry.locode;
+    return p;
+}
+
+Port portOf(const NamedPoint& point)
+{
+    Port p;
+    p.name = point.name;
+    p.position = point.position;
+    p.code = point.id;
+    return p;
+}
+
 StrategySettings Voyage::strategySettings() const
 {
     StrategySettings s;

@@ -5,6 +5,8 @@
 #include "sailing/SailingSettings.h"
 #include "search/SearchSettings.h"
 #include "geo/LatLon.h"
+#include "ports/PortList.h"
+#include "seaway/SeaPassages.h"
 #include "ship/FittedRangeCheck.h"
 #include "ship/ShipModel.h"
 #include "strategy/Strategy.h"
@@ -31,6 +33,11 @@ struct Port {
     /// reachable point at sea with a note.
     bool asGiven = false;
 };
+
+/// A port of the list, at its sea approach point, by its UN/LOCODE.
+Port portOf(const PortEntry& entry);
+/// A named point of the sea passages, by its id.
+Port portOf(const NamedPoint& point);
 
 /// The voyage file's "sea_route": what the base route may not use.
 struct SeaRouteSettings {

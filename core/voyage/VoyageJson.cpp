@@ -220,11 +220,9 @@ Port portByCode(Reader& r, bool isPort)
         if (!entry)
             r.fail(key, "unknown UN/LOCODE \"" + p.code + "\"; expected a code of " + PortList::shipped().sourceName() +
                             " such as \"CNSHA\" (passage-cli ports NAME finds one)");
-        p.name = entry->name;
-        p.position = entry->approach;
-        p.code = entry->locode;
+        p = portOf(*entry);
     } else {
-        static const SeaPassages passages = SeaPassages::load(defaultSeaPassagesPath());
+        const SeaPassages& passages = SeaPassages::shipped();
         const NamedPoint* point = passages.point(p.code);
         if (!point) {
             std::string known;
@@ -232,8 +230,7 @@ Port portByCode(Reader& r, bool isPort)
                 known += (known.empty() ? "" : ", ") + n.id;
             r.fail(key, "unknown point \"" + p.code + "\"; expected one of " + known);
         }
-        p.name = point->name;
-        p.position = point->position;
+        p = portOf(*point);
     }
     return p;
 }

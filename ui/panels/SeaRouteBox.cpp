@@ -39,18 +39,13 @@ QString labelOf(const core::Port& p)
 
 const core::SeaPassages* shippedSeaPassages(QString* why)
 {
-    static QString problem;
-    static const std::optional<core::SeaPassages> passages = []() -> std::optional<core::SeaPassages> {
-        try {
-            return core::SeaPassages::load(core::defaultSeaPassagesPath());
-        } catch (const std::exception& e) {
-            problem = QString::fromStdString(e.what());
-            return std::nullopt;
-        }
-    }();
-    if (why)
-        *why = problem;
-    return passages ? &*passages : nullptr;
+    try {
+        return &core::SeaPassages::shipped();
+    } catch (const std::exception& e) {
+        if (why)
+            *why = QString::fromStdString(e.what());
+        return nullptr;
+    }
 }
 
 SeaRouteBox::SeaRouteBox(const core::PortList& ports, QWidget* parent)
@@ -168,24 +163,6 @@ QWidget* SeaRouteBox::buildClosures()
     return area;
 }
 
-core::Port SeaRouteBox::portFor(const core::PortEntry& e) const
-{
-    core::Port p;
-    p.name = e.name;
-    p.position = e.approach;
-    p.code = e.locode;
-    return p;
-}
-
-core::Port SeaRouteBox::portFor(const core::NamedPoint& n) const
-{
-    core::Port p;
-    p.name = n.name;
-    p.position = n.position;
-    p.code = n.id;
-    return p;
-}
-
 bool SeaRouteBox::addVia(const QString& typed)
 {
     const QString text = typed.trimmed();
@@ -193,17 +170,17 @@ bool SeaRouteBox::addVia(const QString& typed)
     const int item = text.isEmpty() ? -1 : input_->findText(text, Qt::MatchFixedString);
     const QString code = item >= 0 ? input_->itemData(item, CodeRole).toString() : text;
     if (const core::PortEntry* e = ports_.byCode(code.toUpper().toStdString()))
-        found = portFor(*e);
+        found = core::portOf(*e);
     else if (const core::NamedPoint* n = passages_ ? passages_->point(code.toLower().toStdString()) : nullptr)
-        found = portFor(*n);
+        found = core::portOf(*n);
     else if (!text.isEmpty()) {
         const auto ports = ports_.search(text.toStdString(), 1);
         if (!ports.empty())
-            found = portFor(*ports.front());
+            found = core::portOf(*ports.front());
         else if (passages_)
             for (const core::NamedPoint& n : passages_->points())
                 if (!found && QString::fromStdString(n.name).contains(text, Qt::CaseInsensitive))
-                    found = portFor(n);
+                    found = core::portOf(n);
     }
     problem_->setVisible(!found);
     if (!found) {

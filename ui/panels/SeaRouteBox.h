@@ -62,8 +62,6 @@ private:
     QWidget* buildClosures();
     void refreshList();
     void refreshSummary();
-    core::Port portFor(const core::PortEntry& entry) const;
-    core::Port portFor(const core::NamedPoint& point) const;
 
     const core::PortList& ports_;
     const core::SeaPassages* passages_ = nullptr;
