@@ -14,6 +14,19 @@ struct Label {
     int parent = -1;
     int edge = -1;
     int option = -1;
+    // Lower-bound mode: the least fuel + λ·time of the labels merged into
+    // this one (λ the bound's multiplier). A merged label keeps the least
+    // time and the least fuel, and so gains up to a bucket of time at every
+    // node; its fuel bound then drifts by λ × that gain, stage after stage.
+    // The value is merged by its own least, and since fuel + λ·time is
+    // stationary along the front at the limit (λ its slope there) a path
+    // that drifts late by δ lowers it only by the curvature × δ².
+    double value = kInfinity;
+    // Lower-bound mode on a sea that changes in time: the latest time of the
+    // labels merged. Every path merged into this label is at the node
+    // between time_s and latest_s, so a leg is costed at both ends of that
+    // span and the less of each is taken.
+    double latest_s = 0.0;
 };
 
 // The buckets of one node, over the window of times a ship can be there:
@@ -29,7 +42,8 @@ public:
     BucketSearch(const ArcCosts& costs, const BucketSearchOptions& options)
         : costs_(costs), graph_(costs.graph()), o_(options), T_s_(options.timeLimit_s * (1.0 + 1e-12)),
           lambda_(options.bound->lambda), earliest_s_(leastTimeFromSource(costs)), nodes_(static_cast<size_t>(graph_.nodeCount())),
-          dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options()))
+          dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options())),
+          latestTime_s_(static_cast<size_t>(costs.options())), latestFuel_kg_(static_cast<size_t>(costs.options()))
     {
     }
 
@@ -39,7 +53,7 @@ public:
         const int source = graph_.source();
         if (o_.bound->leastTimeToGo_s[static_cast<size_t>(source)] > T_s_)
             return result_;
-        offer(source, {0.0, 0.0, -1, -1, -1});
+        offer(source, {0.0, 0.0, -1, -1, -1, 0.0, 0.0});
         for (int v = 0; v < graph_.nodeCount(); ++v) {
             if ((v & 63) == 0 && o_.keepGoing && !o_.keepGoing()) {
                 result_.cancelled = true;
@@ -75,13 +89,13 @@ private:
             b.filled.push_back(static_cast<int>(k));
         if (o_.lowerBound) {
             // The bucket's label takes the least time and the least fuel of all.
-            if (c.fuel_kg < s.fuel_kg) {
-                const double t = std::min(s.time_s, c.time_s);
+            const double t = std::min(s.time_s, c.time_s), value = std::min(s.value, c.value);
+            const double latest = s.fuel_kg == kInfinity ? c.latest_s : std::max(s.latest_s, c.latest_s);
+            if (c.fuel_kg < s.fuel_kg)
                 s = c;
-                s.time_s = t;
-            } else {
-                s.time_s = std::min(s.time_s, c.time_s);
-            }
+            s.time_s = t;
+            s.value = value;
+            s.latest_s = latest;
         } else if (s.fuel_kg == kInfinity || c.fuel_kg + lambda_ * c.time_s < s.fuel_kg + lambda_ * s.time_s) {
             s = c;
         }
@@ -89,12 +103,13 @@ private:
 
     /// Whether a candidate is worth offering: not already beaten in its
     /// bucket, and able to come under prune_kg with the fuel still to burn.
-    bool worthOffering(int node, double time_s, double fuel_kg)
+    bool worthOffering(int node, double time_s, double fuel_kg, double value, double latest_s)
     {
         NodeBuckets& b = bucketsOf(node);
         const long long k = std::clamp(bucketIndex(time_s) - b.base, 0LL, static_cast<long long>(b.slots.size()) - 1);
         const Label& s = b.slots[static_cast<size_t>(k)];
-        if (s.fuel_kg <= fuel_kg && s.time_s <= time_s)
+        if (s.fuel_kg <= fuel_kg && s.time_s <= time_s && (!o_.lowerBound || s.value <= value) &&
+            (!spans() || s.latest_s >= latest_s))
             return false;
         if (!o_.lowerBound && s.fuel_kg + lambda_ * s.time_s <= fuel_kg + lambda_ * time_s)
             return false;
@@ -111,13 +126,19 @@ private:
         if (b.filled.empty())
             return;
         std::sort(b.filled.begin(), b.filled.end());
-        double leastFuel = kInfinity;
+        arrivalsFrom_ = labels_.size();
+        // Earlier labels kept: the one least in fuel (the last) and, in
+        // lower-bound mode, the one least in value. A label either of them
+        // beats in both is dominated.
+        Label leastFuel, leastValue;
         const bool atTarget = v == graph_.target();
         for (int k : b.filled) {
             const Label s = b.slots[static_cast<size_t>(k)];
-            if (s.fuel_kg >= leastFuel)
+            if (dominates(leastFuel, s) || (o_.lowerBound && dominates(leastValue, s)))
                 continue;
-            leastFuel = s.fuel_kg;
+            leastFuel = s;
+            if (s.value < leastValue.value)
+                leastValue = s;
             const int id = static_cast<int>(labels_.size());
             labels_.push_back(s);
             if (atTarget)
@@ -132,11 +153,39 @@ private:
         result_.labels = static_cast<long long>(labels_.size());
     }
 
+    /// An earlier label (no later, by the sweep's order) that burns no more
+    /// and, in lower-bound mode, has no greater value.
+    bool dominates(const Label& earlier, const Label& s) const
+    {
+        return earlier.fuel_kg <= s.fuel_kg && (!o_.lowerBound || earlier.value <= s.value) &&
+               (!spans() || earlier.latest_s >= s.latest_s);
+    }
+
+    /// Whether lower-bound labels carry the span of times of their paths: on
+    /// a sea that changes in time, where a label covers another only when its
+    /// span holds the other's.
+    bool spans() const { return o_.lowerBound && costs_.timeDependent(); }
+
     void expand(int id, int v)
     {
         const Label from = labels_[static_cast<size_t>(id)];
         for (int e = graph_.outBegin(v); e < graph_.outEnd(v); ++e)
             expandEdge(id, from, e);
+    }
+
+    /// Lower-bound mode on a sea that changes in time, for a label whose
+    /// paths span more than an instant: costs the edge again at the span's
+    /// end into latestTime_s_, and takes the less fuel of the two into the
+    /// dynamic fuel row (the time row keeps the start's). False when there is
+    /// no span to cost.
+    bool lowerSpan(const Label& from, int e)
+    {
+        if (!spans() || from.latest_s <= from.time_s)
+            return false;
+        costs_.evaluateAll(e, from.latest_s, latestTime_s_.data(), latestFuel_kg_.data());
+        for (size_t k = 0; k < dynamicFuel_kg_.size(); ++k)
+            dynamicFuel_kg_[k] = std::min(dynamicFuel_kg_[k], latestFuel_kg_[k]);
+        return true;
     }
 
     void expandEdge(int id, const Label& from, int e)
@@ -149,30 +198,41 @@ private:
         const double lambda = fuelCut ? o_.bound->lambda : 0.0;
         const double cut = fuelCut ? o_.bound->reducedToGo[static_cast<size_t>(w)] - lambda * o_.timeLimit_s : 0.0;
         const double reduced = o_.bound->reducedToGo.empty() ? 0.0 : o_.bound->reducedToGo[static_cast<size_t>(w)];
-        auto passes = [&](double t, double f) {
-            return t + rest_s <= T_s_ && f < o_.prune_kg && (!fuelCut || f + cut + lambda * t < o_.prune_kg) &&
-                   mayImproveCurve(t + rest_s, f + reduced + lambda_ * t);
+        // `value`: fuel + λ·time in upper-bound mode; in lower-bound mode the
+        // merged label's own, which is no less.
+        auto passes = [&](double t, double f, double value) {
+            return t + rest_s <= T_s_ && f < o_.prune_kg && (!fuelCut || value + cut < o_.prune_kg) &&
+                   mayImproveCurve(t + rest_s, value + reduced);
+        };
+        auto valueOf = [&](double dt, double df) {
+            return o_.lowerBound ? from.value + df + lambda_ * dt : from.fuel_kg + df + lambda_ * (from.time_s + dt);
         };
         if (costs_.timeDependent()) {
             // The table is optimistic: when no option passes on it, none will.
             bool any = false;
             for (int k = 0; k < costs_.options() && !any; ++k)
-                any = timeRow[k] < kInfinity && passes(from.time_s + timeRow[k], from.fuel_kg + fuelRow[k]);
+                any = timeRow[k] < kInfinity &&
+                      passes(from.time_s + timeRow[k], from.fuel_kg + fuelRow[k], valueOf(timeRow[k], fuelRow[k]));
             if (!any)
                 return;
             costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
             timeRow = dynamicTime_s_.data();
             fuelRow = dynamicFuel_kg_.data();
         }
+        const double* latestTimeRow = lowerSpan(from, e) ? latestTime_s_.data() : timeRow;
         for (int k = 0; k < costs_.options(); ++k) {
-            if (timeRow[k] == kInfinity)
+            if (timeRow[k] == kInfinity && latestTimeRow[k] == kInfinity)
                 continue;
             ++result_.relaxations;
-            const double t = from.time_s + timeRow[k];
+            const double dt = std::min(timeRow[k], latestTimeRow[k]);
+            const double t = from.time_s + dt;
             const double f = from.fuel_kg + fuelRow[k];
-            if (!passes(t, f) || !worthOffering(w, t, f))
+            const double value = valueOf(dt, fuelRow[k]);
+            const double latest = std::max(t, from.latest_s + std::max(timeRow[k] == kInfinity ? 0.0 : timeRow[k],
+                                                                       latestTimeRow[k] == kInfinity ? 0.0 : latestTimeRow[k]));
+            if (!passes(t, f, value) || !worthOffering(w, t, f, value, latest))
                 continue;
-            offer(w, {t, f, id, e, k});
+            offer(w, {t, f, id, e, k, value, latest});
         }
     }
 
@@ -210,6 +270,15 @@ private:
         result_.found = true;
         const int best = static_cast<int>(labels_.size()) - 1;
         result_.fuel_kg = labels_[static_cast<size_t>(best)].fuel_kg;
+        if (o_.lowerBound) {
+            // Every path arriving in time is beaten by some label here in
+            // time, fuel and value; it burns at least that label's fuel and
+            // at least its value less λ·limit.
+            double bound = kInfinity;
+            for (size_t id = arrivalsFrom_; id < labels_.size(); ++id)
+                bound = std::min(bound, std::max(labels_[id].fuel_kg, labels_[id].value - lambda_ * o_.timeLimit_s));
+            result_.fuel_kg = bound;
+        }
         result_.time_s = labels_[static_cast<size_t>(best)].time_s;
         for (int id = best; labels_[static_cast<size_t>(id)].parent >= 0; id = labels_[static_cast<size_t>(id)].parent)
             result_.path.push_back({labels_[static_cast<size_t>(id)].edge, labels_[static_cast<size_t>(id)].option});
@@ -229,7 +298,9 @@ private:
     std::vector<NodeBuckets> nodes_;
     std::vector<Label> labels_;
     std::vector<double> dynamicTime_s_, dynamicFuel_kg_;
+    std::vector<double> latestTime_s_, latestFuel_kg_;
     std::vector<double> curveSuffixMax_;
+    size_t arrivalsFrom_ = 0; // the first label of the node being swept
     BucketSearchResult result_;
 };
 

@@ -24,11 +24,17 @@ struct BucketSearchOptions {
     double resolution_s = 360.0;
     /// false: each bucket keeps its least-fuel label with that label's own
     /// time, so every path found is a real one (an upper bound).
-    /// true: each bucket keeps a label with the least time and the least fuel
-    /// of all that fell in it; that label dominates all of them, so the best
-    /// at the arrival is a lower bound on the optimum over the graph (exact
-    /// for a sea that does not change in time; with one that does, it holds
-    /// where arriving earlier on less fuel is never worse).
+    /// true: each bucket keeps a label with the least time, the least fuel
+    /// and the least fuel + λ·time (λ the bound's multiplier) of all that
+    /// fell in it; that label dominates all of them, so the answer is a lower
+    /// bound on the optimum over the graph: the least, over the arrival's
+    /// labels, of the larger of their fuel and their fuel + λ·time less
+    /// λ·limit. The second does not drift as merged times do. On a sea that
+    /// changes in time a label also keeps the latest time merged, each leg
+    /// is costed at both ends of that span and the less taken, and a label
+    /// covers another only when its span holds the other's: the bound holds
+    /// where a leg's cost over a span of departure times is no less than the
+    /// lesser at its ends.
     bool lowerBound = false;
     /// Labels that cannot come under this fuel (the bound's fuel to go added)
     /// are dropped; kInfinity for none.

@@ -671,9 +671,10 @@ private:
         auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
         // With a sea that changes in time every label looks the weather up
         // again for each edge, so buckets are kept at 0.1 h and refined once:
-        // there the bound is the optimistic table's and the lower-bound mode
-        // holds only where arriving earlier is never worse, so finer buckets
-        // cannot prove much more (the gap reported is what they did prove).
+        // there the lower-bound mode costs each leg over the span of times
+        // its merged paths can be there, which finer buckets narrow only
+        // slowly (1.76 % to 1.55 % for 3.4 times the work on the 10-day
+        // benchmark); the gap reported is what they did prove.
         double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
         const int rounds = timeDependent_ ? 2 : kBucketRounds;
         // One round always runs: the bound may prove the start within the gap,

@@ -26,12 +26,12 @@ struct Case {
     std::unique_ptr<ArcCosts> costs;
 };
 
-std::unique_ptr<Case> smallCase(double timeLimit_h)
+std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 40.0, 1})
 {
     auto c = std::make_unique<Case>();
     c->voyage.departure = {"A", {34.8, 140.2}};
     c->voyage.arrival = {"B", {40.0, 160.0}};
-    c->voyage.grid = {5, 2, 40.0, 1};
+    c->voyage.grid = grid;
     c->voyage.timeLimit_h = timeLimit_h;
     c->env = std::make_shared<PaperEnvironment>(PaperEnvironment::Settings{});
     c->grid = std::make_unique<RouteGrid>(c->voyage.departure.position, c->voyage.arrival.position, c->voyage.grid);
@@ -186,6 +186,38 @@ TEST(ExactSearch, TheArrivalFrontIsTheOptimumAtEveryTimeLimit)
 // Time limits as multiples of the least time: from tight (near the top rpm
 // everywhere) to loose (the least-fuel route at the lowest rpm meets it).
 INSTANTIATE_TEST_SUITE_P(TimeLimits, ExactSearch, ::testing::Values(1.0, 1.02, 1.07, 1.15, 1.3, 2.0));
+
+// A merged lower-bound label keeps the least time of its bucket, so it can
+// gain up to a bucket at every node: over 60 stages at 0.25 h that is 15 h,
+// worth λ × 15 h of fuel (half the voyage's here; without the value the
+// bound was 16 % below the optimum). The value it carries, the
+// least fuel + λ·time merged, loses only to the front's curvature, so the
+// bound stays within 0.1 % of the exact optimum even at these buckets.
+TEST(ExactSearch, CoarseBucketsStillBoundTightlyOnALongVoyage)
+{
+    auto c = smallCase(1000.0, {60, 3, 20.0, 1});
+    const double T = 1.15 * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+    LabelSearchOptions exact;
+    exact.kind = SearchKind::AStar;
+    exact.timeLimit_s = T;
+    exact.bound = &b;
+    const LabelSearchResult truth = labelSearch(*c->costs, exact);
+    ASSERT_TRUE(truth.found);
+    ASSERT_FALSE(truth.exhausted);
+    BucketSearchOptions o;
+    o.timeLimit_s = T;
+    o.resolution_s = 900.0;
+    o.bound = &b;
+    o.lowerBound = true;
+    const BucketSearchResult lower = bucketSearch(*c->costs, o);
+    ASSERT_TRUE(lower.found);
+    EXPECT_LE(lower.fuel_kg, truth.fuel_kg * (1.0 + 1e-12));
+    EXPECT_GE(lower.fuel_kg, truth.fuel_kg * (1.0 - 1e-3));
+    // The drift the value corrects is real: λ × 60 stages × 0.25 h is more
+    // than a tenth of the fuel.
+    EXPECT_GT(b.lambda * 60 * 900.0, 0.1 * truth.fuel_kg);
+}
 
 TEST(ExactSearch, ALimitBelowTheLeastTimeIsInfeasible)
 {
