@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 using namespace passage::core;
@@ -26,27 +27,49 @@ struct Case {
     std::unique_ptr<ArcCosts> costs;
 };
 
-std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 40.0, 1})
+/// A storm on the route: Beaufort 2 with a bump to 9 a degree or so wide
+/// around a longitude that starts at 150° E and moves east at 0.25° an hour,
+/// slower than a ship sailing east (about 0.4° an hour here), so a ship
+/// that is at a place earlier can meet worse weather there.
+class StormEnvironment : public Environment {
+public:
+    Conditions at(const LatLon& p, double time_s) const override
+    {
+        const double centre = 150.0 + 0.25 * time_s / 3600.0;
+        const double d = (p.lon_deg - centre) / 1.0;
+        Conditions c;
+        c.beaufort = 2.0 + 7.0 * std::exp(-d * d);
+        return c;
+    }
+    bool timeDependent() const override { return true; }
+    std::string describe() const override { return "a storm moving east"; }
+};
+
+std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 40.0, 1}, EnvironmentPtr env = nullptr)
 {
     auto c = std::make_unique<Case>();
     c->voyage.departure = {"A", {34.8, 140.2}};
     c->voyage.arrival = {"B", {40.0, 160.0}};
     c->voyage.grid = grid;
     c->voyage.timeLimit_h = timeLimit_h;
-    c->env = std::make_shared<PaperEnvironment>(PaperEnvironment::Settings{});
+    c->env = env ? env : std::make_shared<PaperEnvironment>(PaperEnvironment::Settings{});
     c->grid = std::make_unique<RouteGrid>(c->voyage.departure.position, c->voyage.arrival.position, c->voyage.grid);
     c->graph = std::make_unique<RouteGraph>(*c->grid, 1);
     c->legs = std::make_unique<LegModel>(c->voyage.legModelSettings(), c->env);
     c->rpm = {66.0, 72.0, 78.0, 84.0};
     const auto* legs = c->legs.get();
     const auto levels = c->rpm;
+    std::vector<double> boundTimes;
+    for (double t_h = 0.0; t_h <= timeLimit_h; t_h += 1.0)
+        boundTimes.push_back(t_h * 3600.0);
     c->costs = std::make_unique<ArcCosts>(*c->graph, 4, [legs, levels](const LegGeometry& g, int o, double t) {
         return legs->atRps(g, levels[static_cast<size_t>(o)] / 60.0, t);
-    }, false);
+    }, c->env->timeDependent(), boundTimes);
     return c;
 }
 
 // Every path and every rpm per leg: 5 stages, 5 nodes a side, 4 levels.
+// Each leg is costed at the time the ship starts it.
 double bruteForce(const ArcCosts& c, double T)
 {
     const RouteGraph& g = c.graph();
@@ -59,9 +82,11 @@ double bruteForce(const ArcCosts& c, double T)
             return;
         }
         for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
-            for (int o = 0; o < c.options(); ++o)
-                if (c.tableTime_s(e, o) < kInfinity)
-                    go(g.edge(e).to, t + c.tableTime_s(e, o), f + c.tableFuel_kg(e, o));
+            for (int o = 0; o < c.options(); ++o) {
+                double dt = 0.0, df = 0.0;
+                if (c.evaluate(e, o, t, dt, df))
+                    go(g.edge(e).to, t + dt, f + df);
+            }
     };
     go(g.source(), 0.0, 0.0);
     return best;
@@ -217,6 +242,51 @@ TEST(ExactSearch, CoarseBucketsStillBoundTightlyOnALongVoyage)
     // The drift the value corrects is real: λ × 60 stages × 0.25 h is more
     // than a tenth of the fuel.
     EXPECT_GT(b.lambda * 60 * 900.0, 0.1 * truth.fuel_kg);
+}
+
+// On a sea that changes in time the lower mode costs a merged label's legs
+// over the span of times its paths are at the node; it still bounds the
+// brute-force optimum (each leg costed when it is sailed) at every bucket
+// width, and the upper mode's route is a real one that meets the limit.
+// Costing a merged label at its earliest time only, as before, gave a
+// "bound" 1.8 % above this optimum (180.1 t against 176.9 t) at coarse buckets.
+TEST(ExactSearch, OnASeaThatChangesInTimeTheBucketsStillBracketBruteForce)
+{
+    const auto storm = std::make_shared<StormEnvironment>();
+    auto c = smallCase(200.0, {5, 2, 40.0, 1}, storm);
+    ASSERT_TRUE(c->costs->timeDependent());
+    const double least = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    for (double factor : {1.05, 1.2, 1.5}) {
+        const double T = factor * least;
+        const double truth = bruteForce(*c->costs, T);
+        ASSERT_LT(truth, kInfinity);
+        const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+        EXPECT_LE(b.lowerBound_kg, truth * (1.0 + 1e-12));
+        for (double resolution_s : {14400.0, 7200.0, 3600.0, 1800.0, 360.0}) {
+            SCOPED_TRACE("limit " + std::to_string(factor) + " x the least time, buckets of " +
+                         std::to_string(resolution_s) + " s");
+            BucketSearchOptions o;
+            o.timeLimit_s = T;
+            o.resolution_s = resolution_s;
+            o.bound = &b;
+            const BucketSearchResult upper = bucketSearch(*c->costs, o);
+            o.lowerBound = true;
+            const BucketSearchResult lower = bucketSearch(*c->costs, o);
+            ASSERT_TRUE(upper.found);
+            ASSERT_TRUE(lower.found);
+            EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
+            EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
+            double t = 0.0, f = 0.0;
+            for (const auto& s : upper.path) {
+                double dt = 0.0, df = 0.0;
+                ASSERT_TRUE(c->costs->evaluate(s.edge, s.option, t, dt, df));
+                t += dt;
+                f += df;
+            }
+            EXPECT_NEAR(f, upper.fuel_kg, 1e-6);
+            EXPECT_LE(t, T * (1.0 + 1e-12));
+        }
+    }
 }
 
 TEST(ExactSearch, ALimitBelowTheLeastTimeIsInfeasible)
