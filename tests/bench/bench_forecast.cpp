@@ -4,6 +4,7 @@
 //   build/tests/bench/bench_forecast --benchmark_repetitions=3
 //   /usr/bin/time -v build/tests/bench/bench_forecast --benchmark_repetitions=3
 //   BENCH_SEARCH=astar build/tests/bench/bench_forecast   (the voyage's "search" for comparison)
+//   build/tests/bench/bench_forecast --benchmark_filter='Stages|Lateral|Rpm' --benchmark_format=json | python3 tests/bench/fit_growth.py
 #include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+
+#include <sys/resource.h>
 
 using namespace passage::core;
 using passage::test::SyntheticGrid;
@@ -53,12 +56,21 @@ const std::vector<std::string>& forecastFiles()
     return files;
 }
 
-Voyage forecastVoyage()
+struct ForecastGrid {
+    int stages = 80;
+    int lateralNodes = 21;
+    double spacing_nm = 30.0;
+    int maxStep = 2;
+    double rpmStep = 0.5;
+};
+
+Voyage forecastVoyage(const ForecastGrid& grid = {})
 {
     nlohmann::json doc = voyagePresetJson("paper");
     doc["strategies"] = {"variable-rpm"};
-    doc["grid"] = {{"stages", 80}, {"lateral_nodes", 21}, {"lateral_spacing_nm", 30.0}, {"max_lateral_step", 2}};
-    doc["rpm"] = {{"min", 65.0}, {"max", 90.0}, {"step", 0.5}};
+    doc["grid"] = {{"stages", grid.stages}, {"lateral_nodes", grid.lateralNodes}, {"lateral_spacing_nm", grid.spacing_nm},
+                   {"max_lateral_step", grid.maxStep}};
+    doc["rpm"] = {{"min", 65.0}, {"max", 90.0}, {"step", grid.rpmStep}};
     doc["environment"] = {{"source", "files"}, {"files", forecastFiles()}, {"bn_from", "wind"}};
     doc["speed_loss"]["weather_direction"] = "data";
     doc["departure_time"] = "2026-06-01T00:00:00Z";
@@ -93,5 +105,66 @@ static void BM_ForecastVariableRpm(benchmark::State& state)
     state.counters["expanded"] = expanded;
 }
 BENCHMARK(BM_ForecastVariableRpm)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+namespace {
+
+double peakMemory_MB()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+/// One plan of the forecast voyage on `grid`, with the counters of bench_plan
+/// (edges × options for tests/bench/fit_growth.py, the gap, peak memory).
+void runForecastGrid(benchmark::State& state, const ForecastGrid& grid)
+{
+    const Voyage v = forecastVoyage(grid);
+    double gap_pct = 0.0, size = 0.0, fuel_t = 0.0;
+    for (auto _ : state) {
+        const Planner planner(v);
+        const Plan p = planner.run();
+        const StrategyResult* r = p.find("variable-rpm");
+        if (!r || !r->feasible) {
+            state.SkipWithError(r ? r->infeasibleReason.c_str() : "no variable-rpm result");
+            return;
+        }
+        gap_pct = r->gap_pct;
+        fuel_t = r->fuel_t;
+        size = static_cast<double>(planner.passage()->routeGraph().edgeCount()) *
+               static_cast<double>(planner.voyage().rpm.levels().size());
+        benchmark::DoNotOptimize(p.results.data());
+    }
+    state.counters["edges_x_options"] = size;
+    state.counters["gap_pct"] = gap_pct;
+    state.counters["fuel_t"] = fuel_t;
+    state.counters["peak_MB"] = peakMemory_MB();
+}
+
+} // namespace
+
+// bench_plan's growth matrix on the 10-day forecast (variable rpm; the
+// corridor kept at ±630 nm as in the run above): stages, then lateral nodes
+// a side × the largest step at 80 stages, then rpm steps 0.5 and 0.1.
+static void BM_ForecastStages(benchmark::State& state)
+{
+    runForecastGrid(state, {static_cast<int>(state.range(0))});
+}
+BENCHMARK(BM_ForecastStages)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+static void BM_ForecastLateralAndStep(benchmark::State& state)
+{
+    const int n = static_cast<int>(state.range(0));
+    runForecastGrid(state, {80, n, 630.0 / n, static_cast<int>(state.range(1))});
+}
+BENCHMARK(BM_ForecastLateralAndStep)->ArgsProduct({{10, 20, 40}, {2, 4, 6}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+static void BM_ForecastRpmStep(benchmark::State& state)
+{
+    ForecastGrid grid;
+    grid.rpmStep = static_cast<double>(state.range(0)) / 10.0;
+    runForecastGrid(state, grid);
+}
+BENCHMARK(BM_ForecastRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();
