@@ -175,17 +175,28 @@ private:
 
     /// Lower-bound mode on a sea that changes in time, for a label whose
     /// paths span more than an instant: costs the edge again at the span's
-    /// end into latestTime_s_, and takes the less fuel of the two into the
-    /// dynamic fuel row (the time row keeps the start's). False when there is
-    /// no span to cost.
+    /// end into latestTime_s_ and latestFuel_kg_. False when there is no span
+    /// to cost.
     bool lowerSpan(const Label& from, int e)
     {
         if (!spans() || from.latest_s <= from.time_s)
             return false;
         costs_.evaluateAll(e, from.latest_s, latestTime_s_.data(), latestFuel_kg_.data());
-        for (size_t k = 0; k < dynamicFuel_kg_.size(); ++k)
-            dynamicFuel_kg_[k] = std::min(dynamicFuel_kg_[k], latestFuel_kg_[k]);
         return true;
+    }
+
+    /// One option of an edge as a lower-bound label spanning two departure
+    /// times sees it: the least time, the least fuel and the least
+    /// fuel + λ·time of the two ends, and the most time (for the span).
+    struct SpanCost {
+        double leastTime_s, leastFuel_kg, leastValue, mostTime_s;
+    };
+    SpanCost spanCost(double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
+    {
+        auto valueOf = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + lambda_ * t; };
+        auto finite = [](double t) { return t == kInfinity ? 0.0 : t; };
+        return {std::min(time0_s, time1_s), std::min(fuel0_kg, fuel1_kg),
+                std::min(valueOf(time0_s, fuel0_kg), valueOf(time1_s, fuel1_kg)), std::max(finite(time0_s), finite(time1_s))};
     }
 
     void expandEdge(int id, const Label& from, int e)
@@ -219,17 +230,18 @@ private:
             timeRow = dynamicTime_s_.data();
             fuelRow = dynamicFuel_kg_.data();
         }
-        const double* latestTimeRow = lowerSpan(from, e) ? latestTime_s_.data() : timeRow;
+        const bool span = lowerSpan(from, e);
+        const double* latestTimeRow = span ? latestTime_s_.data() : timeRow;
+        const double* latestFuelRow = span ? latestFuel_kg_.data() : fuelRow;
         for (int k = 0; k < costs_.options(); ++k) {
             if (timeRow[k] == kInfinity && latestTimeRow[k] == kInfinity)
                 continue;
             ++result_.relaxations;
-            const double dt = std::min(timeRow[k], latestTimeRow[k]);
-            const double t = from.time_s + dt;
-            const double f = from.fuel_kg + fuelRow[k];
-            const double value = valueOf(dt, fuelRow[k]);
-            const double latest = std::max(t, from.latest_s + std::max(timeRow[k] == kInfinity ? 0.0 : timeRow[k],
-                                                                       latestTimeRow[k] == kInfinity ? 0.0 : latestTimeRow[k]));
+            const SpanCost c = spanCost(timeRow[k], fuelRow[k], latestTimeRow[k], latestFuelRow[k]);
+            const double t = from.time_s + c.leastTime_s;
+            const double f = from.fuel_kg + c.leastFuel_kg;
+            const double value = o_.lowerBound ? from.value + c.leastValue : f + lambda_ * t;
+            const double latest = std::max(t, from.latest_s + c.mostTime_s);
             if (!passes(t, f, value) || !worthOffering(w, t, f, value, latest))
                 continue;
             offer(w, {t, f, id, e, k, value, latest});
