@@ -1,5 +1,7 @@
 #pragma once
 
+#include "util/CoordinateText.h"
+
 #include <QLineEdit>
 #include <QString>
 
@@ -15,6 +17,10 @@ class NumberField : public QLineEdit {
 public:
     NumberField(QString what, QString unit, double min, double max, int decimals, QWidget* parent = nullptr);
 
+    /// Makes the field a latitude or longitude: shown with its hemisphere
+    /// ("146.17° W") and read as a chart writes it (core::parseCoordinate:
+    /// "146°10.2′ W", "146.17 W", "-146.17").
+    void setCoordinateAxis(core::CoordinateAxis axis);
     void setValue(double value);
     /// An optional field may be left empty: then value() is nothing and
     /// there is no problem (a limit that is not set).
@@ -42,6 +48,9 @@ private:
     int decimals_;
     QString error_;
     bool optional_ = false;
+    std::optional<core::CoordinateAxis> axis_;
+    /// The number the text names (plain, or a coordinate), or why not.
+    std::optional<double> parse(const QString& text, QString* why) const;
 };
 
 } // namespace passage::ui

@@ -76,19 +76,19 @@ PositionEditor::PositionEditor(const QString& what, const core::PortList& ports,
     portBox_->setCompleter(completer_);
     lat_ = new NumberField(what + QStringLiteral(" latitude"), QStringLiteral("° N"), -90.0, 90.0, 4, this);
     lon_ = new NumberField(what + QStringLiteral(" longitude"), QStringLiteral("° E"), -180.0, 180.0, 4, this);
-    lat_->setMaximumWidth(86);
-    lon_->setMaximumWidth(86);
+    lat_->setCoordinateAxis(core::CoordinateAxis::Latitude);
+    lon_->setCoordinateAxis(core::CoordinateAxis::Longitude);
+    lat_->setMaximumWidth(112);
+    lon_->setMaximumWidth(112);
     pick_ = new QToolButton(this);
     pick_->setText(QStringLiteral("Pick"));
     pick_->setCheckable(true);
     pick_->setToolTip(QStringLiteral("Click on the map to set the %1").arg(what.toLower()));
-    grid->addWidget(portBox_, 0, 0, 1, 5);
+    grid->addWidget(portBox_, 0, 0, 1, 3);
     grid->addWidget(lat_, 1, 0);
-    grid->addWidget(new QLabel(QStringLiteral("° N"), this), 1, 1);
-    grid->addWidget(lon_, 1, 2);
-    grid->addWidget(new QLabel(QStringLiteral("° E"), this), 1, 3);
-    grid->addWidget(pick_, 1, 4);
-    grid->setColumnStretch(4, 1);
+    grid->addWidget(lon_, 1, 1);
+    grid->addWidget(pick_, 1, 2);
+    grid->setColumnStretch(2, 1);
 
     connect(portBox_, &QComboBox::activated, this, &PositionEditor::onPortChosen);
     connect(portBox_->lineEdit(), &QLineEdit::textEdited, this, &PositionEditor::offerPortsFor);
