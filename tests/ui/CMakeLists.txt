@@ -11,6 +11,12 @@ passage_add_test(NAME test_ui_window
           window/test_sea_route_panel.cpp
           ${PASSAGE_SYNTHETIC_FORECAST} ${PASSAGE_QT_TEST_MAIN}
   LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
+passage_add_test(NAME test_ui_window_states
+  SOURCES window/test_window_states.cpp ${PASSAGE_SYNTHETIC_FORECAST} ${PASSAGE_QT_TEST_MAIN}
+  LIBS passage_ui Qt6::Test GDAL::GDAL GUI)
+passage_add_test(NAME test_ui_window_layout
+  SOURCES window/test_window_layout.cpp ${CMAKE_SOURCE_DIR}/tests/support/RenderChecker.cpp ${PASSAGE_QT_TEST_MAIN}
+  LIBS passage_ui Qt6::Test GUI)
 passage_add_test(NAME test_ui_panels
   SOURCES panels/test_eta_chart.cpp ${PASSAGE_QT_TEST_MAIN}
   LIBS passage_ui Qt6::Test GUI)

@@ -294,9 +294,14 @@ std::optional<StrokeEntry> closedLegsEntry(const MapScene& scene, std::size_t cl
                        MapStyle::closedLeg(), false};
 }
 
-LegendContent legendContent(const MapScene& scene, std::size_t closedLegs, const QFontMetricsF& fm)
+LegendContent legendContent(const MapScene& scene, std::size_t closedLegs, const QFontMetricsF& fm,
+                            MapLegend::Fit fit = MapLegend::Fit::Full)
 {
     LegendContent c;
+    if (fit == MapLegend::Fit::Collapsed) {
+        c.weather = {QStringLiteral("Legend hidden: it would cover the voyage")};
+        return c;
+    }
     c.strokes = routeEntries(scene);
     for (StrokeEntry& e : seaRouteEntries(scene, fm))
         c.strokes.push_back(std::move(e));
@@ -308,6 +313,11 @@ LegendContent legendContent(const MapScene& scene, std::size_t closedLegs, const
     const bool shipsAtTime = scene.layers.shipPositions && scene.plan && scene.environmentTime_s > 0.0;
     if (c.showBeaufort || c.showCurrent || shipsAtTime)
         c.weather = MapLegend::weatherLines(scene);
+    if (fit == MapLegend::Fit::Compact) {
+        c.showCurrent = false;
+        if (c.weather.size() > 1)
+            c.weather = c.weather.mid(0, 1);
+    }
     for (QString& w : c.weather)
         w = fm.elidedText(w, Qt::ElideMiddle, kMaxWeatherWidth_px);
     return c;
@@ -435,16 +445,94 @@ void paintLegendBox(QPainter& p, const QRectF& box, const LegendContent& c, cons
 
 } // namespace
 
-QRectF MapLegend::boxRect(const MapScene& scene, std::size_t closedLegs)
+namespace {
+
+constexpr double kLegendMargin_px = 8.0;
+
+QSizeF legendBoxSize(const MapScene& scene, std::size_t closedLegs, MapLegend::Fit fit)
+{
+    const QFontMetricsF fm(mapFont(11, false));
+    return legendSize(legendContent(scene, closedLegs, fm, fit), fm, QFontMetricsF(mapFont(11, true)));
+}
+
+/// The legend's box in each corner, in order of preference: bottom left
+/// (where the whole-voyage view leaves room), bottom right, top left, top
+/// right; the top ones below the graticule labels and the stale notice.
+std::array<QRectF, 4> cornerBoxes(const QSizeF& screen, const QSizeF& legend)
+{
+    const double m = kLegendMargin_px;
+    const double top = 40.0;
+    const double left = m, right = screen.width() - legend.width() - m;
+    const double bottom = screen.height() - legend.height() - m;
+    return {QRectF(QPointF(left, bottom), legend), QRectF(QPointF(right, bottom), legend),
+            QRectF(QPointF(left, top), legend), QRectF(QPointF(right, top), legend)};
+}
+
+/// How many points and line samples of `shown` the box covers.
+int coveredCount(const QRectF& box, const std::vector<QPolygonF>& shown, double margin_px)
+{
+    const QRectF grown = box.adjusted(-margin_px, -margin_px, margin_px, margin_px);
+    int n = 0;
+    for (const QPolygonF& line : shown) {
+        if (line.size() == 1) {
+            n += grown.contains(line.front()) ? 1 : 0;
+            continue;
+        }
+        for (qsizetype i = 0; i + 1 < line.size(); ++i) {
+            const QPointF a = line[i], b = line[i + 1];
+            const int steps = std::max(1, int(std::ceil(std::hypot(b.x() - a.x(), b.y() - a.y()) / 3.0)));
+            for (int k = 0; k <= steps; ++k)
+                if (grown.contains(a + (b - a) * (double(k) / steps))) {
+                    ++n;
+                    break;
+                }
+        }
+    }
+    return n;
+}
+
+} // namespace
+
+bool MapLegend::covers(const QRectF& box, const std::vector<QPolygonF>& shown, double margin_px)
+{
+    return coveredCount(box, shown, margin_px) > 0;
+}
+
+QRectF MapLegend::framingRect(const MapScene& scene)
 {
     if (!scene.layers.legend)
         return {};
-    const QFontMetricsF fm(mapFont(11, false));
-    const QSizeF legend = legendSize(legendContent(scene, closedLegs, fm), fm, QFontMetricsF(mapFont(11, true)));
+    const QSizeF legend = legendBoxSize(scene, 0, Fit::Full);
     if (legend.height() < 20.0)
         return {};
-    const QSizeF size = QSizeF(scene.viewport.size());
-    return QRectF(QPointF(8.0, size.height() - legend.height() - 8.0), legend);
+    return cornerBoxes(QSizeF(scene.viewport.size()), legend)[0];
+}
+
+MapLegend::Placement MapLegend::placement(const MapScene& scene, std::size_t closedLegs)
+{
+    if (!scene.layers.legend)
+        return {};
+    const QSizeF screen = QSizeF(scene.viewport.size());
+    const std::vector<QPolygonF> shown = MapRenderer::voyageOnScreen(scene);
+    for (Fit fit : {Fit::Full, Fit::Compact}) {
+        const QSizeF legend = legendBoxSize(scene, closedLegs, fit);
+        if (legend.height() < 20.0)
+            return {};
+        // On a small map (a laptop's) the full legend would take half of it.
+        const bool tooBig = fit == Fit::Full && (legend.height() > 0.45 * screen.height()
+                                                 || legend.width() > 0.45 * screen.width());
+        if (tooBig || legend.width() > screen.width() - 2 * kLegendMargin_px || legend.height() > screen.height() - 48.0)
+            continue;
+        for (const QRectF& box : cornerBoxes(screen, legend))
+            if (!covers(box, shown))
+                return {box, fit};
+    }
+    const std::array<QRectF, 4> tabs = cornerBoxes(screen, legendBoxSize(scene, closedLegs, Fit::Collapsed));
+    const QRectF* least = &tabs[0];
+    for (const QRectF& tab : tabs)
+        if (coveredCount(tab, shown, 6.0) < coveredCount(*least, shown, 6.0))
+            least = &tab;
+    return {*least, Fit::Collapsed};
 }
 
 QStringList MapLegend::lineLabels(const MapScene& scene, std::size_t closedLegs)
@@ -460,10 +548,9 @@ void MapLegend::paint(QPainter& p, const MapScene& scene, std::size_t closedLegs
     const QFont font = mapFont(11, false);
     const QFont bold = mapFont(11, true);
     const QFontMetricsF fm(font);
-    const LegendContent content = legendContent(scene, closedLegs, fm);
-    const QRectF box = boxRect(scene, closedLegs);
-    if (!box.isEmpty())
-        paintLegendBox(p, box, content, font, bold);
+    const Placement placed = placement(scene, closedLegs);
+    if (!placed.box.isEmpty())
+        paintLegendBox(p, placed.box, legendContent(scene, closedLegs, fm, placed.fit), font, bold);
 
     const QSizeF size = QSizeF(scene.viewport.size());
     if (scene.stale && scene.plan)

@@ -3,12 +3,14 @@
 #include "map/MapScene.h"
 
 #include <QPainter>
+#include <QPolygonF>
 #include <QString>
 #include <QStringList>
 
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace passage::ui {
 
@@ -22,9 +24,31 @@ public:
     /// (MapRenderer::closedLegs), counted in the legend when limits are set.
     static void paint(QPainter& p, const MapScene& scene, std::size_t closedLegs);
     static void paintGraticuleLabels(QPainter& p, const MapScene& scene);
-    /// Where paint() puts the legend box (bottom left), on the screen of
-    /// scene.viewport; empty when the legend is off or has nothing to say.
-    static QRectF boxRect(const MapScene& scene, std::size_t closedLegs);
+    /// How the legend fits beside the voyage.
+    enum class Fit {
+        Full,       ///< everything: weather lines, scales, every line entry
+        Compact,    ///< the first weather line, the Beaufort scale and the line entries
+        Collapsed,  ///< a one-line tab; the Layers panel's Legend shows it again
+    };
+    struct Placement {
+        QRectF box;   ///< empty when the legend is off or has nothing to say
+        Fit fit = Fit::Full;
+    };
+    /// Where paint() puts the legend, on the screen of scene.viewport: the
+    /// first corner (bottom left, bottom right, top left, top right) where
+    /// the full legend covers nothing of MapRenderer::voyageOnScreen (the
+    /// ports with a margin, the base route and the routes), else the first
+    /// where the compact one does, else the collapsed tab in the corner
+    /// that covers least. The full legend is not used when it would take
+    /// more than 45 % of the map's height or width (a laptop's map).
+    static Placement placement(const MapScene& scene, std::size_t closedLegs);
+    static QRectF boxRect(const MapScene& scene, std::size_t closedLegs) { return placement(scene, closedLegs).box; }
+    /// The full legend at the bottom left, whatever it covers: the box the
+    /// whole-voyage view is framed beside (MapRenderer::voyageView).
+    static QRectF framingRect(const MapScene& scene);
+    /// Whether `box` (grown by `margin_px`) covers a point or crosses a
+    /// line of `shown` (MapRenderer::voyageOnScreen).
+    static bool covers(const QRectF& box, const std::vector<QPolygonF>& shown, double margin_px = 6.0);
     /// The labels of the legend's line entries, top to bottom: the base
     /// route, the routes, the canals and closed areas, the closed legs.
     static QStringList lineLabels(const MapScene& scene, std::size_t closedLegs);

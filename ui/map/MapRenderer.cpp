@@ -226,18 +226,24 @@ void paintPolyline(QPainter& p, const MapViewport& vp, const std::vector<LatLon>
     });
 }
 
-void paintBaseRoute(QPainter& p, const MapScene& scene)
+/// The base route as drawn: its stage points (~110 nm apart) densified so
+/// the curve is smooth on screen, unwrapped round the central meridian.
+std::vector<LatLon> baseRouteDrawn(const MapScene& scene)
 {
     const std::vector<LatLon>& stages = scene.baseRoute;
-    if (stages.size() < 2)
-        return;
-    // Stage points are ~110 nm apart; densify so the curve is smooth on screen.
     std::vector<LatLon> dense;
     for (std::size_t i = 0; i + 1 < stages.size(); ++i) {
         const std::vector<LatLon> piece = core::geodesicLine(stages[i], stages[i + 1], 4);
         dense.insert(dense.end(), piece.begin(), i + 2 == stages.size() ? piece.end() : piece.end() - 1);
     }
-    const std::vector<LatLon> unwrapped = unwrapPath(dense, scene.viewport.centralMeridian_deg());
+    return unwrapPath(dense, scene.viewport.centralMeridian_deg());
+}
+
+void paintBaseRoute(QPainter& p, const MapScene& scene)
+{
+    if (scene.baseRoute.size() < 2)
+        return;
+    const std::vector<LatLon> unwrapped = baseRouteDrawn(scene);
     QPen casing(QColor(255, 255, 255, 200), 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
     QPen pen(MapStyle::baseRoute(), 2.2, Qt::CustomDashLine, Qt::FlatCap, Qt::RoundJoin);
     pen.setDashPattern({4.0, 2.5});
@@ -741,12 +747,25 @@ std::vector<std::vector<LatLon>> voyagePaths(const MapScene& scene)
 
 } // namespace
 
+std::vector<QPolygonF> MapRenderer::voyageOnScreen(const MapScene& scene)
+{
+    const MapViewport& vp = scene.viewport;
+    std::vector<QPolygonF> shown;
+    shown.push_back(QPolygonF({vp.toScreen(scene.departure.position)}));
+    shown.push_back(QPolygonF({vp.toScreen(scene.arrival.position)}));
+    if (scene.layers.baseRoute && scene.baseRoute.size() >= 2)
+        shown.push_back(screenPolyline(vp, baseRouteDrawn(scene), 0.0));
+    for (DrawnRoute& r : drawnRoutes(scene))
+        shown.push_back(std::move(r.screen));
+    return shown;
+}
+
 MapViewport MapRenderer::voyageView(const MapScene& scene)
 {
     const std::vector<std::vector<LatLon>> paths = voyagePaths(scene);
     const QSize size = scene.viewport.size();
     const ProjectionKind kind = scene.viewport.projectionKind();
-    const QRectF legend = MapLegend::boxRect(scene, 0);
+    const QRectF legend = MapLegend::framingRect(scene);
     if (legend.isEmpty())
         return MapViewport::fitVoyage(paths, size, kind);
     const double gap = 4.0;
@@ -788,7 +807,7 @@ bool MapRenderer::paint(QPainter& p, const MapScene& scene, const std::atomic<bo
         return false;
     }
     if (scene.layers.land && scene.land) {
-        QPen coast(MapStyle::coast(), 0.8);
+        QPen coast(MapStyle::coast(), 1.0);
         coast.setCosmetic(true);
         fillLand(p, scene, MapStyle::land(), coast);
     }

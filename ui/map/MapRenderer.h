@@ -77,6 +77,12 @@ public:
     /// whichever shows it larger, so the legend covers none of it.
     static MapViewport voyageView(const MapScene& scene);
 
+    /// What of the voyage is on the screen of scene.viewport, as the map
+    /// draws it (the world copy at offset 0): the departure and the arrival
+    /// (one point each, first and second), the base route and every route
+    /// drawn. The legend is placed so it covers none of it.
+    static std::vector<QPolygonF> voyageOnScreen(const MapScene& scene);
+
     /// The legs of the scene's limit graph that its limits close at the
     /// time shown, judged by core (plan/DerivedResults closedLegs); after a
     /// run the graph is the one the plan was solved on, so the map draws

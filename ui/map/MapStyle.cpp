@@ -43,8 +43,10 @@ QColor seaUnderBeaufort(double beaufort)
 }
 
 QColor sea() { return QColor(0xd6, 0xe6, 0xf2); }
-QColor land() { return QColor(0xe4, 0xdc, 0xc8); }
-QColor coast() { return QColor(0x8c, 0x80, 0x6a); }
+// Land darker and greyer than any Beaufort tint over the sea (BN 0–1 are
+// near white, BN 4–5 pale yellow), so it is told apart at a glance.
+QColor land() { return QColor(0xc4, 0xb8, 0x9c); }
+QColor coast() { return QColor(0x5e, 0x52, 0x3c); }
 QColor graticule() { return QColor(0x55, 0x66, 0x77, 110); }
 QColor baseRoute() { return QColor(0xe0, 0x10, 0x10); }
 QColor canalOpen() { return QColor(0x14, 0x2d, 0x6e); }

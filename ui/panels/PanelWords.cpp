@@ -15,6 +15,8 @@ const std::vector<PanelField>& panelFields()
     // label is a field, checkbox or list of the panel, in its box.
     static const std::vector<PanelField> fields = {
         {"time_limit_h", "Time limit", "Voyage"},
+        // The solver's reasons say "time limit 100.0 h cannot be met" in words.
+        {"time limit", "Time limit", "Voyage"},
         {"departure_time", "Departure", "Weather and limits"},
         {"speed_kn.min", "Speed min", "Speed and rpm"},
         {"speed_kn.max", "Speed max", "Speed and rpm"},

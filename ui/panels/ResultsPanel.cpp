@@ -7,6 +7,7 @@
 #include "util/NumberFormat.h"
 
 #include <QHeaderView>
+#include <QScrollArea>
 #include <QStyledItemDelegate>
 #include <QSignalBlocker>
 #include <QSplitter>
@@ -45,8 +46,12 @@ public:
     void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override
     {
         QStyledItemDelegate::initStyleOption(option, index);
-        if (index.data(kSpansRowRole).toBool())
+        if (index.data(kSpansRowRole).toBool()) {
+            // Two lines for the reason (its row is made that tall), elided
+            // in the middle only beyond them.
             option->textElideMode = Qt::ElideMiddle;
+            option->features |= QStyleOptionViewItem::WrapText;
+        }
     }
     QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override
     {
@@ -80,29 +85,62 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     stale_->setStyleSheet(QStringLiteral("background: #fff1c2; color: #7a4a00; padding: 3px; border: 1px solid #e0b040;"));
     stale_->setVisible(false);
     layout->addWidget(stale_);
+    failure_ = new QLabel;
+    failure_->setObjectName(QStringLiteral("failureBanner"));
+    failure_->setWordWrap(true);
+    failure_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    failure_->setStyleSheet(QStringLiteral("background: #fde2e2; color: #8a1010; padding: 3px; border: 1px solid #d08080;"));
+    failure_->setVisible(false);
+    layout->addWidget(failure_);
 
     comparison_ = new QTableWidget(0, ColumnCount);
     comparison_->setObjectName(QStringLiteral("comparisonTable"));
-    comparison_->setHorizontalHeaderLabels({QStringLiteral("Strategy"), QStringLiteral("Fuel (t)"),
-                                            QStringLiteral("CO₂ (t)"), QStringLiteral("ETA (h)"),
-                                            QStringLiteral("Rel. fuel (%)"), QStringLiteral("Speed or rpm"),
-                                            QStringLiteral("Distance (nm)")});
+    // Short headers with the unit, so the table fits a laptop's width; the
+    // tooltips say them in full.
+    comparison_->setHorizontalHeaderLabels({QStringLiteral("Strategy"), QStringLiteral("Fuel t"),
+                                            QStringLiteral("CO₂ t"), QStringLiteral("ETA h"),
+                                            QStringLiteral("Rel. %"), QStringLiteral("Speed/rpm"),
+                                            QStringLiteral("Dist. nm")});
+    const QStringList fullHeaders = {QStringLiteral("Strategy"), QStringLiteral("Fuel (t)"), QStringLiteral("CO₂ (t)"),
+                                     QStringLiteral("Estimated time of arrival, hours after departure"),
+                                     QStringLiteral("Relative fuel (%)"), QStringLiteral("Speed (kn) or rpm"),
+                                     QStringLiteral("Distance (nm)")};
+    for (int c = 0; c < ColumnCount; ++c)
+        comparison_->horizontalHeaderItem(c)->setToolTip(fullHeaders[c]);
     styleTable(comparison_);
     comparison_->setItemDelegate(new SpanningReasonDelegate(comparison_));
     // One line per row: a wrapped reason would show only its first line.
     comparison_->setWordWrap(false);
     comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    comparison_->horizontalHeader()->setStretchLastSection(false);
+    // The strategy names take what the numbers leave, elided when narrow.
+    comparison_->horizontalHeader()->setSectionResizeMode(Strategy, QHeaderView::Stretch);
+    comparison_->horizontalHeader()->setMinimumSectionSize(36);
+    comparison_->setTextElideMode(Qt::ElideRight);
+    comparison_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
 
     legs_ = new QTableWidget(0, 11);
     legs_->setObjectName(QStringLiteral("legTable"));
-    legs_->setHorizontalHeaderLabels({QStringLiteral("Leg"), QStringLiteral("From"), QStringLiteral("ETA (h)"),
-                                      QStringLiteral("rpm"), QStringLiteral("STW (kn)"), QStringLiteral("SOG (kn)"),
-                                      QStringLiteral("BN"), QStringLiteral("Hs (m)"), QStringLiteral("Weather (°)"),
-                                      QStringLiteral("Current (m/s)"), QStringLiteral("Fuel (t)")});
+    // Short headers with the unit, as in the comparison; tooltips in full.
+    legs_->setHorizontalHeaderLabels({QStringLiteral("Leg"), QStringLiteral("From"), QStringLiteral("ETA h"),
+                                      QStringLiteral("rpm"), QStringLiteral("STW kn"), QStringLiteral("SOG kn"),
+                                      QStringLiteral("BN"), QStringLiteral("Hs m"), QStringLiteral("Wx °"),
+                                      QStringLiteral("Cur m/s"), QStringLiteral("Fuel t")});
+    const QStringList legHeaders = {
+        QStringLiteral("Leg"), QStringLiteral("Position the leg starts from"),
+        QStringLiteral("Arrival at the leg's end, hours after departure"), QStringLiteral("Engine rpm"),
+        QStringLiteral("Speed through the water (kn)"), QStringLiteral("Speed over ground (kn)"),
+        QStringLiteral("Beaufort number"), QStringLiteral("Significant wave height (m)"),
+        QStringLiteral("Angle of the weather off the bow (°)"), QStringLiteral("Current speed (m/s)"),
+        QStringLiteral("Fuel on the leg (t)")};
+    for (int c = 0; c < legHeaders.size(); ++c)
+        legs_->horizontalHeaderItem(c)->setToolTip(legHeaders[c]);
     styleTable(legs_);
+    legs_->horizontalHeader()->setMinimumSectionSize(24);
     legs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    legs_->horizontalHeader()->setStretchLastSection(true);
+    // The position takes what the numbers leave, so every column is in view.
+    legs_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    legs_->horizontalHeader()->setStretchLastSection(false);
+    legs_->setTextElideMode(Qt::ElideMiddle);
 
     chart_ = new RouteChart;
     etaChart_ = new EtaChart;
@@ -113,7 +151,19 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     chartTabs_->addTab(etaChart_, QStringLiteral("Fuel against arrival time"));
     notes_ = new QLabel;
     notes_->setWordWrap(true);
+    notes_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     notes_->setStyleSheet(QStringLiteral("color: #444;"));
+    notes_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    notes_->setContentsMargins(0, 0, 0, 0);
+    // At most two lines high: long notes (a forecast's files, the land)
+    // scroll instead of squeezing the legs off a laptop's screen.
+    notesArea_ = new QScrollArea;
+    notesArea_->setObjectName(QStringLiteral("notesArea"));
+    notesArea_->setWidget(notes_);
+    notesArea_->setWidgetResizable(true);
+    notesArea_->setFrameShape(QFrame::NoFrame);
+    notesArea_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    notesArea_->setFixedHeight(0);
 
     auto* tables = new QSplitter(Qt::Vertical);
     tables->addWidget(comparison_);
@@ -123,14 +173,14 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(tables);
     split->addWidget(chartTabs_);
-    split->setStretchFactor(0, 2);
+    split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 1);
     // Room for the five strategies of the comparison at once; the legs scroll.
-    comparison_->setMinimumHeight(6 * 20 + 28);
+    comparison_->setMinimumHeight(kComparisonMinimumHeight_px);
     tables->setSizes({6 * 20 + 28, 200});
-    split->setSizes({760, 460});
+    split->setSizes({820, 400});
     layout->addWidget(split, 1);
-    layout->addWidget(notes_);
+    layout->addWidget(notesArea_);
 
     connect(comparison_, &QTableWidget::itemSelectionChanged, this, [this] {
         const auto rows = comparison_->selectionModel()->selectedRows();
@@ -233,14 +283,25 @@ void ResultsPanel::fillComparisonRow(int row, const core::StrategyResult& r)
         }
         comparison_->setItem(row, c, item);
     }
-    // The reason is read in the row itself, over the columns it has no numbers for.
+    // The reason is read in the row itself, over the columns it has no
+    // numbers for, on two lines.
     if (!r.feasible) {
         comparison_->item(row, Fuel)->setData(kSpansRowRole, true);
         comparison_->setSpan(row, Fuel, 1, ColumnCount - Fuel);
+        comparison_->setRowHeight(row, 2 * comparison_->fontMetrics().lineSpacing() + 6);
+    } else {
+        comparison_->setRowHeight(row, comparison_->verticalHeader()->defaultSectionSize());
     }
 }
 
-void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan)
+void ResultsPanel::showFailure(const QString& reason)
+{
+    failure_->setText(reason.isEmpty() ? QString() : QStringLiteral("The run failed: %1").arg(reason));
+    failure_->setToolTip(failure_->text());
+    failure_->setVisible(!reason.isEmpty());
+}
+
+void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan, const std::string& relativeFuelBaseline)
 {
     plan_ = std::move(plan);
     const QSignalBlocker block(comparison_);
@@ -248,28 +309,58 @@ void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan)
     comparison_->clearContents();
     comparison_->setRowCount(plan_ ? int(plan_->results.size()) : 0);
     const bool gcIsBase = !plan_ || plan_->baseRouteIsGreatCircle;
-    // Relative fuel is against the baseline at fixed rpm, whatever it sails.
+    // Relative fuel is against the baseline at fixed rpm when it was
+    // sailed, else against the row the window chose (PlanningState).
+    const std::string baseline = relativeFuelBaseline.empty()
+        ? std::string(core::strategyName(core::Strategy::GreatCircleFixedRpm)) : relativeFuelBaseline;
     comparison_->horizontalHeaderItem(RelativeFuel)
-        ->setToolTip(QStringLiteral("Fuel as a percentage of %1")
-                         .arg(MapStyle::strategyLabel(std::string(core::strategyName(core::Strategy::GreatCircleFixedRpm)),
-                                                      gcIsBase)));
+        ->setToolTip(QStringLiteral("Fuel as a percentage of %1").arg(MapStyle::strategyLabel(baseline, gcIsBase)));
     if (plan_) {
         for (std::size_t i = 0; i < plan_->results.size(); ++i)
             fillComparisonRow(int(i), plan_->results[i]);
+        fitComparisonHeight();
         QStringList notes;
         for (const std::string& n : plan_->notes)
             notes << inPanelWords(n, gcIsBase);
         notes_->setText(notes.join(QStringLiteral("  ·  ")));
+        fitNotesHeight();
         etaChart_->setResults(plan_->results, plan_->voyage.timeLimit_h, gcIsBase);
     } else {
         notes_->clear();
+        fitNotesHeight();
         etaChart_->clear();
     }
     selected_.clear();
     if (plan_)
         selectStrategy(preferredStrategy(*plan_));
-    else
+    // No route to show (every row infeasible, or no plan): the legs and
+    // the chart of the plan before must not stay.
+    if (selected_.empty()) {
+        comparison_->clearSelection();
         fillLegs();
+    }
+}
+
+void ResultsPanel::fitNotesHeight()
+{
+    const int lines = notes_->fontMetrics().lineSpacing();
+    const int content = notes_->text().isEmpty() ? 0 : notes_->heightForWidth(std::max(100, notesArea_->width() - 16));
+    notesArea_->setFixedHeight(std::min(content, 2 * lines));
+}
+
+void ResultsPanel::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    fitNotesHeight();
+}
+
+void ResultsPanel::fitComparisonHeight()
+{
+    // Every row in view, the taller reasons too (the legs table scrolls).
+    int rows = comparison_->horizontalHeader()->sizeHint().height() + 2 * comparison_->frameWidth() + 2;
+    for (int row = 0; row < comparison_->rowCount(); ++row)
+        rows += comparison_->rowHeight(row);
+    comparison_->setMinimumHeight(std::max(kComparisonMinimumHeight_px, rows));
 }
 
 void ResultsPanel::selectStrategy(const std::string& strategy)
@@ -299,7 +390,7 @@ void ResultsPanel::fillLegs()
             const core::Leg& leg = r->legs[i];
             const int row = int(i);
             legs_->setItem(row, 0, cell(QString::number(i + 1)));
-            legs_->setItem(row, 1, cell(formatPosition(leg.from), false));
+            legs_->setItem(row, 1, cell(formatPosition(leg.from).replace(QStringLiteral("  "), QStringLiteral(" ")), false));
             legs_->setItem(row, 2, cell(formatNumber(leg.start_h + leg.duration_h, 1)));
             legs_->setItem(row, 3, cell(formatNumber(leg.rpm, 1)));
             legs_->setItem(row, 4, cell(formatNumber(leg.stw_kn, 2)));

@@ -5,6 +5,7 @@
 #include "plan/Planner.h"
 
 #include <QLabel>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QWidget>
@@ -22,8 +23,12 @@ class ResultsPanel : public QWidget {
 public:
     explicit ResultsPanel(QWidget* parent = nullptr);
 
-    void setPlan(std::shared_ptr<const core::Plan> plan);
+    /// Shows a plan; relative fuel is against the row named
+    /// `relativeFuelBaseline` (the header's tooltip names it).
+    void setPlan(std::shared_ptr<const core::Plan> plan, const std::string& relativeFuelBaseline = {});
     void setStale(bool stale);
+    /// Says why the last run failed above the tables (hidden when empty).
+    void showFailure(const QString& reason);
     /// Selects a strategy's row (and shows its legs and chart).
     void selectStrategy(const std::string& strategy);
     /// The time bar moved: mark the leg the selected route's ship is on
@@ -38,6 +43,7 @@ public:
     /// The tabs holding chart() and etaChart().
     QTabWidget* chartTabs() const { return chartTabs_; }
     QLabel* staleBanner() const { return stale_; }
+    QLabel* failureBanner() const { return failure_; }
     /// The plan's notes under the tables (held forecasts, extrapolated curves, land).
     QLabel* notesLabel() const { return notes_; }
 
@@ -57,6 +63,12 @@ signals:
     void legActivated(double start_h);
 
 private:
+    /// Room for the five strategies of the comparison at once.
+    static constexpr int kComparisonMinimumHeight_px = 6 * 20 + 28;
+    void fitComparisonHeight();
+    /// The notes' height: their text's, at most two lines (then they scroll).
+    void fitNotesHeight();
+    void resizeEvent(QResizeEvent* event) override;
     void fillLegs();
     void fillComparisonRow(int row, const core::StrategyResult& result);
     double time_h_ = 0.0;
@@ -64,7 +76,9 @@ private:
     std::shared_ptr<const core::Plan> plan_;
     std::string selected_;
     QLabel* stale_;
+    QLabel* failure_;
     QLabel* notes_;
+    QScrollArea* notesArea_;
     QTableWidget* comparison_;
     QTableWidget* legs_;
     RouteChart* chart_;

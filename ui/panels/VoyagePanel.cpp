@@ -1,5 +1,7 @@
 #include "panels/VoyagePanel.h"
 
+#include "panels/TypedDateTimeEdit.h"
+
 #include "util/UtcTime.h"
 #include "geo/Geodesy.h"
 #include "map/MapStyle.h"
@@ -18,6 +20,48 @@
 namespace passage::ui {
 
 namespace {
+
+/// Whether two voyage documents say the same: numbers equal to a part in
+/// 10⁶ (the panel's fields round), the port names and the preset name aside.
+bool sameSettings(const nlohmann::json& a, const nlohmann::json& b)
+{
+    if (a.is_number() && b.is_number()) {
+        const double x = a.get<double>(), y = b.get<double>();
+        return std::abs(x - y) <= 1e-6 * std::max({1.0, std::abs(x), std::abs(y)});
+    }
+    if (a.is_object() && b.is_object()) {
+        const auto skipped = [](const std::string& key) { return key == "preset" || key == "name"; };
+        for (const auto& [key, value] : a.items())
+            if (!skipped(key) && (!b.contains(key) || !sameSettings(value, b.at(key))))
+                return false;
+        for (const auto& [key, value] : b.items())
+            if (!skipped(key) && !a.contains(key))
+                return false;
+        return true;
+    }
+    if (a.is_array() && b.is_array()) {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (!sameSettings(a[i], b[i]))
+                return false;
+        return true;
+    }
+    return a == b;
+}
+
+/// The presets as core reads them, once.
+const std::vector<std::pair<std::string, nlohmann::json>>& presetDocuments()
+{
+    static const std::vector<std::pair<std::string, nlohmann::json>> documents = [] {
+        std::vector<std::pair<std::string, nlohmann::json>> d;
+        for (const std::string& name : core::voyagePresetNames())
+            d.emplace_back(name, core::voyageToJson(core::voyageFromJson(core::voyagePresetJson(name), name)));
+        return d;
+    }();
+    return documents;
+}
+
 
 template <typename Enum>
 void selectData(QComboBox* box, Enum value)
@@ -154,7 +198,10 @@ QWidget* VoyagePanel::buildVoyageBox()
         preset_->addItem(QString::fromStdString(name));
     preset_->setToolTip(QStringLiteral("Start from a built-in voyage (model.md §10)"));
     form->addRow(QStringLiteral("Preset"), preset_);
-    connect(preset_, &QComboBox::activated, this, [this] { emit presetRequested(preset_->currentText()); });
+    connect(preset_, &QComboBox::activated, this, [this] {
+        if (preset_->currentText() != kCustomPreset)
+            emit presetRequested(preset_->currentText());
+    });
 
     departure_ = new PositionEditor(QStringLiteral("Departure"), ports_);
     arrival_ = new PositionEditor(QStringLiteral("Arrival"), ports_);
@@ -385,12 +432,14 @@ QWidget* VoyagePanel::buildWeatherBox()
     departureTimeSet_ = new QCheckBox;
     departureTimeSet_->setObjectName(QStringLiteral("departureTimeSet"));
     departureTimeSet_->setToolTip(QStringLiteral("Unticked: depart at the first time every forecast file holds"));
-    departureTime_ = new QDateTimeEdit;
+    departureTime_ = new TypedDateTimeEdit;
     departureTime_->setObjectName(QStringLiteral("departureTime"));
     departureTime_->setTimeSpec(Qt::UTC);
     departureTime_->setDisplayFormat(QStringLiteral("yyyy-MM-dd HH:mm"));
     departureTime_->setCalendarPopup(true);
     departureTime_->setAccessibleName(QStringLiteral("Departure time (UTC)"));
+    // A typed date is taken when it is complete (Enter or leaving the
+    // field), not keystroke by keystroke (TypedDateTimeEdit).
     h->addWidget(departureTimeSet_);
     h->addWidget(departureTime_, 1);
     h->addWidget(new QLabel(QStringLiteral("UTC")));
@@ -401,7 +450,7 @@ QWidget* VoyagePanel::buildWeatherBox()
             emit edited();
     });
     connect(departureTime_, &QDateTimeEdit::dateTimeChanged, this, [this] {
-        if (!loading_)
+        if (!loading_ && !showingImpliedDeparture_)
             emit edited();
     });
 
@@ -462,6 +511,73 @@ void VoyagePanel::addForecastFiles(const QStringList& paths)
     environmentSource_->setCurrentIndex(environmentSource_->findData(QStringLiteral("files")));
     followSourceWithDirection();
     updateEnvironmentControls();
+}
+
+VoyagePanel::ForecastState VoyagePanel::forecastState() const
+{
+    return {forecastFiles(), environmentSource_->currentIndex(), weatherDirection_->currentIndex()};
+}
+
+void VoyagePanel::setForecastState(const ForecastState& state)
+{
+    const QSignalBlocker blockSource(environmentSource_);
+    const QSignalBlocker blockDirection(weatherDirection_);
+    forecastFiles_->clear();
+    for (const QString& path : state.files) {
+        auto* item = new QListWidgetItem(QFileInfo(path).fileName(), forecastFiles_);
+        item->setData(Qt::UserRole, path);
+        item->setToolTip(QDir::toNativeSeparators(path));
+    }
+    environmentSource_->setCurrentIndex(state.sourceIndex);
+    weatherDirection_->setCurrentIndex(state.weatherDirectionIndex);
+    updateEnvironmentControls();
+}
+
+QString VoyagePanel::presetOf(const core::Voyage& v)
+{
+    const nlohmann::json doc = core::voyageToJson(v);
+    for (const auto& [name, preset] : presetDocuments())
+        if (sameSettings(doc, preset))
+            return QString::fromStdString(name);
+    return {};
+}
+
+void VoyagePanel::showPresetOf(const core::Voyage& v)
+{
+    const QString name = presetOf(v);
+    const int custom = preset_->findText(kCustomPreset);
+    const QSignalBlocker block(preset_);
+    if (!name.isEmpty()) {
+        preset_->setCurrentIndex(preset_->findText(name));
+        if (custom >= 0)
+            preset_->removeItem(custom);
+        return;
+    }
+    if (custom < 0)
+        preset_->addItem(kCustomPreset);
+    preset_->setCurrentIndex(preset_->findText(kCustomPreset));
+}
+
+void VoyagePanel::setDepartureWarning(const QString& why)
+{
+    departureTime_->setProperty("warning", why);
+    departureTime_->setStyleSheet(why.isEmpty() ? QString()
+                                                : QStringLiteral("QDateTimeEdit { background: #ffe9c2; border: 1px solid #c07000; }"));
+    departureTime_->setToolTip(why.isEmpty() ? QStringLiteral("Departure time, UTC") : why);
+}
+
+void VoyagePanel::showImpliedDeparture(std::optional<core::UtcSeconds> departure_utc)
+{
+    if (departureTimeSet_->isChecked())
+        return;
+    showingImpliedDeparture_ = true;
+    if (departure_utc) {
+        departureTime_->setDateTime(QDateTime::fromSecsSinceEpoch(*departure_utc, Qt::UTC));
+        departureTime_->setToolTip(QStringLiteral("Departing at the start of the forecast; tick to choose another time"));
+    } else {
+        departureTime_->setToolTip(QStringLiteral("No departure time: the field does not move with time"));
+    }
+    showingImpliedDeparture_ = false;
 }
 
 void VoyagePanel::setHoldForecast(bool hold)

@@ -63,6 +63,19 @@ public:
     QCheckBox* holdForecast() const { return holdForecast_; }
     /// ship.extrapolate: plan with rpm or speeds outside the ship's fitted ranges.
     QCheckBox* extrapolateShip() const { return extrapolate_; }
+    /// The preset `voyage` is, every setting alike (port names aside), or empty.
+    static QString presetOf(const core::Voyage& voyage);
+    /// Shows in the Preset box the preset the voyage is, or "custom" when
+    /// it is none of them; emits nothing.
+    void showPresetOf(const core::Voyage& voyage);
+    QComboBox* presetBox() const { return preset_; }
+    static inline const QString kCustomPreset = QStringLiteral("custom");
+    /// With the departure box unticked, shows the departure the run will
+    /// take (the forecast's start) in the departure field; emits nothing.
+    void showImpliedDeparture(std::optional<core::UtcSeconds> departure_utc);
+    /// Marks the departure time field (amber, `why` as its tooltip) as a
+    /// number that cannot be right; an empty `why` clears the mark.
+    void setDepartureWarning(const QString& why);
     /// Ticks (or clears) "Hold the forecast outside its valid times"; emits nothing.
     void setHoldForecast(bool hold);
     /// What the last voyage() accepted but the user should know: the ship's
@@ -75,6 +88,16 @@ public:
     /// listed is not added twice) and switches the environment to them.
     /// Emits nothing; the window checks the files before it calls this.
     void addForecastFiles(const QStringList& paths);
+    /// What addForecastFiles() changes, to put it back when the files
+    /// cannot be used and the voyage before was not valid either.
+    struct ForecastState {
+        QStringList files;
+        int sourceIndex = 0;
+        int weatherDirectionIndex = 0;
+    };
+    ForecastState forecastState() const;
+    /// Puts back a forecastState(); emits nothing.
+    void setForecastState(const ForecastState& state);
     /// Via-points and closed canals and straits (Voyage::via, seaRoute.closed).
     SeaRouteBox* seaRouteBox() const { return seaRoute_; }
     /// The strategy checkbox of a strategy name ("great-circle-fixed-rpm").
@@ -147,6 +170,7 @@ private:
     QProgressBar* progress_ = nullptr;
     QLabel* message_ = nullptr;
     bool loading_ = false;
+    bool showingImpliedDeparture_ = false;
     bool messageIsError_ = false;
 };
 

@@ -26,6 +26,7 @@
 #include <QStatusBar>
 #include <QDateTime>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -92,10 +93,14 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 
     cursorLabel_ = new QLabel(QStringLiteral("Move the pointer over the map"));
     cursorLabel_->setObjectName(QStringLiteral("cursorLabel"));
+    // A long read-out must not widen the window past a laptop's screen.
+    cursorLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     statusBar()->addWidget(cursorLabel_, 1);
 
     buildMenus();
-    QMenu* docks = menuBar()->addMenu(QStringLiteral("&Panels"));
+    // Before Help, which comes last.
+    auto* docks = new QMenu(QStringLiteral("&Panels"), this);
+    menuBar()->insertMenu(menuBar()->actions().last(), docks);
     docks->addAction(voyageDock->toggleViewAction());
     docks->addAction(layerDock->toggleViewAction());
     docks->addAction(resultsDock->toggleViewAction());
@@ -127,7 +132,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(voyagePanel_, &VoyagePanel::pickRequested, this, [this](bool departure) {
         pickTarget_ = departure ? 1 : 2;
         map_->setCursor(Qt::CrossCursor);
-        statusBar()->showMessage(
+        showStatus(
             QStringLiteral("Click on the map to set the %1").arg(departure ? QStringLiteral("departure") : QStringLiteral("arrival")));
     });
     connect(layers_, &LayerPanel::layersChanged, map_, &MapWidget::setLayers);
@@ -153,7 +158,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(job_, &OptimiseJob::evaluationFinished, this, &MainWindow::onRouteEvaluated);
     connect(job_, &OptimiseJob::workerStopped, this, [this](double latency_s) {
         if (!job_->isRunning())
-            statusBar()->showMessage(
+            showStatus(
                 QStringLiteral("Cancelled; the solver stopped %1 ms after Cancel").arg(latency_s * 1000.0, 0, 'f', 0),
                 10000);
     });
@@ -161,9 +166,9 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     QString landError;
     map_->setLand(LandGeometry::loadDefault(&landError, &landMask_));
     if (!landError.isEmpty())
-        statusBar()->showMessage(QStringLiteral("No land drawn: %1").arg(landError), 10000);
+        showStatus(QStringLiteral("No land drawn: %1").arg(landError), 10000);
     if (!portError.isEmpty())
-        statusBar()->showMessage(portError, 10000);
+        showStatus(portError, 10000);
 
     loadPreset(QStringLiteral("paper"));
     resize(1600, 1000);
@@ -268,6 +273,8 @@ QString MainWindow::updatePreview(const core::Voyage& v)
     };
     const bool portsMoved = !same(shown.departure.position, v.departure.position)
                             || !same(shown.arrival.position, v.arrival.position);
+    dropResultsForOtherEnds(v);
+    voyagePanel_->showPresetOf(v);
     map_->setEndpoints(v.departure, v.arrival);
     map_->setDepartureTime(v.departureTimeText());
     map_->setLimits(v.limits, v.environment.samplesPerLeg);
@@ -284,8 +291,12 @@ QString MainWindow::updatePreview(const core::Voyage& v)
             // Never show a field the voyage no longer asks for.
             state_.clearPreviewEnvironment();
             map_->setEnvironment(nullptr);
-            statusBar()->showMessage(QStringLiteral("Environment: %1").arg(environmentError), 10000);
+            showStatus(QStringLiteral("Environment: %1").arg(environmentError), 10000);
         }
+    }
+    if (!v.departureTime) {
+        const core::EnvironmentPtr& env = state_.previewEnvironment();
+        voyagePanel_->showImpliedDeparture(env ? env->departureTime_utc() : std::nullopt);
     }
     showPreviewGrid(v);
     // New ports: show the whole of the new voyage.
@@ -328,7 +339,7 @@ void MainWindow::showPreviewGrid(const core::Voyage& v)
         map_->setGrid(previewGrid_);
     } catch (const std::exception& e) {
         previewGrid_.reset();
-        statusBar()->showMessage(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
+        showStatus(QStringLiteral("Grid: %1").arg(QString::fromStdString(e.what())), 8000);
     }
 }
 
@@ -345,6 +356,7 @@ void MainWindow::showBaseRoute(const core::Plan* plan, const core::RouteGrid& gr
 
 void MainWindow::checkForecastCoverage(const core::Voyage& v)
 {
+    voyagePanel_->setDepartureWarning(QString());
     const auto& grid = map_->scene().grid;
     const core::EnvironmentPtr& env = state_.previewEnvironment();
     if (!env || !grid)
@@ -358,13 +370,36 @@ void MainWindow::checkForecastCoverage(const core::Voyage& v)
         voyagePanel_->showMessage(QStringLiteral("The forecast does not cover this voyage: %1%2")
                                       .arg(why, coverage.outsideValidTimes ? holdAdvice() : QString()),
                                   true);
-        statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(why), 10000);
+        showStatus(QStringLiteral("Forecast: %1").arg(why), 10000);
         return;
     }
     for (const std::string& note : coverage.notes)
         notices << QString::fromStdString(note);
+    const QString otherYear = forecastYearMismatch(v, *env);
+    voyagePanel_->setDepartureWarning(otherYear);
+    if (!otherYear.isEmpty())
+        notices.prepend(otherYear);
     if (!notices.isEmpty())
-        voyagePanel_->showMessage(notices.join(QLatin1Char('\n')), false);
+        voyagePanel_->showMessage(notices.join(QLatin1Char('\n')), !otherYear.isEmpty());
+}
+
+QString MainWindow::forecastYearMismatch(const core::Voyage& v, const core::Environment& env)
+{
+    const std::optional<core::ValidTimes> valid = env.validTimes();
+    if (!v.departureTime || !valid)
+        return {};
+    const auto year = [](core::UtcSeconds t) { return QDateTime::fromSecsSinceEpoch(t, Qt::UTC).date().year(); };
+    const int departure = year(v.departureTime->wholeSeconds());
+    if (departure >= year(valid->first_utc) && departure <= year(valid->last_utc))
+        return {};
+    const auto text = [](core::UtcSeconds t) {
+        return QDateTime::fromSecsSinceEpoch(t, Qt::UTC).toString(QStringLiteral("yyyy-MM-dd HH:mm"));
+    };
+    return QStringLiteral("Departure %1 UTC is in another year than the forecast (valid %2 to %3 UTC): the weather "
+                          "of %4 would be sailed in %5. Check Departure in the Weather and limits box")
+        .arg(text(v.departureTime->wholeSeconds()), text(valid->first_utc), text(valid->last_utc))
+        .arg(year(valid->first_utc))
+        .arg(departure);
 }
 
 QString MainWindow::holdAdvice() const
@@ -416,20 +451,23 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
             showError(title, QStringLiteral("%1: no such file; expected a GRIB or NetCDF forecast").arg(path));
             return false;
         }
+    // The panel composes the voyage with the files, as it will for the run;
+    // they are read (all together) before anything else changes, and the
+    // panel goes back to what it was when they cannot be used. The voyage
+    // before may lack only the files being added (an emptied Files list).
     QStringList problems;
     const auto v = voyagePanel_->voyage(&problems);
-    if (!v) {
+    const VoyagePanel::ForecastState before = voyagePanel_->forecastState();
+    voyagePanel_->addForecastFiles(paths);
+    std::optional<core::Voyage> now = voyagePanel_->voyage(&problems);
+    if (!now && !v) {
         // The forecast is read with the voyage's other settings (departure
         // time, BN source): they must be valid first.
+        voyagePanel_->setForecastState(before);
         showError(title, QStringLiteral("%1: not opened, the voyage is not valid:\n• %2")
                              .arg(paths.join(QStringLiteral(", ")), problems.join(QStringLiteral("\n• "))));
         return false;
     }
-    // The panel composes the voyage with the files, as it will for the run;
-    // they are read (all together) before anything else changes, and the
-    // panel goes back to what it was when they cannot be used.
-    voyagePanel_->addForecastFiles(paths);
-    std::optional<core::Voyage> now = voyagePanel_->voyage(&problems);
     core::EnvironmentPtr env;
     QString oneStep;
     try {
@@ -451,7 +489,10 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
             }
         }
     } catch (const std::exception& e) {
-        voyagePanel_->setVoyage(*v);
+        if (v)
+            voyagePanel_->setVoyage(*v);
+        else
+            voyagePanel_->setForecastState(before);
         const QString why = QString::fromStdString(e.what());
         bool named = false;
         for (const QString& path : paths)
@@ -468,7 +509,7 @@ bool MainWindow::openForecastFiles(const QStringList& paths)
                                   voyagePanel_->messageIsError());
     }
     setStale(state_.plan() != nullptr);
-    statusBar()->showMessage(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
+    showStatus(QStringLiteral("Forecast: %1").arg(QString::fromStdString(env->describe())), 10000);
     return true;
 }
 
@@ -545,7 +586,7 @@ void MainWindow::setStale(bool stale)
 bool MainWindow::startOptimisation()
 {
     if (job_->isRunning()) {
-        statusBar()->showMessage(QStringLiteral("An optimisation is already running"), 4000);
+        showStatus(QStringLiteral("An optimisation is already running"), 4000);
         return false;
     }
     QStringList problems;
@@ -558,7 +599,8 @@ bool MainWindow::startOptimisation()
     }
     voyagePanel_->showMessage(QString(), false);
     voyagePanel_->setRunning(true);
-    statusBar()->showMessage(QStringLiteral("Optimising %1 → %2…")
+    runVoyage_ = *v;
+    showStatus(QStringLiteral("Optimising %1 → %2…")
                                  .arg(QString::fromStdString(v->departure.name), QString::fromStdString(v->arrival.name)));
     job_->start(*v);
     emit optimisationStarted();
@@ -569,7 +611,7 @@ void MainWindow::cancelOptimisation()
 {
     if (job_->isRunning()) {
         job_->cancel();
-        statusBar()->showMessage(QStringLiteral("Cancelling…"));
+        showStatus(QStringLiteral("Cancelling…"));
     }
 }
 
@@ -578,17 +620,19 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     voyagePanel_->setRunning(false);
     if (out.cancelled) {
         voyagePanel_->setProgress(0.0, QStringLiteral("cancelled"));
-        statusBar()->showMessage(QStringLiteral("Cancelled"), 10000);
+        showStatus(QStringLiteral("Cancelled"), 10000);
         emit optimisationFinished(false);
         return;
     }
     if (!out.ok()) {
         voyagePanel_->setProgress(0.0, QStringLiteral("failed"));
+        showFailedRun(out.error);
         showError(QStringLiteral("Optimisation failed"), out.error);
         emit optimisationFinished(false);
         return;
     }
-    state_.setPlan(out.plan, out.planner);
+    state_.setPlan(out.plan, out.planner, runVoyage_);
+    results_->showFailure(QString());
     const core::Plan& plan = *state_.plan();
     const std::shared_ptr<const core::Planner>& planner = state_.planner();
     // The map shows what the run used: its environment and its grid (with
@@ -600,21 +644,80 @@ void MainWindow::onOptimised(const OptimiseOutcome& out)
     map_->setDepartureTime(plan.voyage.departureTimeText());
     map_->setLimits(plan.voyage.limits, plan.voyage.environment.samplesPerLeg);
     showPlan();
-    setStale(false);
+    // A voyage edited while the run went is not the one its results are for.
+    const auto now = voyagePanel_->voyage();
+    setStale(!now || !runVoyage_ || !PlanningState::sameVoyage(*now, *runVoyage_));
     // The whole of what came back: its base route, routes and corridor.
     map_->resetView();
     voyagePanel_->setProgress(1.0, QStringLiteral("done in %1 s").arg(out.elapsed_s, 0, 'f', 2));
-    statusBar()->showMessage(QStringLiteral("Optimised %1 strategies in %2 s")
+    showStatus(QStringLiteral("Optimised %1 strategies in %2 s")
                                  .arg(plan.results.size())
                                  .arg(out.elapsed_s, 0, 'f', 2),
                              10000);
+    if (runVoyage_)
+        followRunVoyage(*runVoyage_);
     emit optimisationFinished(true);
+}
+
+void MainWindow::showFailedRun(const QString& error)
+{
+    state_.clearPlan();
+    showPlan();
+    setStale(false);
+    results_->showFailure(inPanelWords(error.toStdString()));
+}
+
+void MainWindow::dropResultsForOtherEnds(const core::Voyage& v)
+{
+    const core::Voyage* planned = state_.planVoyage() ? &*state_.planVoyage() : (state_.plan() ? &state_.plan()->voyage : nullptr);
+    const bool planGoes = planned && !PlanningState::sameEnds(*planned, v);
+    std::erase_if(reimports_, [&](const PlanningState::ImportedRoute& r) { return r.voyage && !PlanningState::sameEnds(*r.voyage, v); });
+    const auto dropped = state_.takeImportsNotFor(v, true);
+    if (planGoes)
+        state_.clearPlan();
+    if (!planGoes && dropped.empty())
+        return;
+    results_->showFailure(QString());
+    showPlan();
+    setStale(false);
+    showStatus(QStringLiteral("New departure or arrival: the results of the old ones were cleared%1")
+                                 .arg(dropped.empty() ? QString()
+                                                      : QStringLiteral(", with %1 imported route(s); import them again "
+                                                                       "to evaluate them for this voyage")
+                                                            .arg(dropped.size())),
+                             10000);
+}
+
+void MainWindow::followRunVoyage(const core::Voyage& v)
+{
+    int dropped = 0;
+    for (PlanningState::ImportedRoute& r : state_.takeImportsNotFor(v, false)) {
+        if (r.voyage && PlanningState::sameEnds(*r.voyage, v) && !r.path.empty())
+            reimports_.push_back(std::move(r));
+        else
+            ++dropped;
+    }
+    showPlan();
+    if (dropped > 0)
+        showStatus(
+            QStringLiteral("%1 imported route(s) of another voyage dropped; import them again").arg(dropped), 10000);
+    evaluateNextReimport();
+}
+
+void MainWindow::evaluateNextReimport()
+{
+    if (reimports_.empty() || job_->isEvaluating() || !runVoyage_)
+        return;
+    const PlanningState::ImportedRoute next = reimports_.front();
+    reimports_.erase(reimports_.begin());
+    if (!evaluateImport(QString::fromStdString(next.path), *runVoyage_))
+        evaluateNextReimport();
 }
 
 void MainWindow::showPlan()
 {
     map_->setPlan(state_.shownPlan());
-    results_->setPlan(state_.shownPlan());
+    results_->setPlan(state_.shownPlan(), state_.relativeFuelBaseline());
     state_.setSelectedStrategy(results_->selectedStrategy());
     map_->setSelectedStrategy(state_.selectedStrategy());
     updateTimeBar();
@@ -662,13 +765,25 @@ void MainWindow::onMapClicked(const core::LatLon& p)
     pickTarget_ = 0;
     map_->setCursor(Qt::OpenHandCursor);
     editor->setPicked(p);
-    statusBar()->showMessage(QStringLiteral("Set to %1").arg(formatPosition(p)), 4000);
+    showStatus(QStringLiteral("Set to %1").arg(formatPosition(p)), 4000);
+}
+
+void MainWindow::showStatus(const QString& message, int timeout_ms)
+{
+    // The status bar clips a long line at the window's edge: elide it in
+    // the middle (its start says what, its end what to do) and keep the
+    // whole line as the bar's tooltip.
+    statusText_ = message;
+    const int room = std::max(80, statusBar()->width() - 24);
+    const QString shown = statusBar()->fontMetrics().elidedText(message, Qt::ElideMiddle, room);
+    statusBar()->setToolTip(shown == message ? QString() : message);
+    statusBar()->showMessage(shown, timeout_ms);
 }
 
 void MainWindow::showError(const QString& title, const QString& message)
 {
     lastError_ = message;
-    statusBar()->showMessage(message.section(QLatin1Char('\n'), 0, 0), 10000);
+    showStatus(message.section(QLatin1Char('\n'), 0, 0), 10000);
     if (!options_.messageBoxes)
         return;
     // Window-modal and non-blocking, so a running job and the tests go on.

@@ -66,6 +66,8 @@ public:
     bool resultsStale() const { return state_.stale(); }
     /// The last error shown (message box or status), for tests and the CLI.
     const QString& lastError() const { return lastError_; }
+    /// The last status line in full (the bar may show it elided).
+    const QString& statusText() const { return statusText_; }
 
     /// Shows a built-in voyage ("paper", "paper-smooth").
     bool loadPreset(const QString& name);
@@ -137,6 +139,10 @@ private:
     /// when the window is the trouble; else shows the coverage's notes (a
     /// field held) and the panel's cautions.
     void checkForecastCoverage(const core::Voyage& voyage);
+    /// Why the departure cannot be right for the forecast: a departure
+    /// time in a year the forecast's valid times do not touch (held, it
+    /// would sail another year's weather). Empty when it can.
+    static QString forecastYearMismatch(const core::Voyage& voyage, const core::Environment& environment);
     /// The map's grid before a run: the last run's passage when the voyage
     /// is prepared alike (PreparedPassage::preparedAlike), else the grid
     /// already shown when its end points and settings are the same, else a
@@ -150,6 +156,18 @@ private:
     /// The one valid time when every time-dependent field is a one-step file.
     static std::optional<core::UtcSeconds> oneStepValidTime(const core::Environment& environment);
     void onOptimised(const OptimiseOutcome& outcome);
+    /// A run that came back without a plan: nothing of the last one stays
+    /// on screen, and the results panel says why, in the panel's words.
+    void showFailedRun(const QString& error);
+    /// Departure or arrival moved: the plan and the imports of the old
+    /// ports no longer apply and are dropped, with a word in the status bar.
+    void dropResultsForOtherEnds(const core::Voyage& voyage);
+    /// Imports evaluated with another voyage than the run's: those with the
+    /// run's ports are evaluated again with it, one after another; the rest dropped.
+    void followRunVoyage(const core::Voyage& voyage);
+    void evaluateNextReimport();
+    /// Reads a route file and starts its evaluation with `voyage`.
+    bool evaluateImport(const QString& path, const core::Voyage& voyage);
     void onRouteEvaluated(const EvaluationOutcome& outcome);
     /// Hands the state's shown plan to the map and tables.
     void showPlan();
@@ -157,6 +175,8 @@ private:
     void onMapClicked(const core::LatLon& position);
     void setStale(bool stale);
     void showError(const QString& title, const QString& message);
+    /// A status line, elided to the bar's width; the whole line is its tooltip.
+    void showStatus(const QString& message, int timeout_ms = 0);
     void restoreLayout();
     void saveLayout();
     QString askPath(bool save, const QString& title, const QString& filter, const QString& suffix);
@@ -179,7 +199,10 @@ private:
     std::array<double, 8> previewGridKey_{};
     std::optional<core::LatLon> lastCursor_;   ///< for the read-out when the time moves
     int pickTarget_ = 0;   ///< 0 none, 1 departure, 2 arrival
+    std::optional<core::Voyage> runVoyage_;   ///< the voyage of the run going or last started
+    std::vector<PlanningState::ImportedRoute> reimports_;   ///< imports waiting to be evaluated again
     QString lastError_;
+    QString statusText_;
 };
 
 } // namespace passage::ui

@@ -107,7 +107,7 @@ bool MainWindow::openVoyageFile(const QString& path)
                       QStringLiteral("%1: opened, but its environment cannot be used: %2").arg(path, environmentError));
             return false;
         }
-        statusBar()->showMessage(QStringLiteral("Opened %1").arg(path), 5000);
+        showStatus(QStringLiteral("Opened %1").arg(path), 5000);
         return true;
     } catch (const std::exception& e) {
         const QString why = QString::fromStdString(e.what());
@@ -134,7 +134,7 @@ bool MainWindow::saveVoyageFile(const QString& path)
         return false;
     }
     state_.setVoyagePath(path.toStdString());
-    statusBar()->showMessage(QStringLiteral("Saved %1").arg(path), 5000);
+    showStatus(QStringLiteral("Saved %1").arg(path), 5000);
     return true;
 }
 
@@ -164,7 +164,7 @@ bool MainWindow::exportRoute(const QString& path)
         showError(QStringLiteral("Export route"), why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why));
         return false;
     }
-    statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
+    showStatus(QStringLiteral("Exported %1").arg(path), 5000);
     return true;
 }
 
@@ -175,6 +175,19 @@ bool MainWindow::importRoute(const QString& path)
         showError(title, QStringLiteral("%1: not imported; another route is still being evaluated").arg(path));
         return false;
     }
+    QStringList problems;
+    const auto v = voyagePanel_->voyage(&problems);
+    if (!v) {
+        showError(title, QStringLiteral("%1: not evaluated, the voyage is not valid:\n• %2")
+                             .arg(path, problems.join(QStringLiteral("\n• "))));
+        return false;
+    }
+    return evaluateImport(path, *v);
+}
+
+bool MainWindow::evaluateImport(const QString& path, const core::Voyage& voyage)
+{
+    const QString title = QStringLiteral("Import route");
     std::vector<core::LatLon> track;
     try {
         const core::Route route = core::readRoute(path.toStdString());
@@ -185,20 +198,13 @@ bool MainWindow::importRoute(const QString& path)
         showError(title, why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why));
         return false;
     }
-    QStringList problems;
-    const auto v = voyagePanel_->voyage(&problems);
-    if (!v) {
-        showError(title, QStringLiteral("%1: not evaluated, the voyage is not valid:\n• %2")
-                             .arg(path, problems.join(QStringLiteral("\n• "))));
-        return false;
-    }
-    state_.setImportVoyage(*v);
+    state_.setImportVoyage(voyage);
     const QString label = QStringLiteral("imported: %1").arg(QFileInfo(path).fileName());
-    if (!job_->startEvaluation(*v, std::move(track), label, path)) {
+    if (!job_->startEvaluation(voyage, std::move(track), label, path)) {
         showError(title, QStringLiteral("%1: the evaluation could not start").arg(path));
         return false;
     }
-    statusBar()->showMessage(QStringLiteral("Evaluating %1…").arg(label));
+    showStatus(QStringLiteral("Evaluating %1…").arg(label));
     return true;
 }
 
@@ -207,20 +213,22 @@ void MainWindow::onRouteEvaluated(const EvaluationOutcome& out)
     if (!out.ok()) {
         showError(QStringLiteral("Import route"), out.error);
         emit routeImported(false);
+        evaluateNextReimport();
         return;
     }
     // Importing the same file name again replaces the earlier evaluation.
     const std::string name = out.result->name();
-    state_.addImported(out.result);
+    state_.addImported(out.result, out.path.toStdString());
     showPlan();
     results_->selectStrategy(name);
     state_.setSelectedStrategy(results_->selectedStrategy());
     map_->setSelectedStrategy(state_.selectedStrategy());
     const QString fuel = out.result->feasible ? QStringLiteral("%1 t").arg(out.result->fuel_t, 0, 'f', 1)
                                               : QString::fromStdString(out.result->infeasibleReason);
-    statusBar()->showMessage(QStringLiteral("Evaluated %1: %2 in %3 s").arg(out.label, fuel).arg(out.elapsed_s, 0, 'f', 2),
+    showStatus(QStringLiteral("Evaluated %1: %2 in %3 s").arg(out.label, fuel).arg(out.elapsed_s, 0, 'f', 2),
                              10000);
     emit routeImported(true);
+    evaluateNextReimport();
 }
 
 bool MainWindow::exportMapPng(const QString& path)
@@ -237,7 +245,7 @@ bool MainWindow::exportMapPng(const QString& path)
                   QStringLiteral("%1: could not be saved: %2").arg(path, writer.errorString() + file.errorString()));
         return false;
     }
-    statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
+    showStatus(QStringLiteral("Exported %1").arg(path), 5000);
     return true;
 }
 
@@ -265,7 +273,7 @@ bool MainWindow::exportMapSvg(const QString& path)
         showError(QStringLiteral("Export map"), why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why));
         return false;
     }
-    statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
+    showStatus(QStringLiteral("Exported %1").arg(path), 5000);
     return true;
 }
 

@@ -44,7 +44,15 @@ public:
     const std::shared_ptr<const core::Plan>& plan() const { return plan_; }
     const std::shared_ptr<const core::Planner>& planner() const { return planner_; }
     /// A finished run: its plan becomes current and is no longer stale.
-    void setPlan(std::shared_ptr<const core::Plan> plan, std::shared_ptr<const core::Planner> planner);
+    /// `voyage` is the voyage the run was given (the plan's own may keep
+    /// solve settings of a reused passage); imports are compared with it.
+    void setPlan(std::shared_ptr<const core::Plan> plan, std::shared_ptr<const core::Planner> planner,
+                 std::optional<core::Voyage> voyage = std::nullopt);
+    /// The voyage the current plan was run with, when known.
+    const std::optional<core::Voyage>& planVoyage() const { return planVoyage_; }
+    /// Forgets the plan (a failed run, or ports it no longer applies to);
+    /// the imported routes stay.
+    void clearPlan();
 
     /// The voyage an import is evaluated with, remembered when it starts:
     /// the shown plan's voyage while there is no plan.
@@ -52,13 +60,41 @@ public:
     void setImportVoyage(const core::Voyage& voyage) { importVoyage_ = voyage; }
     /// The evaluations of the imported routes, in import order.
     const std::vector<std::shared_ptr<const core::StrategyResult>>& imported() const { return imported_; }
-    /// Adds an evaluation; one of the same name (the same file) is replaced.
-    void addImported(std::shared_ptr<const core::StrategyResult> result);
+    /// Adds an evaluation, made with importVoyage() (when set) of the file
+    /// at `path`; one of the same name (the same file) is replaced.
+    void addImported(std::shared_ptr<const core::StrategyResult> result, std::string path = {});
 
-    /// The plan's results followed by the imported routes' (with relative
-    /// fuel against the plan's reference); null when there is neither.
-    /// Composed again by setPlan() and addImported().
+    /// An imported route and what it was evaluated with.
+    struct ImportedRoute {
+        std::shared_ptr<const core::StrategyResult> result;
+        std::optional<core::Voyage> voyage;   ///< none: evaluated before voyages were remembered (tests)
+        std::string path;                     ///< the route file, to evaluate it again
+    };
+    /// Removes the imported routes that were evaluated with another voyage
+    /// than `voyage` (with `endsOnly`, with other departure or arrival
+    /// positions) and returns them, so that the window can evaluate again
+    /// those that still fit or say which were dropped. An import is never
+    /// shown beside a plan of a voyage it was not evaluated with.
+    std::vector<ImportedRoute> takeImportsNotFor(const core::Voyage& voyage, bool endsOnly);
+
+    /// The plan's results followed by the imported routes', with relative
+    /// fuel against relativeFuelBaseline() (none for an import evaluated
+    /// with another voyage than planVoyage()); null when there is neither.
+    /// Composed again by setPlan(), clearPlan(), addImported() and
+    /// takeImportsNotFor().
     const std::shared_ptr<const core::Plan>& shownPlan() const { return shownPlan_; }
+    /// The name of the row relative fuel is against in shownPlan(): the
+    /// great circle at fixed rpm when it was sailed (the plan's reference);
+    /// when it was not, the base route at fixed speed, else the planned
+    /// row with least fuel. Empty when no planned row is feasible.
+    const std::string& relativeFuelBaseline() const { return baseline_; }
+    /// The row relative fuel is measured against in `plan` (see relativeFuelBaseline()); null when none.
+    static const core::StrategyResult* relativeFuelBaselineOf(const core::Plan& plan);
+    /// Whether two voyages are the same for an evaluation: every setting of
+    /// the voyage file and the folder its relative paths start from.
+    static bool sameVoyage(const core::Voyage& a, const core::Voyage& b);
+    /// Whether two voyages start and end at the same positions.
+    static bool sameEnds(const core::Voyage& a, const core::Voyage& b);
 
     /// Results are stale when the voyage changed after a run; never without a plan.
     bool stale() const { return stale_; }
@@ -87,9 +123,12 @@ private:
     double previewTimeLimit_h_ = 240.0;
     std::shared_ptr<const core::Plan> plan_;
     std::shared_ptr<const core::Planner> planner_;
+    std::optional<core::Voyage> planVoyage_;
     std::optional<core::Voyage> importVoyage_;
-    std::vector<std::shared_ptr<const core::StrategyResult>> imported_;
+    std::vector<ImportedRoute> importedRoutes_;
+    std::vector<std::shared_ptr<const core::StrategyResult>> imported_;   ///< importedRoutes_' results
     std::shared_ptr<const core::Plan> shownPlan_;
+    std::string baseline_;
     bool stale_ = false;
     std::string selectedStrategy_;
     double time_h_ = 0.0;

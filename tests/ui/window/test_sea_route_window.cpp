@@ -329,8 +329,10 @@ TEST(SeaRouteWindow, APlanWithABaseRouteReachesTheMapLayersLegendAndTable)
     EXPECT_TRUE(w.map()->scene().baseRouteIsGreatCircle);
     EXPECT_EQ(w.map()->scene().seaRoute, nullptr);
     EXPECT_EQ(w.layerPanel()->toggle(QStringLiteral("baseRoute"))->text(), QStringLiteral("Great circle"));
-    // Framed on the new voyage, not on the stale routes to San Francisco.
-    EXPECT_TRUE(w.resultsStale());
+    // The results of the old ports are dropped (issue 13), and the map is
+    // framed on the new voyage, not on the routes to San Francisco.
+    EXPECT_EQ(w.plan(), nullptr);
+    EXPECT_EQ(w.map()->scene().plan, nullptr);
     expectFramed(*w.map());
     const MapViewport& view = w.map()->scene().viewport;
     EXPECT_LT(view.eastEdge_deg(), view.unwrap(-122.7)) << "the old arrival, San Francisco, is not framed";
