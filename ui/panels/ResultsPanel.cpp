@@ -173,12 +173,12 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(tables);
     split->addWidget(chartTabs_);
-    split->setStretchFactor(0, 3);
+    split->setStretchFactor(0, 2);
     split->setStretchFactor(1, 1);
     // Room for the five strategies of the comparison at once; the legs scroll.
     comparison_->setMinimumHeight(kComparisonMinimumHeight_px);
     tables->setSizes({6 * 20 + 28, 200});
-    split->setSizes({820, 400});
+    split->setSizes({760, 460});
     layout->addWidget(split, 1);
     layout->addWidget(notesArea_);
 
