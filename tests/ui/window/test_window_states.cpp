@@ -361,3 +361,33 @@ TEST(WindowStates, AForecastOfAnotherYearThanTheDepartureIsFlagged)
     edit->setDateTime(QDateTime(QDate(2011, 1, 15), QTime(18, 0), Qt::UTC));
     EXPECT_TRUE(edit->property("warning").toString().isEmpty());
 }
+
+TEST(WindowStates, RelativeFuelHasABaselineWhenTheGreatCircleCannotBeSailed)
+{
+    // On the README's GFS wind (held), both great-circle baselines of the
+    // paper case are infeasible: relative fuel is against the least-fuel
+    // row, Variable rpm, instead of "—" in every row.
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    ASSERT_TRUE(w.openForecastFiles({kGfs})) << w.lastError().toStdString();
+    ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
+    const core::StrategyResult* gc = w.plan()->find("great-circle-fixed-rpm");
+    ASSERT_NE(gc, nullptr);
+    ASSERT_FALSE(gc->feasible) << "the case this test is for";
+    ASSERT_FALSE(std::isfinite(w.plan()->referenceFuel_t));
+    EXPECT_EQ(w.planningState().relativeFuelBaseline(), "variable-rpm");
+    const core::StrategyResult* variable = w.plan()->find("variable-rpm");
+    QTableWidget* table = w.resultsPanel()->comparisonTable();
+    for (int row = 0; row < table->rowCount(); ++row) {
+        const core::StrategyResult& r = w.plan()->results[std::size_t(row)];
+        if (!r.feasible)
+            continue;
+        EXPECT_EQ(table->item(row, ResultsPanel::RelativeFuel)->text(),
+                  QString::number(100.0 * r.fuel_t / variable->fuel_t, 'f', 2))
+            << r.name();
+    }
+    EXPECT_EQ(table->horizontalHeaderItem(ResultsPanel::RelativeFuel)->toolTip(),
+              QStringLiteral("Fuel as a percentage of Variable rpm"));
+    EXPECT_TRUE(w.resultsPanel()->notesLabel()->text().contains(QStringLiteral("relative fuel is against Variable rpm")))
+        << w.resultsPanel()->notesLabel()->text().toStdString();
+}
