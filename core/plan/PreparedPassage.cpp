@@ -103,6 +103,21 @@ int landNodeCount(const RouteGrid& grid)
     return count;
 }
 
+/// The stage reading (the paper's) reads one sea per stage of the great
+/// circle's grid: it needs that grid, and no refined corridor with other
+/// stages, or the plan and the evaluation of its route would read different seas.
+void requireStageReadingFits(const Voyage& voyage, bool baseIsGreatCircle)
+{
+    if (voyage.environment.sampling != SeaReading::Stage)
+        return;
+    if (!baseIsGreatCircle)
+        throw InputError("voyage: environment.sampling: \"stage\" reads one sea per stage of the great circle's grid, "
+                         "but the great circle is not at sea here; expected \"distance\" for a route round land");
+    if (voyage.refinement.maxRounds > 0)
+        throw InputError("voyage: environment.sampling: \"stage\" reads one sea per stage of the voyage's grid, "
+                         "which refinement replaces; expected refinement.max_rounds 0 with it, or \"distance\"");
+}
+
 } // namespace
 
 EnvironmentPtr environmentAtDeparture(const EnvironmentPtr& environment, UtcSeconds departure_utc)
@@ -187,6 +202,7 @@ bool PreparedPassage::build(const ProgressCallback& progress)
     } else {
         base_ = greatCircleBase(voyage_);
     }
+    requireStageReadingFits(voyage_, base_.isGreatCircle);
     if (base_.isGreatCircle) {
         grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
     } else {
@@ -221,7 +237,7 @@ std::shared_ptr<const RouteGraph> PreparedPassage::buildGraph(bool centreOnly, c
             return false;
         return !land_ || legAtSea(*land_, voyage_, a, b);
     };
-    return std::make_shared<const RouteGraph>(*grid_, voyage_.environment.samplesPerLeg, centreOnly, atSea);
+    return std::make_shared<const RouteGraph>(*grid_, voyage_.environment.seaSampling(), centreOnly, atSea);
 }
 
 std::vector<std::string> PreparedPassage::requireEnvironmentCovers(double timeLimit_h) const

@@ -91,7 +91,7 @@ RoundGraph roundGraph(const std::vector<LatLon>& route, const ResolvedGrid& shap
             stopped = true;
         return !stopped && (!land || legAtSea(*land, voyage, a, b));
     };
-    round.graph = std::make_shared<const RouteGraph>(*round.grid, voyage.environment.samplesPerLeg, false, atSea);
+    round.graph = std::make_shared<const RouteGraph>(*round.grid, voyage.environment.seaSampling(), false, atSea);
     if (stopped)
         round.graph = nullptr;
     return round;
@@ -158,7 +158,7 @@ std::optional<RoundAnswers> solveRound(Strategy strategy, const RoundGraph& g, c
     // sample of the sea per leg, at other places. So it is costed again on
     // the refined legs, which the refined corridor holds as its centre line.
     const RouteGrid chainGrid(g.grid->centreLine());
-    const RouteGraph chain(chainGrid, context.voyage->environment.samplesPerLeg);
+    const RouteGraph chain(chainGrid, context.voyage->environment.seaSampling());
     RoundAnswers answers;
     StrategyContext ctx = context.solve;
     try {

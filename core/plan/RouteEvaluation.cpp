@@ -2,7 +2,10 @@
 
 #include "grid/RouteGrid.h"
 #include "plan/PreparedPassage.h"
+#include "geo/Geodesy.h"
+#include "grid/GridSizing.h"
 #include "search/RouteGraph.h"
+#include "sailing/TrackSampling.h"
 #include "sailing/LegModel.h"
 #include "strategy/StrategySolver.h"
 #include "util/Error.h"
@@ -12,6 +15,25 @@
 #include <thread>
 
 namespace passage::core {
+namespace {
+
+/// The chain's legs with the sea read as the plan reads it: along the way,
+/// or (the stage reading) once per stage of the great circle's grid between
+/// the track's ends, with as many stages as the voyage's grid.
+std::vector<LegGeometry> sampledLegs(const Voyage& voyage, const RouteGrid& chain)
+{
+    std::vector<LatLon> track;
+    for (int k = 0; k <= chain.stages(); ++k)
+        track.push_back(chain.node(k, 0));
+    const SeaSampling sampling = voyage.environment.seaSampling();
+    if (sampling.reading != SeaReading::Stage)
+        return trackGeometry(track, sampling);
+    const double gc_nm = geodesicInverse(track.front(), track.back()).distance_m / kMetresPerNauticalMile;
+    const StageLines lines(track.front(), track.back(), resolveGrid(voyage.grid, gc_nm).stages);
+    return trackGeometry(track, sampling, &lines);
+}
+
+} // namespace
 
 StrategyResult evaluateRoute(const Voyage& voyageIn, const std::vector<LatLon>& track, Strategy strategy,
                              EnvironmentPtr environment)
@@ -40,7 +62,7 @@ StrategyResult evaluateRoute(const Voyage& voyageIn, const std::vector<LatLon>& 
 
     const LegModel legs(voyage.legModelSettings(), environment);
     const RouteGrid grid(track);
-    const RouteGraph chain(grid, voyage.environment.samplesPerLeg);
+    const RouteGraph chain(grid, sampledLegs(voyage, grid));
     StrategyContext ctx;
     ctx.settings = voyage.strategySettings();
     ctx.legs = &legs;

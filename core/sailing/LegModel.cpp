@@ -67,6 +67,18 @@ private:
 
 } // namespace
 
+LegSample legPiece(const LatLon& from, const LatLon& to, double length_m, double t0, double t1, const LatLon* seaAt)
+{
+    LegSample s;
+    const LatLon middle = geodesicInterpolate(from, to, 0.5 * (t0 + t1));
+    s.midpoint = seaAt ? *seaAt : middle;
+    s.distance_m = length_m * (t1 - t0);
+    s.course_deg = geodesicInverse(middle, to).initialBearing_deg;
+    s.sinCourse = std::sin(s.course_deg * kDegToRad);
+    s.cosCourse = std::cos(s.course_deg * kDegToRad);
+    return s;
+}
+
 LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPerLeg)
 {
     LegGeometry g;
@@ -77,16 +89,18 @@ LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPer
     g.course_deg = inv.initialBearing_deg;
     const int n = std::max(1, samplesPerLeg);
     g.samples.reserve(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        LegSample s;
-        s.midpoint = geodesicInterpolate(from, to, (i + 0.5) / n);
-        s.distance_m = g.distance_m / n;
-        s.course_deg = geodesicInverse(s.midpoint, to).initialBearing_deg;
-        s.sinCourse = std::sin(s.course_deg * kDegToRad);
-        s.cosCourse = std::cos(s.course_deg * kDegToRad);
-        g.samples.push_back(s);
-    }
+    for (int i = 0; i < n; ++i)
+        g.samples.push_back(legPiece(from, to, g.distance_m, static_cast<double>(i) / n, (i + 1.0) / n));
     return g;
+}
+
+LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, const SeaSampling& sampling)
+{
+    if (sampling.reading == SeaReading::Stage)
+        return makeLegGeometry(from, to, 1);
+    const double length_nm = geodesicInverse(from, to).distance_m / kMetresPerNauticalMile;
+    const double pieces = std::ceil(length_nm / sampling.spacing_nm - 1e-9);
+    return makeLegGeometry(from, to, std::max(sampling.minPiecesPerLeg, static_cast<int>(std::min(pieces, 1e6))));
 }
 
 LegModel::LegModel(const LegModelSettings& v, EnvironmentPtr environment)

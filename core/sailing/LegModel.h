@@ -9,12 +9,13 @@
 
 namespace passage::core {
 
-/// One piece of a leg where the sea is sampled (model.md §6:
-/// `samples_per_leg` pieces of equal length, each at its midpoint).
+/// One piece of a leg where the sea is sampled (SeaSampling).
 struct LegSample {
+    /// Where the sea of the piece is looked up: the piece's midpoint, or
+    /// with SeaReading::Stage the midpoint of its stage part.
     LatLon midpoint;
     double distance_m = 0.0;
-    double course_deg = 0.0;   ///< track direction at the midpoint, true
+    double course_deg = 0.0;   ///< track direction at the piece's own midpoint, true
     double sinCourse = 0.0;    ///< of course_deg: every rpm level and time splits the current with it
     double cosCourse = 1.0;
 };
@@ -28,7 +29,16 @@ struct LegGeometry {
     std::vector<LegSample> samples;
 };
 
+/// `samplesPerLeg` pieces of equal length, each at its midpoint.
 LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, int samplesPerLeg);
+/// SeaReading::Distance: ⌈length / spacing⌉ pieces (at least
+/// minPiecesPerLeg). SeaReading::Stage: one piece, which is what a grid leg
+/// from one stage line to the next is.
+LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, const SeaSampling& sampling);
+/// The pieces of a leg between fractions t0 < t1 of its geodesic, each at
+/// `seaAt` (the piece's own midpoint when null).
+LegSample legPiece(const LatLon& from, const LatLon& to, double length_m, double t0, double t1,
+                   const LatLon* seaAt = nullptr);
 
 /// What a leg costs when sailed one way, with the details a user sees.
 struct LegOutcome {

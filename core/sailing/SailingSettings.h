@@ -38,6 +38,30 @@ struct SeaLimits {
     }
 };
 
+/// How the sea is read along a route (model.md §6; voyage key
+/// environment.sampling). The cost of a route must not depend on how its
+/// legs are split, so the sea is read by where the ship is, not per leg.
+enum class SeaReading {
+    /// Every leg is cut into pieces no longer than `spacing_nm` (and at least
+    /// `minPiecesPerLeg`), each sailed in the sea at its midpoint at the time
+    /// the ship is there.
+    Distance,
+    /// The paper's reading: one sea per stage of the great-circle grid
+    /// (model.md §6, "sampled at each leg's midpoint"). The route is cut at
+    /// the stage lines, and each part between two lines is sailed in the sea
+    /// at that part's midpoint, whatever waypoints lie inside it.
+    Stage,
+};
+
+struct SeaSampling {
+    SeaReading reading = SeaReading::Distance;
+    /// 5 nm: finer than the global forecasts' grids (GFS 0.25 deg = 15 nm,
+    /// ECMWF 0.1 deg = 6 nm, linearly interpolated in between) and a quarter
+    /// hour of sailing at 20 kn; a 112 nm paper stage becomes 23 pieces.
+    double spacing_nm = 5.0;
+    int minPiecesPerLeg = 1;
+};
+
 /// What the physics of sailing a leg (LegModel) reads from the voyage.
 struct LegModelSettings {
     ShipModel ship;

@@ -4,10 +4,31 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 namespace passage::core {
+namespace {
+/// So long that every leg is one piece: samples_per_leg alone decides.
+constexpr double kInfiniteSpacing_nm = 1e12;
+} // namespace
 
 RouteGraph::RouteGraph(const RouteGrid& grid, int samplesPerLeg, bool centreOnly,
+                       const std::function<bool(const LatLon&, const LatLon&)>& edgeUsable)
+    : RouteGraph(grid, SeaSampling{SeaReading::Distance, kInfiniteSpacing_nm, samplesPerLeg}, centreOnly, edgeUsable)
+{
+}
+
+RouteGraph::RouteGraph(const RouteGrid& chain, std::vector<LegGeometry> legs)
+    : RouteGraph(chain, SeaSampling{SeaReading::Stage}, true)
+{
+    if (legs.size() != edges_.size() || chain.lateralNodes() != 0)
+        throw std::logic_error("RouteGraph: " + std::to_string(legs.size()) + " leg geometries for a chain of "
+                               + std::to_string(edges_.size()) + " legs");
+    geometry_ = std::move(legs);
+}
+
+RouteGraph::RouteGraph(const RouteGrid& grid, const SeaSampling& sampling, bool centreOnly,
                        const std::function<bool(const LatLon&, const LatLon&)>& edgeUsable)
     : grid_(&grid), source_(grid.index(0, 0)), target_(grid.index(grid.stages(), 0))
 {
@@ -34,7 +55,7 @@ RouteGraph::RouteGraph(const RouteGrid& grid, int samplesPerLeg, bool centreOnly
                 if (edgeUsable && !grid.legKnownAtSea(k, i, j) && !edgeUsable(a, b))
                     continue;
                 edges_.push_back({v, grid.index(k + 1, j)});
-                geometry_.push_back(makeLegGeometry(a, b, samplesPerLeg));
+                geometry_.push_back(makeLegGeometry(a, b, sampling));
             }
         }
         // Nodes of a stage that are not listed keep an empty edge range.

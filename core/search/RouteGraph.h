@@ -23,6 +23,12 @@ public:
     /// it is not asked of legs the grid knows to be at sea (legKnownAtSea).
     RouteGraph(const RouteGrid& grid, int samplesPerLeg, bool centreOnly = false,
                const std::function<bool(const LatLon&, const LatLon&)>& edgeUsable = nullptr);
+    /// The same, each leg sampled by makeLegGeometry(from, to, sampling).
+    RouteGraph(const RouteGrid& grid, const SeaSampling& sampling, bool centreOnly = false,
+               const std::function<bool(const LatLon&, const LatLon&)>& edgeUsable = nullptr);
+    /// The chain of a one-line grid (RouteGrid(waypoints)) with each leg's
+    /// geometry given (trackGeometry): legs[k] is stage k → k+1.
+    RouteGraph(const RouteGrid& chain, std::vector<LegGeometry> legs);
 
     const RouteGrid& grid() const { return *grid_; }
     int nodeCount() const { return grid_->nodeCount(); }

@@ -2,6 +2,7 @@
 
 #include "environment/ForecastRole.h"
 #include "environment/GriddedEnvironment.h"
+#include "sailing/SailingSettings.h"
 
 #include <map>
 #include <optional>
@@ -51,7 +52,14 @@ using EnvironmentSource = std::variant<PaperFieldSettings, CalmSettings, Forecas
 /// The voyage file's "environment": the chosen field and what all fields share.
 struct EnvironmentSettings {
     EnvironmentSource field = PaperFieldSettings{};
+    /// "sampling": "distance" (the default) or "stage" (the paper preset).
+    SeaReading sampling = SeaReading::Distance;
+    /// "sample_spacing_nm" and "samples_per_leg" (the least pieces a leg is
+    /// cut into): read with "distance" only.
+    double sampleSpacing_nm = SeaSampling{}.spacing_nm;
     int samplesPerLeg = 1;
+
+    SeaSampling seaSampling() const { return {sampling, sampleSpacing_nm, samplesPerLeg}; }
 
     /// "paper", "calm" or "files": the value of "source".
     std::string_view sourceName() const;

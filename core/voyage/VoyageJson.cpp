@@ -38,6 +38,7 @@ const EnumName<AngleUnit> kAngleUnits[] = {{AngleUnit::Degrees, "degrees"}, {Ang
 const EnumName<BeaufortSource> kBeaufortSources[] = {
     {BeaufortSource::Auto, "auto"}, {BeaufortSource::Wind, "wind"}, {BeaufortSource::Waves, "waves"}};
 const EnumName<BeaufortScale> kBeaufortScales[] = {{BeaufortScale::Band, "band"}, {BeaufortScale::Continuous, "continuous"}};
+const EnumName<SeaReading> kSeaReadings[] = {{SeaReading::Distance, "distance"}, {SeaReading::Stage, "stage"}};
 const EnumName<OutsideForecast> kOutsideForecast[] = {{OutsideForecast::Error, "error"}, {OutsideForecast::Hold, "hold"}};
 
 template <typename E, size_t N>
@@ -282,7 +283,7 @@ Range readRange(Reader r, const Range& fallback, double lo, double hi)
 
 
 // The keys each environment reads (index = EnvironmentSource's alternative);
-// "source" and "samples_per_leg" are read by all.
+// "source" and the sampling keys are read by all.
 constexpr std::size_t kPaperIndex = 0, kCalmIndex = 1, kFilesIndex = 2;
 constexpr const char* kSourceNames[] = {"paper", "calm", "files"};
 struct SourceKey {
@@ -387,6 +388,22 @@ ForecastFilesSettings readForecastFiles(Reader& e)
     return f;
 }
 
+/// "sampling" and the keys of the reading chosen: the stage reading samples
+/// each stage part once, so a spacing or a count of pieces is an error there.
+void readSeaSampling(Reader& e, EnvironmentSettings& out)
+{
+    out.sampling = e.choice("sampling", out.sampling, kSeaReadings);
+    if (out.sampling == SeaReading::Stage) {
+        for (const char* key : {"sample_spacing_nm", "samples_per_leg"})
+            if (e.present(key))
+                e.fail(key, "is read only with \"sampling\": \"distance\"; \"stage\" reads the sea once per stage "
+                            "part (model.md §6), expected no such key");
+        return;
+    }
+    out.sampleSpacing_nm = e.number("sample_spacing_nm", out.sampleSpacing_nm, 0.01, 10000.0);
+    out.samplesPerLeg = e.integer("samples_per_leg", out.samplesPerLeg, 1, 50);
+}
+
 /// "environment": the source chosen (or implied by "files"), only its keys.
 EnvironmentSettings readEnvironment(Reader e)
 {
@@ -399,7 +416,7 @@ EnvironmentSettings readEnvironment(Reader e)
         out.field = CalmSettings{};
     else
         out.field = readForecastFiles(e);
-    out.samplesPerLeg = e.integer("samples_per_leg", out.samplesPerLeg, 1, 50);
+    readSeaSampling(e, out);
     e.finish();
     return out;
 }
@@ -445,7 +462,11 @@ nlohmann::json environmentToJson(const EnvironmentSettings& e)
         },
         e.field);
     j["source"] = std::string(e.sourceName());
-    j["samples_per_leg"] = e.samplesPerLeg;
+    j["sampling"] = enumName(kSeaReadings, e.sampling);
+    if (e.sampling == SeaReading::Distance) {
+        j["sample_spacing_nm"] = e.sampleSpacing_nm;
+        j["samples_per_leg"] = e.samplesPerLeg;
+    }
     return j;
 }
 
@@ -755,6 +776,9 @@ nlohmann::json voyagePresetJson(const std::string& name)
     v.grid = paperGridSettings();
     // The paper solved its grid once: the presets print its figures.
     v.refinement.maxRounds = 0;
+    // The paper read one sea per stage; the smooth reading is physical and
+    // reads the sea along the way.
+    v.environment.sampling = name == "paper" ? SeaReading::Stage : SeaReading::Distance;
     if (name == "paper-smooth") {
         v.speedLoss.cformK = 22.0;
         std::get<PaperFieldSettings>(v.environment.field).bnAngleUnit = AngleUnit::Degrees;
