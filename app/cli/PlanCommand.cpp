@@ -81,6 +81,7 @@ int runPlan(std::vector<std::string> args)
         options.departureTimeIso = voyage.departureTimeText();
         options.shipName = voyage.ship.name;
         options.provenance = planProvenance(plan);
+        options.check = {&planner.voyage(), planner.environment()};
         for (const auto& r : plan.results)
             if (r.feasible)
                 exportResult(r, exportFormats, exportDir, options);

@@ -59,7 +59,7 @@ std::vector<std::string> exportResult(const StrategyResult& result, const std::v
     full.provenance.insert(full.provenance.end(), options.provenance.begin(), options.provenance.end());
     ReductionSettings reduction = options.reduction;
     reduction.held = heldQuantityOf(result.strategy);
-    const Route bridge = options.reduceForBridge ? reduceWaypoints(full, reduction) : full;
+    const Route bridge = options.reduceForBridge ? reduceForBridge(full, result, reduction, options.check) : full;
 
     for (std::size_t i = 0; i < formats.size(); ++i)
         for (std::size_t j = i + 1; j < formats.size(); ++j)

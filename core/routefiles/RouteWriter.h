@@ -49,6 +49,10 @@ struct ExportOptions {
     bool reduceForBridge = true;
     /// Its `held` is replaced by heldQuantityOf(result.strategy).
     ReductionSettings reduction;
+    /// When its voyage and environment are set (the plan's), the bridge
+    /// route is reduced only as far as its evaluation keeps to the plan
+    /// (reduceForBridge); otherwise by the tolerances alone.
+    BridgeCheck check;
     std::vector<std::pair<std::string, std::string>> provenance;
 };
 

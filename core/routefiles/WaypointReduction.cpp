@@ -1,6 +1,8 @@
 #include "routefiles/WaypointReduction.h"
 
 #include "geo/Geodesy.h"
+#include "plan/RouteEvaluation.h"
+#include "util/UtcTime.h"
 
 #include <algorithm>
 #include <cmath>
@@ -161,6 +163,92 @@ Route reduceWaypoints(const Route& route, const ReductionSettings& settings)
     reduced.provenance.emplace_back("waypointReduction", std::to_string(wps.size()) + " -> "
                                                               + std::to_string(reduced.waypoints.size()) + " waypoints");
     return reduced;
+}
+
+namespace {
+
+/// The route sailed as `passage-cli evaluate ROUTE --strategy S [--rpm N |
+/// --speed-kn V]` sails it, S the plan's strategy off the great circle.
+StrategyResult evaluatedAsBridge(const Route& route, const StrategyResult& planned, const BridgeCheck& check)
+{
+    Voyage voyage = *check.voyage;
+    Strategy asked = Strategy::VariableRpm;
+    if (heldLevel(planned.strategy) == HeldLevel::Rpm) {
+        asked = Strategy::FixedRpm;
+        voyage.rpm = {planned.rpm, planned.rpm, 1.0};
+    } else if (heldLevel(planned.strategy) == HeldLevel::Speed) {
+        asked = Strategy::FixedSpeed;
+        voyage.speed_kn = {planned.speed_kn, planned.speed_kn, 1.0};
+    }
+    std::vector<LatLon> track;
+    for (const RouteWaypoint& w : route.waypoints)
+        track.push_back(w.position);
+    return evaluateRoute(voyage, track, asked, check.environment);
+}
+
+bool meetsThePlan(const StrategyResult& sailed, const StrategyResult& planned, const BridgeCheck& check)
+{
+    return sailed.feasible
+           && std::abs(sailed.fuel_t - planned.fuel_t) <= check.fuelTolerance_pct / 100.0 * planned.fuel_t
+           && sailed.eta_h <= check.voyage->timeLimit_h + 1e-9;
+}
+
+/// The evaluation's engine orders and times on the route's legs.
+void takeSailedValues(Route& route, const StrategyResult& sailed)
+{
+    const std::optional<UtcTime> departure =
+        route.departureTimeIso.empty() ? std::nullopt : parseUtcTime(route.departureTimeIso);
+    auto setEta = [&](RouteWaypoint& w, double eta_h) {
+        w.eta_h = eta_h;
+        if (departure)
+            w.etaUtc = formatUtcTime(departure->plusSeconds(eta_h * 3600.0));
+    };
+    for (std::size_t i = 0; i < sailed.legs.size() && i + 1 < route.waypoints.size(); ++i) {
+        const Leg& leg = sailed.legs[i];
+        RouteWaypoint& w = route.waypoints[i];
+        setEta(w, leg.start_h);
+        w.rpm = leg.rpm;
+        w.speed_kn = leg.sog_kn;
+        w.stw_kn = leg.stw_kn;
+        w.power_kw = leg.power_kw;
+        w.fuel_t = leg.fuel_t;
+    }
+    setEta(route.waypoints.back(), sailed.eta_h);
+}
+
+ReductionSettings halved(ReductionSettings s)
+{
+    s.courseTolerance_deg /= 2.0;
+    s.rpmTolerance /= 2.0;
+    s.speedTolerance_kn /= 2.0;
+    s.maxDeviation_nm /= 2.0;
+    return s;
+}
+
+} // namespace
+
+Route reduceForBridge(const Route& full, const StrategyResult& planned, const ReductionSettings& settings,
+                      const BridgeCheck& check)
+{
+    if (!check.voyage || !check.environment)
+        return reduceWaypoints(full, settings);
+    ReductionSettings tried = settings;
+    for (int attempt = 0; attempt < 5; ++attempt, tried = halved(tried)) {
+        Route reduced = reduceWaypoints(full, tried);
+        if (reduced.waypoints.size() == full.waypoints.size())
+            break;
+        const StrategyResult sailed = evaluatedAsBridge(reduced, planned, check);
+        if (meetsThePlan(sailed, planned, check)) {
+            takeSailedValues(reduced, sailed);
+            return reduced;
+        }
+    }
+    Route kept = full;
+    const StrategyResult sailed = evaluatedAsBridge(kept, planned, check);
+    if (meetsThePlan(sailed, planned, check))
+        takeSailedValues(kept, sailed);
+    kept.provenance.emplace_back("waypointReduction", "none: every reduction tried left the plan's fuel or time limit");
+    return kept;
 }
 
 } // namespace passage::core

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "environment/Environment.h"
 #include "routefiles/Route.h"
 #include "strategy/Strategy.h"
 
@@ -45,5 +46,28 @@ HeldQuantity heldQuantityOf(Strategy strategy);
 /// recomputing ETAs from speed and distance gets the plan's ETAs), and the
 /// lowest and highest speed met. Kept waypoints keep their ETAs.
 Route reduceWaypoints(const Route& route, const ReductionSettings& settings = {});
+
+struct StrategyResult;
+struct Voyage;
+
+/// What a bridge route is held to: the plan's voyage and sea, through which
+/// it is sailed exactly as `passage-cli evaluate` sails it (evaluateRoute).
+struct BridgeCheck {
+    const Voyage* voyage = nullptr;
+    EnvironmentPtr environment;
+    /// The reduced route's fuel must stay within this of the plan's.
+    double fuelTolerance_pct = 0.1;
+};
+
+/// The plan's route `full` reduced for a bridge, held to the evaluation:
+/// reduceWaypoints at `settings`, then at tolerances halved (four times),
+/// and the first whose route, sailed as `evaluate` will sail it (fixed-rpm
+/// at the plan's rpm, fixed-speed at its speed, variable-rpm within the
+/// voyage's time limit), burns within fuelTolerance_pct of `planned` and
+/// arrives within the time limit is kept; when none is, no waypoint is
+/// removed. The kept route carries the evaluation's per-leg rpm, speeds,
+/// power, fuel and ETAs: those that make it arrive when the plan says.
+Route reduceForBridge(const Route& full, const StrategyResult& planned, const ReductionSettings& settings,
+                      const BridgeCheck& check);
 
 } // namespace passage::core

@@ -502,6 +502,10 @@ void dropKeysOfOldSource(nlohmann::json& environment, const nlohmann::json& newS
     for (const auto& k : kSourceKeys)
         if (k.source == old)
             environment.erase(k.key);
+    // The stage reading is the paper's way of reading its own field: a
+    // preset switched to forecast files reads them along the way.
+    if (old == kPaperIndex && environment.value("sampling", "") == "stage")
+        environment.erase("sampling");
 }
 
 } // namespace
