@@ -9,3 +9,6 @@ passage_add_test(NAME test_app_cli
 add_test(NAME test_app_derive_ports_reproduces
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:passage-derive-ports> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/derived-ports.json -P ${CMAKE_CURRENT_SOURCE_DIR}/derive_ports_reproduces.cmake)
+
+# Exported routes re-evaluated through the command line (issue 12).
+passage_add_test(NAME test_app_cli_export SOURCES test_cli_export_plan.cpp)

@@ -1,7 +1,7 @@
 # One executable per core folder.
 passage_add_test(NAME test_core_geo SOURCES geo/test_geodesy.cpp)
 passage_add_test(NAME test_core_ship SOURCES ship/test_ship_model.cpp ship/test_speed_loss.cpp)
-passage_add_test(NAME test_core_sailing SOURCES sailing/test_current.cpp)
+passage_add_test(NAME test_core_sailing SOURCES sailing/test_current.cpp sailing/test_sampling_along.cpp)
 passage_add_test(NAME test_core_environment
   SOURCES environment/test_environment_paper.cpp environment/test_environment_basics.cpp
           environment/test_forecast_real_files.cpp environment/test_forecast_synthetic.cpp
