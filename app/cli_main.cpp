@@ -13,7 +13,8 @@ namespace {
 void printUsage(std::ostream& out)
 {
     out << "usage: passage-cli plan [VOYAGE.json] [--preset NAME] [--json OUT.json] [--export-dir DIR]\n"
-           "                        [--format rtz,gpx,geojson,kml,csv] [--strategy NAME]... [--set KEY=VALUE]...\n"
+           "                        [--format rtz,gpx,geojson,kml,csv] [--rtz-version 1.0|1.1|1.2]\n"
+           "                        [--strategy NAME]... [--set KEY=VALUE]...\n"
            "                        [--eta-curve FROM_H:TO_H:STEP_H] [--quiet]\n"
            "       passage-cli sweep --from TIME --to TIME --step HOURS [VOYAGE.json] [--strategy NAME]...\n"
            "                        [--set KEY=VALUE]... [--json OUT.json]\n"

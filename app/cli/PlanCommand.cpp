@@ -42,12 +42,25 @@ std::vector<std::string> etaCurveSettings(const std::string& text)
     return {"eta_curve.from_h=" + parts[0], "eta_curve.to_h=" + parts[1], "eta_curve.step_h=" + parts[2]};
 }
 
+/// --rtz-version 1.0|1.1|1.2: the RTZ of --format written in that version.
+std::vector<RouteFormat> withRtzVersion(std::vector<RouteFormat> formats, const std::string& version)
+{
+    if (version.empty())
+        return formats;
+    if (version != "1.0" && version != "1.1" && version != "1.2")
+        throw InputError("--rtz-version '" + version + "': expected 1.0, 1.1 or 1.2");
+    for (RouteFormat& f : formats)
+        if (f == RouteFormat::Rtz10 || f == RouteFormat::Rtz11 || f == RouteFormat::Rtz12)
+            f = parseRouteFormat("rtz" + version);
+    return formats;
+}
+
 } // namespace
 
 int runPlan(std::vector<std::string> args)
 {
     VoyageArgs va = takeVoyageArgs(args);
-    std::string jsonOut, exportDir, formats = "geojson,csv";
+    std::string jsonOut, exportDir, formats = "geojson,csv", rtzVersion;
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& s = args[i];
@@ -57,6 +70,8 @@ int runPlan(std::vector<std::string> args)
             exportDir = optionValue(args, i);
         else if (s == "--format")
             formats = optionValue(args, i);
+        else if (s == "--rtz-version")
+            rtzVersion = optionValue(args, i);
         else if (s == "--quiet" || s == "-q")
             quiet = true;
         else if (s == "--eta-curve")
@@ -65,7 +80,7 @@ int runPlan(std::vector<std::string> args)
         else
             refuseVoyageCommandArgument(s);
     }
-    const std::vector<RouteFormat> exportFormats = parseRouteFormats(formats);
+    const std::vector<RouteFormat> exportFormats = withRtzVersion(parseRouteFormats(formats), rtzVersion);
     const Voyage voyage = loadVoyage(va);
     if (!exportDir.empty())
         createExportDirectory(exportDir, "--export-dir");

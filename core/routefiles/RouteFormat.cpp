@@ -40,6 +40,7 @@ const std::vector<FormatEntry>& formatTable()
     static const std::vector<FormatEntry> table{
         {RouteFormat::Rtz11, {"rtz", "rtz1.1", "rtz11"}, 2, "rtz", {".rtz", ".rtzp"}},
         {RouteFormat::Rtz10, {"rtz1.0", "rtz10"}, 1, "rtz", {}},
+        {RouteFormat::Rtz12, {"rtz1.2", "rtz12"}, 1, "rtz", {}},
         {RouteFormat::Gpx, {"gpx"}, 1, "gpx", {".gpx"}},
         {RouteFormat::GeoJson, {"geojson"}, 1, "geojson", {".geojson", ".json"}},
         {RouteFormat::Kml, {"kml"}, 1, "kml", {".kml"}},

@@ -7,11 +7,11 @@
 namespace passage::core {
 
 /// The route exchange formats passage reads and writes. RTZ is written as
-/// version 1.0 or 1.1 (IEC 61174); any of 1.0, 1.1 and 1.2 is read.
-enum class RouteFormat { Rtz10, Rtz11, Gpx, GeoJson, Kml, Csv };
+/// version 1.0, 1.1 or 1.2 (IEC 61174); any of them is read.
+enum class RouteFormat { Rtz10, Rtz11, Gpx, GeoJson, Kml, Csv, Rtz12 };
 
 /// "rtz" (= RTZ 1.1, the version current ECDIS take), "rtz1.0", "rtz1.1",
-/// "gpx", "geojson", "kml", "csv"; case-insensitive. Throws InputError naming
+/// "rtz1.2", "gpx", "geojson", "kml", "csv"; case-insensitive. Throws InputError naming
 /// the text and the names expected.
 RouteFormat parseRouteFormat(const std::string& name);
 /// A comma-separated list such as "rtz,gpx,geojson,kml,csv" (blanks allowed,

@@ -125,7 +125,8 @@ Route routeFromText(const std::string& text, RouteFormat format, const std::stri
     Route route;
     switch (format) {
     case RouteFormat::Rtz10:
-    case RouteFormat::Rtz11: route = rtzRouteFromText(text, where); break;
+    case RouteFormat::Rtz11:
+    case RouteFormat::Rtz12: route = rtzRouteFromText(text, where); break;
     case RouteFormat::Gpx: route = gpxRouteFromText(text, where); break;
     case RouteFormat::GeoJson: route = geoJsonRouteFromText(text, where); break;
     case RouteFormat::Kml: route = kmlRouteFromText(text, where); break;

@@ -4,6 +4,7 @@
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace passage::core {
@@ -13,7 +14,8 @@ std::string routeToText(const Route& route, RouteFormat format, const std::strin
     validateRoute(route, where);
     switch (format) {
     case RouteFormat::Rtz10:
-    case RouteFormat::Rtz11: return rtzText(route, format);
+    case RouteFormat::Rtz11:
+    case RouteFormat::Rtz12: return rtzText(route, format);
     case RouteFormat::Gpx: return gpxText(route);
     case RouteFormat::GeoJson: return geoJsonText(route);
     case RouteFormat::Kml: return kmlText(route);
@@ -51,12 +53,34 @@ void createExportDirectory(const std::string& directory, const std::string& what
         throw InputError(prefix + "is not a directory after creating it; expected a directory");
 }
 
+namespace {
+
+/// The caller's provenance after the route's own, one entry per key the
+/// route already has: the plan's "generator" (with its version) replaces
+/// the route's, where two were written before. Keys the caller repeats
+/// (one "source" per forecast file) stay repeated.
+void addProvenance(Route& route, const std::vector<std::pair<std::string, std::string>>& more)
+{
+    const std::size_t own = route.provenance.size();
+    for (const auto& [key, value] : more) {
+        const auto begin = route.provenance.begin();
+        const auto it = std::find_if(begin, begin + static_cast<std::ptrdiff_t>(own),
+                                     [&key = key](const auto& entry) { return entry.first == key; });
+        if (it != begin + static_cast<std::ptrdiff_t>(own))
+            it->second = value;
+        else
+            route.provenance.emplace_back(key, value);
+    }
+}
+
+} // namespace
+
 std::vector<std::string> exportResult(const StrategyResult& result, const std::vector<RouteFormat>& formats,
                                       const std::string& directory, const ExportOptions& options)
 {
     Route full = routeFromResult(result, result.name(), options.departureTimeIso);
     full.ship = options.shipName;
-    full.provenance.insert(full.provenance.end(), options.provenance.begin(), options.provenance.end());
+    addProvenance(full, options.provenance);
     ReductionSettings reduction = options.reduction;
     reduction.held = heldQuantityOf(result.strategy);
     const Route bridge = options.reduceForBridge ? reduceForBridge(full, result, reduction, options.check) : full;
@@ -69,7 +93,8 @@ std::vector<std::string> exportResult(const StrategyResult& result, const std::v
                                  + ", expected at most one format per file extension");
     std::vector<std::pair<std::string, std::string>> files;
     for (RouteFormat format : formats) {
-        const bool forBridge = format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11 || format == RouteFormat::Gpx;
+        const bool forBridge = format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11
+                               || format == RouteFormat::Rtz12 || format == RouteFormat::Gpx;
         const std::string path =
             (std::filesystem::path(directory) / (result.name() + "." + routeFormatExtension(format))).string();
         files.emplace_back(path, routeToText(forBridge ? bridge : full, format, "output file '" + path + "'"));

@@ -29,7 +29,7 @@ struct StrategyResult;
 std::string routeToText(const Route& route, RouteFormat format, const std::string& where = "route");
 
 /// The per-format writers behind routeToText; they do not validate.
-/// `rtzVersion` is RouteFormat::Rtz10 or RouteFormat::Rtz11.
+/// `rtzVersion` is RouteFormat::Rtz10, Rtz11 or Rtz12.
 std::string rtzText(const Route& route, RouteFormat rtzVersion);
 std::string gpxText(const Route& route);
 std::string geoJsonText(const Route& route);

@@ -11,6 +11,7 @@ namespace {
 
 constexpr const char* kRtz10Namespace = "http://www.cirm.org/RTZ/1/0";
 constexpr const char* kRtz11Namespace = "http://www.cirm.org/RTZ/1/1";
+constexpr const char* kRtz12Namespace = "http://www.cirm.org/RTZ/1/2";
 
 /// RTZ 1.0's <extensions> takes any element directly; 1.1 wants each inside
 /// an <extension manufacturer= name=> wrapper, whose content is lax.
@@ -81,13 +82,17 @@ void writePassageExtension(XmlWriter& w, bool rtz10, const RouteWaypoint& wp, co
     });
 }
 
-void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10)
+void writeWaypoints(XmlWriter& w, const Route& route, bool rtz10, bool rtz12)
 {
     const auto& wps = route.waypoints;
     w.startElement("waypoints");
     for (std::size_t i = 0; i < wps.size(); ++i) {
         w.startElement("waypoint");
         w.attribute("id", std::to_string(i));
+        // RTZ 1.2 requires a waypoint revision, increased on every change:
+        // a route as planned is at its first.
+        if (rtz12)
+            w.attribute("revision", "0");
         if (!wps[i].name.empty())
             w.attribute("name", wps[i].name);
         w.startElement("position");
@@ -147,13 +152,14 @@ void writeSchedule(XmlWriter& w, const Route& route, bool rtz10)
 std::string rtzText(const Route& route, RouteFormat rtzVersion)
 {
     const bool rtz10 = rtzVersion == RouteFormat::Rtz10;
+    const bool rtz12 = rtzVersion == RouteFormat::Rtz12;
     XmlWriter w;
     w.startElement("route");
-    w.attribute("xmlns", rtz10 ? kRtz10Namespace : kRtz11Namespace);
+    w.attribute("xmlns", rtz10 ? kRtz10Namespace : rtz12 ? kRtz12Namespace : kRtz11Namespace);
     w.attribute(std::string("xmlns:") + kPassagePrefix, kPassageNamespace);
-    w.attribute("version", rtz10 ? "1.0" : "1.1");
+    w.attribute("version", rtz10 ? "1.0" : rtz12 ? "1.2" : "1.1");
     writeRouteInfo(w, route, rtz10);
-    writeWaypoints(w, route, rtz10);
+    writeWaypoints(w, route, rtz10, rtz12);
     writeSchedule(w, route, rtz10);
     w.endElement();
     return w.finish();

@@ -192,23 +192,32 @@ double LegModel::fuelForEnergy_kg(double energy_J) const
 
 LegOutcome LegModel::atRps(const LegGeometry& leg, double rps, double departure_s) const
 {
-    return atRpsGiven(leg, rps, departure_s, nullptr);
+    return atRpsGiven(leg, rps, departure_s, nullptr, 0);
 }
 
 void LegModel::atRpsLevels(const LegGeometry& leg, const double* rps, int count, double departure_s, LegOutcome* out) const
 {
     if (leg.samples.empty() || count <= 0)
         return;
-    const Conditions first = environment_->at(leg.samples.front().midpoint, departure_s);
+    // A static sea is the same at every piece whatever the level's timing:
+    // each piece is looked up once for all levels. A sea that changes in
+    // time is shared at the first piece only, where every level starts.
+    thread_local std::vector<Conditions> seas;
+    seas.clear();
+    const size_t shared = environment_->timeDependent() ? 1 : leg.samples.size();
+    for (size_t i = 0; i < shared; ++i)
+        seas.push_back(environment_->at(leg.samples[i].midpoint, departure_s));
     for (int i = 0; i < count; ++i)
-        out[i] = atRpsGiven(leg, rps[i], departure_s, &first);
+        out[i] = atRpsGiven(leg, rps[i], departure_s, seas.data(), shared);
 }
 
-LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* first) const
+LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* given,
+                                size_t givenCount) const
 {
     LegSum sum(departure_s);
-    for (const LegSample& s : leg.samples) {
-        const Conditions c = first && &s == &leg.samples.front() ? *first : environment_->at(s.midpoint, sum.now_s());
+    for (size_t i = 0; i < leg.samples.size(); ++i) {
+        const LegSample& s = leg.samples[i];
+        const Conditions c = i < givenCount ? given[i] : environment_->at(s.midpoint, sum.now_s());
         const Piece p = pieceAtRps(s, c, rps);
         if (!p.feasible)
             return LegOutcome{};
@@ -219,56 +228,90 @@ LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double depar
     return out;
 }
 
+namespace {
+
+/// The Illinois method on a bracket lo < hi with flo ≤ 0 ≤ fhi: the root
+/// into n, the piece there into pm.
+template <typename Residual>
+void illinois(const Residual& residual, double lo, double hi, double flo, double fhi, double& n, LegModel::Piece& pm)
+{
+    int side = 0;
+    for (int it = 0; it < 60; ++it) {
+        n = (lo * fhi - hi * flo) / (fhi - flo);
+        const double fm = residual(n, pm);
+        if (std::fabs(fm) < 1e-9 || hi - lo < 1e-12)
+            return;
+        if (fm > 0.0) {
+            hi = n;
+            fhi = fm;
+            if (side == 1)
+                flo *= 0.5;
+            side = 1;
+        } else {
+            lo = n;
+            flo = fm;
+            if (side == -1)
+                fhi *= 0.5;
+            side = -1;
+        }
+    }
+}
+
+/// Neighbouring pieces of a leg need nearly the same rpm: a bracket of
+/// ±0.5 % round the last piece's holds the next one's in all but a change
+/// of sea, and takes a third of the steps of the full range.
+constexpr double kNeighbourBracket = 0.005;
+
+} // namespace
+
+bool LegModel::rpsHolding(const LegSample& s, const Conditions& c, double target_mps, double guess, double& n,
+                          Piece& pm) const
+{
+    // Speed over ground rises with rpm (calm speed rises, Kwon's loss falls
+    // with Froude number), so the rpm that holds the target is bracketed by
+    // the limits and found by the Illinois method.
+    auto residual = [&](double rps, Piece& p) {
+        p = pieceAtRps(s, c, rps);
+        return p.feasible ? p.sog_mps - target_mps : -target_mps;
+    };
+    Piece plo, phi;
+    if (guess > 0.0) {
+        const double lo = std::max(rpsMin_, guess * (1.0 - kNeighbourBracket));
+        const double hi = std::min(rpsMax_, guess * (1.0 + kNeighbourBracket));
+        const double flo = residual(lo, plo), fhi = residual(hi, phi);
+        if (lo < hi && plo.feasible && phi.feasible && flo < 0.0 && fhi > 0.0) {
+            illinois(residual, lo, hi, flo, fhi, n, pm);
+            return pm.feasible;
+        }
+    }
+    const double lo = rpsMin_, hi = rpsMax_;
+    const double flo = residual(lo, plo), fhi = residual(hi, phi);
+    n = lo;
+    if (fhi < 0.0 || flo > 0.0 || !phi.feasible) {
+        // Needs more than the top rpm, or less than the least.
+        if (!clampAtRpmLimit_)
+            return false;
+        n = fhi < 0.0 || !phi.feasible ? hi : lo;
+        pm = n == hi ? phi : plo;
+        return pm.feasible;
+    }
+    if (flo == 0.0 && plo.feasible) {
+        pm = plo;
+        return true;
+    }
+    illinois(residual, lo, hi, flo, fhi, n, pm);
+    return pm.feasible;
+}
+
 LegOutcome LegModel::atSpeedOverGround(const LegGeometry& leg, double target_mps, double departure_s) const
 {
     LegSum sum(departure_s);
+    double n = 0.0;
     for (const LegSample& s : leg.samples) {
         const Conditions c = environment_->at(s.midpoint, sum.now_s());
-        // Speed over ground rises with rpm (calm speed rises, Kwon's loss
-        // falls with Froude number), so the rpm that holds the target is
-        // bracketed by the limits and found by the Illinois method.
-        auto residual = [&](double n, Piece& p) {
-            p = pieceAtRps(s, c, n);
-            return p.feasible ? p.sog_mps - target_mps : -target_mps;
-        };
-        Piece plo, phi, pm;
-        double lo = rpsMin_, hi = rpsMax_;
-        double flo = residual(lo, plo), fhi = residual(hi, phi);
-        double n = lo;
-        if (fhi < 0.0 || flo > 0.0 || !phi.feasible) {
-            // Needs more than the top rpm, or less than the least.
-            if (!clampAtRpmLimit_)
-                return LegOutcome{};
-            n = fhi < 0.0 || !phi.feasible ? hi : lo;
-            pm = n == hi ? phi : plo;
-            if (!pm.feasible)
-                return LegOutcome{};
-        } else if (flo == 0.0 && plo.feasible) {
-            pm = plo;
-        } else {
-            int side = 0;
-            for (int it = 0; it < 60; ++it) {
-                n = (lo * fhi - hi * flo) / (fhi - flo);
-                const double fm = residual(n, pm);
-                if (std::fabs(fm) < 1e-9 || hi - lo < 1e-12)
-                    break;
-                if (fm > 0.0) {
-                    hi = n;
-                    fhi = fm;
-                    if (side == 1)
-                        flo *= 0.5;
-                    side = 1;
-                } else {
-                    lo = n;
-                    flo = fm;
-                    if (side == -1)
-                        fhi *= 0.5;
-                    side = -1;
-                }
-            }
-            if (!pm.feasible)
-                return LegOutcome{};
-        }
+        Piece pm;
+        if (!rpsHolding(s, c, target_mps, n, n, pm))
+            return LegOutcome{};
         const double dt = s.distance_m / (std::fabs(pm.sog_mps - target_mps) < 1e-6 ? target_mps : pm.sog_mps);
         const double power = powerModel_ == PowerModel::Paper ? ship_.paperPower_W(ship_.calmSpeed_mps(n)) : pm.power_W;
         if (!(power > 0.0))

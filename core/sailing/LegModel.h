@@ -69,8 +69,8 @@ public:
     LegOutcome atRps(const LegGeometry& leg, double rps, double departure_s) const;
     /// atRps for `count` propeller speeds at once, into out[0..count). Every
     /// level starts the leg at the same time, so the sea at the first sample
-    /// is looked up once for all: with forecast files that look-up costs
-    /// more than the ship's physics (one sample per leg: one look-up in all).
+    /// is looked up once for all (with forecast files that look-up costs
+    /// more than the ship's physics); in a static sea every sample is.
     void atRpsLevels(const LegGeometry& leg, const double* rps, int count, double departure_s, LegOutcome* out) const;
     /// Hold a speed over ground (fixed-speed): each piece's rpm is the one
     /// that makes good `speedOverGround_mps` after weather and current.
@@ -115,7 +115,12 @@ public:
 
 private:
     Piece pieceAtRps(const LegSample& s, const Conditions& c, double rps) const;
-    LegOutcome atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* first) const;
+    /// The rps holding `target_mps` over ground on a piece (at a limit when
+    /// clamped), searched near `guess` first when it is > 0; false when none.
+    bool rpsHolding(const LegSample& s, const Conditions& c, double target_mps, double guess, double& n, Piece& pm) const;
+    /// The first `givenCount` pieces in the seas `given`, the rest looked up.
+    LegOutcome atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* given,
+                          size_t givenCount) const;
     double fuelForEnergy_kg(double energy_J) const;
 
     ShipModel ship_;

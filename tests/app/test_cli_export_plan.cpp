@@ -9,9 +9,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -107,4 +109,33 @@ TEST(CliExportPlan, GfsForecastRoutesSailAsPlanned)
                              "--set environment.source=files --set 'environment.files=[\"" + kGfs
                                  + "\"]' --set environment.outside_forecast=hold",
                              3);
+}
+
+// RTZ 1.2 on request, validated against its XSD (tests/data/routefiles/rtz/xsd,
+// from IEC 61174 via AndyNibbs/RTZ); one generator in the provenance; the
+// passage extensions under its URN; and it reads back and sails as planned.
+TEST(CliExportPlan, Rtz12OnRequestWithOneGeneratorAndTheUrnNamespace)
+{
+    const std::string dir = scratch("rtz12");
+    const CliRun plan = runCli("plan -q --strategy fixed-rpm --format rtz --rtz-version 1.2 --export-dir " + dir);
+    ASSERT_EQ(plan.status, 0) << plan.output;
+    const std::string file = dir + "/fixed-rpm.rtz";
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("xmlns=\"http://www.cirm.org/RTZ/1/2\""), std::string::npos) << text;
+    EXPECT_NE(text.find("version=\"1.2\""), std::string::npos) << text;
+    EXPECT_NE(text.find("xmlns:passage=\"urn:passage:route-extension:1\""), std::string::npos) << text;
+    EXPECT_EQ(text.find("passage.example"), std::string::npos) << text;
+    size_t generators = 0;
+    for (size_t at = text.find("key=\"generator\""); at != std::string::npos; at = text.find("key=\"generator\"", at + 1))
+        ++generators;
+    EXPECT_EQ(generators, 1u) << text;
+    const std::string xsd = std::string(PASSAGE_TEST_DATA_DIR) + "/routefiles/rtz/xsd/RTZ_Schema_version_1_2.xsd";
+    const int valid = std::system(("xmllint --noout --schema " + xsd + " " + file).c_str());
+    EXPECT_TRUE(WIFEXITED(valid) && WEXITSTATUS(valid) == 0) << "xmllint refused " << file;
+    const CliRun e = runCli("evaluate " + file + " -q --strategy fixed-rpm --rpm 72.5");
+    EXPECT_EQ(e.status, 0) << e.output;
+    const CliRun bad = runCli("plan -q --format rtz --rtz-version 1.3 --export-dir " + dir);
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--rtz-version '1.3': expected 1.0, 1.1 or 1.2"), std::string::npos) << bad.output;
 }

@@ -88,7 +88,7 @@ BENCHMARK(BM_PaperCaseSolveOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_PaperSmoothAllFive(benchmark::State& state)
 {
-    runPlan(state, paperVoyage({"preset=paper-smooth", "speed_loss.cform_k=22", "environment.bn_angle_unit=degrees"}));
+    runPlan(state, paperVoyage({"preset=paper-smooth", "speed_loss.cform_k=22", "environment.bn_angle_unit=degrees", "environment.sampling=distance"}));
 }
 BENCHMARK(BM_PaperSmoothAllFive)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -120,7 +120,7 @@ BENCHMARK(BM_PaperCaseRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->U
 // The grid: paper-smooth, variable rpm, 20 nodes a side 10 nm apart, step 4.
 static void BM_PaperSmoothFineVariableRpm(benchmark::State& state)
 {
-    runPlan(state, paperVoyage({"preset=paper-smooth", "speed_loss.cform_k=22", "environment.bn_angle_unit=degrees",
+    runPlan(state, paperVoyage({"preset=paper-smooth", "speed_loss.cform_k=22", "environment.bn_angle_unit=degrees", "environment.sampling=distance",
                                 "strategies=[\"variable-rpm\"]", "grid.lateral_nodes=20", "grid.lateral_spacing_nm=10",
                                 "grid.max_lateral_step=4"}));
 }

@@ -11,7 +11,7 @@ using namespace passage::test;
 
 namespace {
 
-const char* const kPassageNs = "https://passage.example/route-extension/1";
+const char* const kPassageNs = "urn:passage:route-extension:1";
 
 CommandResult validateRtz(const std::string& file, const std::string& version)
 {
@@ -68,7 +68,8 @@ TEST(RtzWriter, EveryWriteValidatesAgainstTheOfficialSchema)
     ScratchDir dir;
     int n = 0;
     for (const Route& route : routesToWrite()) {
-        for (const auto& [format, version] : {std::pair{RouteFormat::Rtz10, "1_0"}, std::pair{RouteFormat::Rtz11, "1_1"}}) {
+        for (const auto& [format, version] : {std::pair{RouteFormat::Rtz10, "1_0"}, std::pair{RouteFormat::Rtz11, "1_1"},
+                                              std::pair{RouteFormat::Rtz12, "1_2"}}) {
             const std::string file = dir.file("route" + std::to_string(n++) + ".rtz");
             writeRoute(route, format, file);
             const CommandResult check = validateRtz(file, version);

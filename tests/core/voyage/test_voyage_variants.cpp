@@ -71,7 +71,8 @@ TEST(VoyageEnvironment, TheWriterWritesOnlyTheChosenSourcesKeys)
     EXPECT_TRUE(paper.contains("gyre"));
     EXPECT_FALSE(paper.contains("files"));
     const nlohmann::json calm = voyageToJson(voyageFromJson(withEnvironment({{"source", "calm"}}), "c"))["environment"];
-    EXPECT_EQ(calm, (nlohmann::json{{"source", "calm"}, {"samples_per_leg", 1}}));
+    EXPECT_EQ(calm, (nlohmann::json{
+                        {"source", "calm"}, {"sampling", "distance"}, {"sample_spacing_nm", 5.0}, {"samples_per_leg", 1}}));
     const Voyage files = voyageFromJson(
         withEnvironment({{"files", {kGfs}}, {"variables", {{"wind_u", "UGRD"}, {"wind_v", "VGRD"}}}, {"bn_from", "wind"}}), "f");
     const nlohmann::json written = voyageToJson(files)["environment"];
@@ -90,7 +91,8 @@ TEST(VoyageEnvironment, SettingTheSourceDropsTheKeysTheOldSourceRead)
     applySetting(j, "environment.source=files");
     EXPECT_FALSE(j["environment"].contains("gyre"));
     EXPECT_FALSE(j["environment"].contains("bn_angle_unit"));
-    EXPECT_TRUE(j["environment"].contains("samples_per_leg")) << "read by every source";
+    // The paper's stage reading goes with its field: the files are read along the way.
+    EXPECT_FALSE(j["environment"].contains("sampling")) << j["environment"].dump();
     applySetting(j, "environment.files=[\"" + kGfs + "\"]");
     EXPECT_NE(voyageFromJson(j, "set").environment.files(), nullptr);
     // Setting the same source again keeps its keys.
