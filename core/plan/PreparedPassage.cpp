@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -103,19 +104,18 @@ int landNodeCount(const RouteGrid& grid)
     return count;
 }
 
-/// The stage reading (the paper's) reads one sea per stage of the great
-/// circle's grid: it needs that grid, and no refined corridor with other
-/// stages, or the plan and the evaluation of its route would read different seas.
-void requireStageReadingFits(const Voyage& voyage, bool baseIsGreatCircle)
+/// The stage reading (the paper's) is defined on the great circle's grid
+/// as solved once: there a route costs the same however its legs are split.
+/// On a route round land, or with refinement's corridors, it reads each
+/// grid leg at its midpoint as before, and the plan says so.
+std::optional<std::string> stageReadingNote(const Voyage& voyage, bool baseIsGreatCircle)
 {
-    if (voyage.environment.sampling != SeaReading::Stage)
-        return;
-    if (!baseIsGreatCircle)
-        throw InputError("voyage: environment.sampling: \"stage\" reads one sea per stage of the great circle's grid, "
-                         "but the great circle is not at sea here; expected \"distance\" for a route round land");
-    if (voyage.refinement.maxRounds > 0)
-        throw InputError("voyage: environment.sampling: \"stage\" reads one sea per stage of the voyage's grid, "
-                         "which refinement replaces; expected refinement.max_rounds 0 with it, or \"distance\"");
+    if (voyage.environment.sampling != SeaReading::Stage || (baseIsGreatCircle && voyage.refinement.maxRounds == 0))
+        return std::nullopt;
+    return std::string("environment.sampling \"stage\" is defined on the great circle's grid without refinement; ") +
+           (baseIsGreatCircle ? "refined legs" : "the legs of this route round land") +
+           " are read once each at their midpoint, so their cost depends on how they are split; \"distance\" reads "
+           "the sea along the way";
 }
 
 } // namespace
@@ -202,7 +202,8 @@ bool PreparedPassage::build(const ProgressCallback& progress)
     } else {
         base_ = greatCircleBase(voyage_);
     }
-    requireStageReadingFits(voyage_, base_.isGreatCircle);
+    if (const auto note = stageReadingNote(voyage_, base_.isGreatCircle))
+        seaNotes_.push_back(*note);
     if (base_.isGreatCircle) {
         grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
     } else {

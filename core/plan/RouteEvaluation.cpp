@@ -28,6 +28,14 @@ std::vector<LegGeometry> sampledLegs(const Voyage& voyage, const RouteGrid& chai
     const SeaSampling sampling = voyage.environment.seaSampling();
     if (sampling.reading != SeaReading::Stage)
         return trackGeometry(track, sampling);
+    // With refinement the plan's own legs are read once each (its stages are
+    // not the voyage's), and so are these.
+    if (voyage.refinement.maxRounds > 0) {
+        std::vector<LegGeometry> legs;
+        for (size_t i = 0; i + 1 < track.size(); ++i)
+            legs.push_back(makeLegGeometry(track[i], track[i + 1], sampling));
+        return legs;
+    }
     const double gc_nm = geodesicInverse(track.front(), track.back()).distance_m / kMetresPerNauticalMile;
     const StageLines lines(track.front(), track.back(), resolveGrid(voyage.grid, gc_nm).stages);
     return trackGeometry(track, sampling, &lines);

@@ -406,6 +406,7 @@ TEST(SyntheticForecast, HighestWaveHeightOfEachLegIsReportedInJsonAndCsv)
                [&](double lon, double lat, int) { return hs(lon, lat); });
     nlohmann::json j = threeLegVoyage(path, 28.5);
     j["environment"]["samples_per_leg"] = 3;
+    j["environment"]["sample_spacing_nm"] = 10000; // three pieces a leg, whatever its length
     const Plan plan = Planner(voyageFromJson(j, "wave height")).run();
     const StrategyResult* r = plan.find("fixed-rpm");
     ASSERT_NE(r, nullptr);

@@ -83,8 +83,12 @@ TEST(Refinement, PaperSmoothVariableRpmIsNoWorseAndEachRoundIsReported)
         EXPECT_NEAR(round.change_pct, 100.0 * (round.fuel_t - before_t) / before_t, 1e-9);
         before_t = round.fuel_t;
     }
-    // More rpm changes along the same great circle: 898.0 t → 896.3 t.
-    EXPECT_LT(f->rounds.front().change_pct, -0.1);
+    // The sea is read along the way (environment.sampling "distance"), so
+    // legs half as long no longer meet another sea: the 0.2 % the round
+    // gained when each leg was read at its midpoint (898.0 t → 896.3 t) was
+    // that reading's. The round may only keep or gain.
+    EXPECT_LE(f->rounds.front().change_pct, 0.0);
+    EXPECT_GT(f->rounds.front().change_pct, -0.1);
     EXPECT_NEAR(r->fuel_t, f->rounds.back().fuel_t, 1e-9);
     // The first round doubles the 40 stages (a leg cut in two at most) and
     // has a third of the 30 nm spacing.
@@ -240,7 +244,12 @@ void expectNoCheaperPerturbation(const std::string& name, const std::string& pla
 
     const Evaluated answer = evaluate(dir / "variable-rpm.csv", voyageArgs, dir / "answer.json");
     ASSERT_TRUE(answer.feasible);
-    EXPECT_NEAR(answer.fuel_t, fuel_t, 1e-6 * fuel_t) << "evaluate costs the exported answer as the plan did";
+    // evaluate re-solves the rpm of every exported leg; it may find what the
+    // answer's proven gap allows (the sea read along the way leaves the
+    // refined round's rpm a little short of the best on a forecast), never more.
+    EXPECT_LE(answer.fuel_t, fuel_t * (1.0 + 1e-6)) << "evaluate costs the exported answer as the plan did";
+    EXPECT_GE(answer.fuel_t, fuel_t * (1.0 - result["gap_pct"].get<double>() / 100.0 - 1e-6))
+        << "evaluate costs the exported answer as the plan did, within its proven gap";
     int costed = 0;
     for (const Perturbation& p : kPerturbations) {
         const size_t centre = static_cast<size_t>(p.along * static_cast<double>(track.size() - 1));
