@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -101,6 +102,20 @@ int landNodeCount(const RouteGrid& grid)
         count += fullWidth - usable;
     }
     return count;
+}
+
+/// The stage reading (the paper's) is defined on the great circle's grid
+/// as solved once: there a route costs the same however its legs are split.
+/// On a route round land, or with refinement's corridors, it reads each
+/// grid leg at its midpoint as before, and the plan says so.
+std::optional<std::string> stageReadingNote(const Voyage& voyage, bool baseIsGreatCircle)
+{
+    if (voyage.environment.sampling != SeaReading::Stage || (baseIsGreatCircle && voyage.refinement.maxRounds == 0))
+        return std::nullopt;
+    return std::string("environment.sampling \"stage\" is defined on the great circle's grid without refinement; ") +
+           (baseIsGreatCircle ? "refined legs" : "the legs of this route round land") +
+           " are read once each at their midpoint, so their cost depends on how they are split; \"distance\" reads "
+           "the sea along the way";
 }
 
 } // namespace
@@ -187,6 +202,8 @@ bool PreparedPassage::build(const ProgressCallback& progress)
     } else {
         base_ = greatCircleBase(voyage_);
     }
+    if (const auto note = stageReadingNote(voyage_, base_.isGreatCircle))
+        seaNotes_.push_back(*note);
     if (base_.isGreatCircle) {
         grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
     } else {
@@ -221,7 +238,7 @@ std::shared_ptr<const RouteGraph> PreparedPassage::buildGraph(bool centreOnly, c
             return false;
         return !land_ || legAtSea(*land_, voyage_, a, b);
     };
-    return std::make_shared<const RouteGraph>(*grid_, voyage_.environment.samplesPerLeg, centreOnly, atSea);
+    return std::make_shared<const RouteGraph>(*grid_, voyage_.environment.seaSampling(), centreOnly, atSea);
 }
 
 std::vector<std::string> PreparedPassage::requireEnvironmentCovers(double timeLimit_h) const

@@ -29,7 +29,7 @@ struct StrategyResult;
 std::string routeToText(const Route& route, RouteFormat format, const std::string& where = "route");
 
 /// The per-format writers behind routeToText; they do not validate.
-/// `rtzVersion` is RouteFormat::Rtz10 or RouteFormat::Rtz11.
+/// `rtzVersion` is RouteFormat::Rtz10, Rtz11 or Rtz12.
 std::string rtzText(const Route& route, RouteFormat rtzVersion);
 std::string gpxText(const Route& route);
 std::string geoJsonText(const Route& route);
@@ -49,6 +49,10 @@ struct ExportOptions {
     bool reduceForBridge = true;
     /// Its `held` is replaced by heldQuantityOf(result.strategy).
     ReductionSettings reduction;
+    /// When its voyage and environment are set (the plan's), the bridge
+    /// route is reduced only as far as its evaluation keeps to the plan
+    /// (reduceForBridge); otherwise by the tolerances alone.
+    BridgeCheck check;
     std::vector<std::pair<std::string, std::string>> provenance;
 };
 
