@@ -3,6 +3,7 @@
 #include "map/MapWidget.h"
 #include "panels/LayerPanel.h"
 #include "ports/PortList.h"
+#include "routefiles/Route.h"
 #include "panels/ResultsPanel.h"
 #include "panels/TimeBar.h"
 #include "panels/VoyagePanel.h"
@@ -174,6 +175,9 @@ private:
     void onCursor(const core::LatLon& position);
     void onMapClicked(const core::LatLon& position);
     void setStale(bool stale);
+    /// The route of `result` for a bridge format: a planned row reduced only as
+    /// far as its evaluation keeps to the plan (core::reduceForBridge).
+    core::Route routeForBridge(const core::Route& route, const core::StrategyResult& result) const;
     void showError(const QString& title, const QString& message);
     /// A status line, elided to the bar's width; the whole line is its tooltip.
     void showStatus(const QString& message, int timeout_ms = 0);

@@ -138,6 +138,23 @@ bool MainWindow::saveVoyageFile(const QString& path)
     return true;
 }
 
+core::Route MainWindow::routeForBridge(const core::Route& route, const core::StrategyResult& result) const
+{
+    // A planned row is reduced only as far as its evaluation (as passage-cli
+    // evaluate sails the file) keeps to the plan; an imported one was not
+    // planned here and has no plan to hold to.
+    const auto& plan = state_.plan();
+    const auto& planner = state_.planner();
+    const core::StrategyResult* planned =
+        plan && planner && result.importedName.empty() ? plan->find(result.name()) : nullptr;
+    if (!planned)
+        return core::reduceWaypoints(route);
+    core::BridgeCheck check;
+    check.voyage = &plan->voyage;
+    check.environment = planner->environment();
+    return core::reduceForBridge(route, *planned, core::ReductionSettings{}, check);
+}
+
 bool MainWindow::exportRoute(const QString& path)
 {
     const std::shared_ptr<const core::Plan>& shown = state_.shownPlan();
@@ -157,8 +174,8 @@ bool MainWindow::exportRoute(const QString& path)
         route.ship = shown->voyage.ship.name;
         // A bridge (ECDIS) wants few waypoints; the analysis formats keep every leg.
         const bool bridge = *format == core::RouteFormat::Rtz10 || *format == core::RouteFormat::Rtz11
-            || *format == core::RouteFormat::Gpx;
-        core::writeRoute(bridge ? core::reduceWaypoints(route) : route, *format, path.toStdString());
+            || *format == core::RouteFormat::Rtz12 || *format == core::RouteFormat::Gpx;
+        core::writeRoute(bridge ? routeForBridge(route, *r) : route, *format, path.toStdString());
     } catch (const std::exception& e) {
         const QString why = QString::fromStdString(e.what());
         showError(QStringLiteral("Export route"), why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why));

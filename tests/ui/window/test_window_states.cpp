@@ -257,6 +257,35 @@ TEST(WindowStates, ImportsAreEvaluatedAgainForTheRunsVoyage)
     EXPECT_NEAR(shown->relativeFuel_pct, 100.0 * expected_t / w.plan()->referenceFuel_t, 1e-9);
 }
 
+// The symptom: variable rpm (1002.9 t) exported to RTZ from the
+// window and imported again showed 1100.2 t. The window reduces bridge
+// formats only as far as the evaluation (which an import runs, variable rpm
+// within the limit) keeps to the plan's fuel.
+TEST(WindowStates, AnExportedBridgeRouteImportedAgainBurnsWhatThePlanSaid)
+{
+    const std::string dir = passage::test::scratchDirectory("ui_states_bridge");
+    MainWindow w(MainWindowOptions::headless());
+    w.show();
+    ASSERT_TRUE(optimiseAndWait(w)) << w.lastError().toStdString();
+    w.resultsPanel()->selectStrategy("variable-rpm");
+    const core::StrategyResult* planned = w.plan()->find("variable-rpm");
+    ASSERT_NE(planned, nullptr);
+    for (const char* name : {"/variable.rtz", "/variable.gpx"}) {
+        SCOPED_TRACE(name);
+        const QString route = QString::fromStdString(dir + name);
+        ASSERT_TRUE(w.exportRoute(route)) << w.lastError().toStdString();
+        const size_t before = w.importedResults().size();
+        ASSERT_TRUE(importAndWait(w, route)) << w.lastError().toStdString();
+        ASSERT_EQ(w.importedResults().size(), before + 1);
+        const core::StrategyResult& back = *w.importedResults().back();
+        ASSERT_TRUE(back.feasible) << back.infeasibleReason;
+        EXPECT_NEAR(back.fuel_t, planned->fuel_t, 0.001 * planned->fuel_t);
+        EXPECT_LE(back.eta_h, w.plan()->voyage.timeLimit_h + 1e-9);
+        EXPECT_LT(core::readRoute(route.toStdString()).waypoints.size(), planned->legs.size() + 1)
+            << "reduced for the bridge, not every grid leg";
+    }
+}
+
 TEST(WindowStates, TypedDatesAndTheForecastStartInTheDepartureField)
 {
     MainWindow w(MainWindowOptions::headless());
