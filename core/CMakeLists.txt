@@ -36,7 +36,7 @@ endfunction()
 find_package(LibXml2 REQUIRED)
 
 passage_core_folder(geo         PRIVATE_LIBS PROJ::proj)
-passage_core_folder(util        DEPS geo)
+passage_core_folder(util        DEPS geo PUBLIC_LIBS nlohmann_json::nlohmann_json)
 passage_core_folder(ship        DEPS geo util PUBLIC_LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
 passage_core_folder(environment DEPS geo util PUBLIC_LIBS nlohmann_json::nlohmann_json PRIVATE_LIBS GDAL::GDAL)
 passage_core_folder(land        DEPS geo util PRIVATE_LIBS GDAL::GDAL)

@@ -1,4 +1,5 @@
 #include "plan/PreparedPassage.h"
+#include "plan/WorkLimit.h"
 
 #include "plan/DerivedResults.h"
 
@@ -187,6 +188,7 @@ bool PreparedPassage::build(const ProgressCallback& progress)
     } else {
         base_ = greatCircleBase(voyage_);
     }
+    requireWorkWithinLimit(voyage_, base_.distance_nm);
     if (base_.isGreatCircle) {
         grid_ = std::make_shared<RouteGrid>(voyage_.departure.position, voyage_.arrival.position, voyage_.grid, usable);
     } else {

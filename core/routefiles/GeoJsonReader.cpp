@@ -1,6 +1,7 @@
 #include "routefiles/AntimeridianSplit.h"
 #include "routefiles/FormatReaders.h"
 #include "util/Error.h"
+#include "util/JsonInput.h"
 
 #include <nlohmann/json.hpp>
 
@@ -11,16 +12,10 @@ namespace {
 
 using Json = nlohmann::json;
 
-int lineOfByte(const std::string& text, std::size_t byte)
-{
-    const std::size_t end = std::min(byte, text.size());
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
-}
-
 LatLon readPosition(const Json& coords, const std::string& place)
 {
     if (!coords.is_array() || coords.size() < 2 || !coords[0].is_number() || !coords[1].is_number())
-        throw InputError(place + "coordinates " + coords.dump() + ", expected a position [lon, lat]");
+        throw InputError(place + "coordinates " + jsonExcerpt(coords) + ", expected a position [lon, lat]");
     return checkedPosition(coords[1].get<double>(), coords[0].get<double>(), place);
 }
 
@@ -39,7 +34,7 @@ std::optional<double> numberProperty(const Json& props, const char* name, const 
     if (!props.is_object() || !props.contains(name) || props[name].is_null())
         return std::nullopt;
     if (!props[name].is_number())
-        throw InputError(place + "property '" + name + "' is " + props[name].dump() + ", expected a number");
+        throw InputError(place + "property '" + name + "' is " + jsonExcerpt(props[name]) + ", expected a number");
     return props[name].get<double>();
 }
 
@@ -67,8 +62,12 @@ RouteWaypoint waypointFromPoint(const Json& feature, const LatLon& position, con
     wp.rpm = numberProperty(props, "rpm", place);
     wp.power_kw = numberProperty(props, "power_kw", place);
     wp.fuel_t = numberProperty(props, "fuel_t", place);
-    if (stringProperty(props, "geometry_to_next") == "Loxodrome")
+    const std::string geometry = stringProperty(props, "geometry_to_next");
+    if (geometry == "Loxodrome")
         wp.geometryToNext = LegLineType::Loxodrome;
+    else if (!geometry.empty() && geometry != "Orthodrome")
+        throw InputError(place + "property 'geometry_to_next' is '" + quotedExcerpt(geometry) +
+                         "', expected Orthodrome or Loxodrome");
     return wp;
 }
 
@@ -78,13 +77,7 @@ Route routeFromGeoJson(const Json& doc, const std::string& where);
 
 Route geoJsonRouteFromText(const std::string& text, const std::string& where)
 {
-    Json doc;
-    try {
-        doc = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        throw InputError(where + ": line " + std::to_string(lineOfByte(text, e.byte)) + ": malformed JSON: " + e.what()
-                         + " (expected GeoJSON)");
-    }
+    const Json doc = parseJsonInput(text, where);
     try {
         return routeFromGeoJson(doc, where);
     } catch (const Json::exception& e) {

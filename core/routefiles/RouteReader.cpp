@@ -1,6 +1,8 @@
 #include "routefiles/RouteReader.h"
 
 #include "routefiles/FormatReaders.h"
+#include "geo/Geodesy.h"
+#include "util/NumberFormat.h"
 #include "util/UtcTime.h"
 #include "util/Error.h"
 
@@ -10,6 +12,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,6 +43,36 @@ bool isRtzp(const std::string& path)
     return ext == ".rtzp";
 }
 
+std::string mib(std::uint64_t bytes)
+{
+    char text[32];
+    if (bytes < 1024 * 1024)
+        std::snprintf(text, sizeof text, "%.1f KiB", static_cast<double>(bytes) / 1024.0);
+    else
+        std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+    return text;
+}
+
+/// Refuses a ZIP bomb before inflating it: the entry's size as the archive
+/// states it, against kMaxRtzpEntryBytes and, beyond 1 MiB, against
+/// kMaxRtzpRatio times the archive's own size.
+void checkRtzpEntrySize(const std::string& path, const std::string& entryPath, const std::string& where)
+{
+    VSIStatBufL entry{};
+    VSIStatBufL archive{};
+    if (VSIStatL(entryPath.c_str(), &entry) != 0 || VSIStatL(path.c_str(), &archive) != 0)
+        return;  // the read below reports it
+    const auto size = static_cast<std::uint64_t>(entry.st_size);
+    if (size > kMaxRtzpEntryBytes)
+        throw InputError(where + ": decompresses to " + mib(size) + "; expected at most " + mib(kMaxRtzpEntryBytes) +
+                         " (the RTZP size limit)");
+    const auto packed = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(archive.st_size));
+    if (size > kRtzpRatioFreeBytes && size / packed > kMaxRtzpRatio)
+        throw InputError(where + ": decompresses to " + mib(size) + " from a " + mib(packed) + " package, " +
+                         std::to_string(size / packed) + " times its size; expected at most " +
+                         std::to_string(kMaxRtzpRatio) + " times (the RTZP compression-ratio limit)");
+}
+
 /// The one RTZ file at the root of an RTZP package (a ZIP archive, IEC 61174
 /// Ed. 4), read through GDAL's /vsizip/ so no ZIP library is needed.
 std::string readRtzpRoute(const std::string& path, const std::string& where, std::string& entryName)
@@ -61,15 +95,21 @@ std::string readRtzpRoute(const std::string& path, const std::string& where, std
         throw InputError(where + ": holds " + std::to_string(rtzEntries.size())
                          + " .rtz files at its root, expected exactly one");
     entryName = rtzEntries.front();
-    VSILFILE* file = VSIFOpenL((archive + "/" + entryName).c_str(), "rb");
+    const std::string entryPath = archive + "/" + entryName;
+    checkRtzpEntrySize(path, entryPath, where + " entry '" + entryName + "'");
+    VSILFILE* file = VSIFOpenL(entryPath.c_str(), "rb");
     if (!file)
         throw InputError(where + ": cannot read entry '" + entryName + "'");
     std::string text;
     char buf[65536];
     std::size_t n;
-    while ((n = VSIFReadL(buf, 1, sizeof buf, file)) > 0)
+    // The ZIP directory can lie about the size: the read stops at the limit too.
+    while ((n = VSIFReadL(buf, 1, sizeof buf, file)) > 0 && text.size() <= kMaxRtzpEntryBytes)
         text.append(buf, n);
     VSIFCloseL(file);
+    if (text.size() > kMaxRtzpEntryBytes)
+        throw InputError(where + " entry '" + entryName + "': decompresses to more than " + mib(kMaxRtzpEntryBytes) +
+                         "; expected a route of at most " + mib(kMaxRtzpEntryBytes));
     return text;
 }
 
@@ -84,6 +124,49 @@ LatLon checkedPosition(double lat_deg, double lon_deg, const std::string& place)
                          + " is out of range, expected -180..180 degrees");
     return {lat_deg, normaliseLongitude(lon_deg)};
 }
+
+namespace {
+
+/// Figures a route file may carry for each waypoint: none can be negative
+/// (a negative rpm or fuel is a broken export, not a figure to pass on).
+void requireNonNegativeFigures(const Route& route, const std::string& where)
+{
+    struct Figure {
+        std::optional<double> RouteWaypoint::*field;
+        const char* name;
+    };
+    static const Figure figures[] = {{&RouteWaypoint::speed_kn, "speed_kn"},  {&RouteWaypoint::speedMin_kn, "speed_min_kn"},
+                                     {&RouteWaypoint::speedMax_kn, "speed_max_kn"}, {&RouteWaypoint::stw_kn, "stw_kn"},
+                                     {&RouteWaypoint::rpm, "rpm"},            {&RouteWaypoint::power_kw, "power_kw"},
+                                     {&RouteWaypoint::fuel_t, "fuel_t"},      {&RouteWaypoint::eta_h, "eta_h"}};
+    for (std::size_t i = 0; i < route.waypoints.size(); ++i)
+        for (const Figure& f : figures)
+            if (const std::optional<double>& v = route.waypoints[i].*(f.field); v && !(*v >= 0.0 && std::isfinite(*v)))
+                throw InputError(where + ": waypoint " + std::to_string(i) + ": " + f.name + " " + std::to_string(*v) +
+                                 ", expected a finite number of 0 or more");
+}
+
+/// A leg must have a length and one shortest line: two waypoints at one
+/// place, or nearly opposite each other on the globe, are refused.
+void requireSailableLegs(const Route& route, const std::string& where)
+{
+    for (std::size_t i = 0; i + 1 < route.waypoints.size(); ++i) {
+        const LatLon& a = route.waypoints[i].position;
+        const LatLon& b = route.waypoints[i + 1].position;
+        const double distance_nm = geodesicInverse(a, b).distance_m / kMetresPerNauticalMile;
+        const std::string leg = where + ": leg " + std::to_string(i) + " (waypoint " + std::to_string(i) + " to " +
+                                std::to_string(i + 1) + "): ";
+        if (!(distance_nm >= kMinLegLength_nm))
+            throw InputError(leg + "both waypoints are at " + positionText(a, 5) +
+                             "; expected consecutive waypoints at different positions");
+        if (distance_nm > kMaxLegLength_nm)
+            throw InputError(leg + "is " + std::to_string(static_cast<long>(distance_nm)) +
+                             " nm, nearly antipodal, so its great circle is not defined; expected legs of at most " +
+                             std::to_string(static_cast<long>(kMaxLegLength_nm)) + " nm");
+    }
+}
+
+} // namespace
 
 void finishRoute(Route& route, const std::string& where)
 {
@@ -116,6 +199,8 @@ void finishRoute(Route& route, const std::string& where)
             wp.eta_h = (t_s->epochSeconds() - departure_s->epochSeconds()) / 3600.0;
     }
     validateRoute(route, where);
+    requireNonNegativeFigures(route, where);
+    requireSailableLegs(route, where);
 }
 
 Route routeFromText(const std::string& text, RouteFormat format, const std::string& where)

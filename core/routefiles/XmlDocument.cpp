@@ -75,8 +75,13 @@ XmlDocument::XmlDocument(const std::string& text, const std::string& where) : wh
                              XML_PARSE_NONET | XML_PARSE_NOWARNING);
     if (!doc_ || !ctxt->wellFormed) {
         const xmlError* last = xmlCtxtGetLastError(ctxt);
-        const std::string message =
+        std::string message =
             first.seen ? first.message : (last && last->message ? trimmed(last->message) : "not well-formed");
+        // libxml2's own limit (XML_PARSE_HUGE stays off): say it as a limit,
+        // not as advice to turn the option on.
+        if (message.find("Excessive depth") != std::string::npos)
+            message = "elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels; expected at most " +
+                      std::to_string(kMaxXmlDepth);
         const int line = first.seen ? first.line : (last ? last->line : 0);
         if (doc_)
             xmlFreeDoc(doc_);

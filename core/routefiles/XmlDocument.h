@@ -8,6 +8,10 @@
 
 namespace passage::core {
 
+/// The deepest element nesting accepted: libxml2's own limit without
+/// XML_PARSE_HUGE (which passage never sets). A route file nests 6 levels.
+inline constexpr int kMaxXmlDepth = 256;
+
 /// A parsed XML document (libxml2 DOM) with helpers that turn missing or bad
 /// values into InputErrors naming the file, the line and what was expected.
 /// Network access and external entities are off: route files are untrusted.

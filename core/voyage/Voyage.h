@@ -62,6 +62,12 @@ struct RefinementSettings {
     bool operator==(const RefinementSettings&) const = default;
 };
 
+/// The default "max_work" (plan/WorkLimit.h), 10⁸ leg-levels: the paper
+/// case is 3.4·10⁵, a 10 500 nm ocean voyage at the default grid about
+/// 1.3·10⁶; 3.4·10⁷ took 7.7 s and 490 MB for the five strategies (one run,
+/// not a benchmark), so the limit stops a plan near a minute and a few GB.
+inline constexpr double kDefaultMaxWork = 1.0e8;
+
 /// A validated voyage: every field in range. Units as named.
 struct Voyage {
     std::string preset;                ///< the preset it started from, if any
@@ -104,6 +110,8 @@ struct Voyage {
     /// "eta_curve": time limits at which the least fuel is also reported.
     EtaCurveSettings etaCurve;
     RefinementSettings refinement;
+    /// "max_work": the most leg-levels a plan may take (plan/WorkLimit.h).
+    double maxWork = kDefaultMaxWork;
 
     /// What StrategySolver reads: time limit, speed and rpm ranges, ship, search, limits.
     StrategySettings strategySettings() const;

@@ -6,6 +6,7 @@
 #include "environment/ForecastRole.h"
 #include "geo/Geodesy.h"
 #include "util/Error.h"
+#include "util/JsonInput.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,7 +97,7 @@ public:
         }
         const auto& v = j_.at(key);
         if (!v.is_number())
-            fail(key, "expected a number, got " + v.dump());
+            fail(key, "expected a number, got " + jsonExcerpt(v));
         const double d = v.get<double>();
         if (!(d >= lo && d <= hi))
             fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(d));
@@ -109,7 +110,7 @@ public:
             return fallback;
         const auto& v = j_.at(key);
         if (!v.is_number_integer())
-            fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+            fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + jsonExcerpt(v));
         const long long d = v.get<long long>();
         if (d < lo || d > hi)
             fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(d));
@@ -122,7 +123,7 @@ public:
             return fallback;
         const auto& v = j_.at(key);
         if (!v.is_boolean())
-            fail(key, "expected true or false, got " + v.dump());
+            fail(key, "expected true or false, got " + jsonExcerpt(v));
         return v.get<bool>();
     }
 
@@ -132,7 +133,7 @@ public:
             return fallback;
         const auto& v = j_.at(key);
         if (!v.is_string())
-            fail(key, "expected a string, got " + v.dump());
+            fail(key, "expected a string, got " + jsonExcerpt(v));
         return v.get<std::string>();
     }
 
@@ -149,7 +150,7 @@ public:
             for (const auto& e : table)
                 if (v.get<std::string>() == e.name)
                     return e.value;
-        fail(key, "expected one of " + names + ", got " + v.dump());
+        fail(key, "expected one of " + names + ", got " + jsonExcerpt(v));
     }
 
     Reader object(const std::string& key)
@@ -177,11 +178,11 @@ public:
             return {};
         const auto& v = j_.at(key);
         if (!v.is_array())
-            fail(key, "expected an array of " + std::string(what) + ", got " + v.dump());
+            fail(key, "expected an array of " + std::string(what) + ", got " + jsonExcerpt(v));
         std::vector<std::string> out;
         for (size_t i = 0; i < v.size(); ++i) {
             if (!v[i].is_string() || v[i].get<std::string>().empty())
-                fail(key + "[" + std::to_string(i) + "]", "expected " + std::string(what) + ", got " + v[i].dump());
+                fail(key + "[" + std::to_string(i) + "]", "expected " + std::string(what) + ", got " + jsonExcerpt(v[i]));
             out.push_back(v[i].get<std::string>());
         }
         return out;
@@ -354,13 +355,13 @@ std::map<ForecastRole, std::string> readForecastVariables(Reader& e)
     std::map<ForecastRole, std::string> out;
     const auto& vars = e.raw("variables");
     if (!vars.is_object())
-        e.fail("variables", "expected an object such as {\"wind_u\": \"UGRD\"}, got " + vars.dump());
+        e.fail("variables", "expected an object such as {\"wind_u\": \"UGRD\"}, got " + jsonExcerpt(vars));
     for (const auto& [key, value] : vars.items()) {
         const auto role = roleFromKey(key);
         if (!role)
             e.fail("variables." + key, "unknown key; expected one of " + allRoleKeys());
         if (!value.is_string() || value.get<std::string>().empty())
-            e.fail("variables." + key, "expected a variable name (string), got " + value.dump());
+            e.fail("variables." + key, "expected a variable name (string), got " + jsonExcerpt(value));
         out[*role] = value.get<std::string>();
     }
     return out;
@@ -373,10 +374,10 @@ ForecastFilesSettings readForecastFiles(Reader& e)
         e.fail("files", "missing; expected a list of forecast files for source \"files\"");
     const auto& files = e.raw("files");
     if (!files.is_array() || files.empty())
-        e.fail("files", "expected a non-empty list of forecast file names, got " + files.dump());
+        e.fail("files", "expected a non-empty list of forecast file names, got " + jsonExcerpt(files));
     for (const auto& name : files) {
         if (!name.is_string() || name.get<std::string>().empty())
-            e.fail("files", "expected file names (strings), found " + name.dump());
+            e.fail("files", "expected file names (strings), found " + jsonExcerpt(name));
         f.files.push_back(name.get<std::string>());
     }
     if (e.has("variables"))
@@ -538,9 +539,9 @@ std::vector<Strategy> readStrategies(Reader& r)
     for (const auto& name : s) {
         const std::optional<Strategy> strategy = name.is_string() ? strategyFromName(name.get<std::string>()) : std::nullopt;
         if (!strategy)
-            r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + allStrategyNamesText());
+            r.fail("strategies", "unknown strategy " + jsonExcerpt(name) + "; expected any of " + allStrategyNamesText());
         if (std::find(strategies.begin(), strategies.end(), *strategy) != strategies.end())
-            r.fail("strategies", "strategy " + name.dump() + " listed twice");
+            r.fail("strategies", "strategy " + jsonExcerpt(name) + " listed twice");
         strategies.push_back(*strategy);
     }
     return strategies;
@@ -679,6 +680,7 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
         v.etaCurve = readEtaCurve(r.object("eta_curve"));
     if (r.has("refinement"))
         v.refinement = readRefinement(r.object("refinement"));
+    v.maxWork = r.number("max_work", v.maxWork, 1.0, 1.0e15);
     r.finish();
     requireShipCanSail(v, where);
     return v;
@@ -738,6 +740,8 @@ nlohmann::json voyageToJson(const Voyage& v)
     if (v.etaCurve.enabled())
         j["eta_curve"] = {{"from_h", v.etaCurve.from_h}, {"to_h", v.etaCurve.to_h}, {"step_h", v.etaCurve.step_h}};
     j["refinement"] = {{"max_rounds", v.refinement.maxRounds}, {"tolerance_pct", v.refinement.tolerance_pct}};
+    if (v.maxWork != kDefaultMaxWork)
+        j["max_work"] = v.maxWork;
     return j;
 }
 
@@ -774,26 +778,7 @@ nlohmann::json readVoyageFile(const std::string& path)
     const std::string text = buffer.str();
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError("voyage file '" + path + "': the file is empty; expected a JSON object");
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        // Turn the byte offset into a line and column a user can find.
-        const size_t offset = std::min(static_cast<size_t>(e.byte > 0 ? e.byte - 1 : 0), text.size());
-        size_t line = 1, column = 1;
-        for (size_t i = 0; i < offset; ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        std::string what = e.what();
-        const auto pos = what.find("syntax error");
-        throw InputError("voyage file '" + path + "': line " + std::to_string(line) + ", column " +
-                         std::to_string(column) + ": malformed JSON (" +
-                         (pos == std::string::npos ? what : what.substr(pos)) + ")");
-    }
+    return parseJsonInput(text, "voyage file '" + path + "'");
 }
 
 /// --set departure.port=CNSHA replaces the position the file or preset gave
@@ -815,8 +800,12 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
     const std::string text = setting.substr(eq + 1);
     nlohmann::json value;
     try {
-        value = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error&) {
+        value = parseJsonInput(text, "--set '" + quotedExcerpt(key) + "'");
+    } catch (const InputError&) {
+        // Text that starts like JSON was meant as JSON: its error stands.
+        const auto first = text.find_first_not_of(" \t\r\n");
+        if (first != std::string::npos && std::string("{[\"-0123456789").find(text[first]) != std::string::npos)
+            throw;
         value = text; // a bare word such as radians or paper-astar
     }
     nlohmann::json* node = &doc;
