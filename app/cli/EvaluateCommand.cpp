@@ -2,6 +2,7 @@
 
 #include "plan/PlanJson.h"
 #include "plan/RouteEvaluation.h"
+#include "plan/TrackAtSea.h"
 #include "routefiles/RouteReader.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
@@ -20,7 +21,7 @@ double positiveNumber(const std::string& flag, const std::string& text)
     try {
         size_t used = 0;
         const double v = std::stod(text, &used);
-        if (used == text.size() && v > 0.0)
+        if (used == text.size() && v > 0.0 && std::isfinite(v))
             return v;
     } catch (const std::exception&) {
     }
@@ -77,6 +78,13 @@ void checkStrategy(EvaluateArgs& a)
         throw InputError("evaluate --strategy fixed-rpm: missing --rpm N");
     if (a.strategy == Strategy::FixedSpeed && a.speed_kn <= 0.0)
         throw InputError("evaluate --strategy fixed-speed: missing --speed-kn V");
+    // A flag the chosen strategy does not read would be ignored in silence.
+    if (a.strategy != Strategy::FixedRpm && a.rpm > 0.0)
+        throw InputError("evaluate --rpm: read by --strategy fixed-rpm only, but the strategy is " + a.strategyText +
+                         "; expected --strategy fixed-rpm with --rpm");
+    if (a.strategy != Strategy::FixedSpeed && a.speed_kn > 0.0)
+        throw InputError("evaluate --speed-kn: read by --strategy fixed-speed only, but the strategy is " +
+                         a.strategyText + "; expected --strategy fixed-speed with --speed-kn");
 }
 
 EvaluateArgs parseEvaluateArgs(const std::vector<std::string>& args)
@@ -127,7 +135,9 @@ int runEvaluate(std::vector<std::string> args)
 {
     const EvaluateArgs a = parseEvaluateArgs(args);
     const TrackToEvaluate track = trackOf(readRoute(a.routePath), a.routePath);
-    const Plan plan = evaluateTrack(loadVoyage(a.voyage), track, a.strategy);
+    const Voyage voyage = loadVoyage(a.voyage);
+    requireTrackAtSea(voyage, track.points, "route file '" + a.routePath + "'");
+    const Plan plan = evaluateTrack(voyage, track, a.strategy);
     const StrategyResult& r = plan.results.front();
     if (!a.quiet)
         std::cout << planTable(plan);

@@ -7,6 +7,8 @@
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace passage::cli {
@@ -26,8 +28,8 @@ double stepHours(const std::string& stepText)
     } catch (const std::exception&) {
         step_h = kNaN;
     }
-    if (!(step_h > 0.0))
-        throw InputError("--step '" + stepText + "': expected a positive number of hours");
+    if (!(step_h > 0.0) || !std::isfinite(step_h))
+        throw InputError("--step '" + stepText + "': expected a positive, finite number of hours");
     return step_h;
 }
 
@@ -41,6 +43,12 @@ std::vector<UtcSeconds> departureTimes(const std::string& fromText, const std::s
     const double step_h = stepHours(stepText);
     if (to < from)
         throw InputError("--to " + toText + " is before --from " + fromText + "; expected --from ≤ --to");
+    // Counted in double first: a tiny step would overflow the count.
+    const double departures = static_cast<double>(to - from) / (step_h * 3600.0) + 1.0;
+    if (departures > static_cast<double>(kMaxSweepDepartures) + 1.0)
+        throw InputError("sweep: " + std::to_string(static_cast<long long>(std::min(departures, 9.0e18))) +
+                         " departures from --from, --to and --step; expected at most " +
+                         std::to_string(kMaxSweepDepartures));
     const long count = sweepDepartureCount(from, to, step_h);
     if (count > kMaxSweepDepartures)
         throw InputError("sweep: " + std::to_string(count) + " departures from --from, --to and --step; expected at most " +

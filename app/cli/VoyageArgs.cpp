@@ -22,6 +22,19 @@ void refuseVoyageCommandArgument(const std::string& s)
     throw InputError("unexpected argument '" + s + "': only one voyage file may be given");
 }
 
+namespace {
+
+/// Whether the argument after `rest` is the value of the option before it:
+/// after --json OUT it is, after a flag such as --quiet it is not.
+bool followsAnOptionTakingAValue(const std::vector<std::string>& rest)
+{
+    if (rest.empty() || rest.back().empty() || rest.back()[0] != '-')
+        return false;
+    return rest.back() != "--quiet" && rest.back() != "-q";
+}
+
+} // namespace
+
 VoyageArgs takeVoyageArgs(std::vector<std::string>& args)
 {
     VoyageArgs a;
@@ -34,7 +47,7 @@ VoyageArgs takeVoyageArgs(std::vector<std::string>& args)
             a.settings.push_back(optionValue(args, i));
         else if (s == "--preset")
             a.preset = optionValue(args, i);
-        else if (!s.empty() && s[0] != '-' && a.voyageFile.empty() && (rest.empty() || rest.back()[0] != '-'))
+        else if (!s.empty() && s[0] != '-' && a.voyageFile.empty() && !followsAnOptionTakingAValue(rest))
             a.voyageFile = s;
         else
             rest.push_back(s);

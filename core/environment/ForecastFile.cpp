@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -132,12 +133,15 @@ ForecastFile::~ForecastFile() = default;
 ForecastFile::ForecastFile(ForecastFile&&) noexcept = default;
 ForecastFile& ForecastFile::operator=(ForecastFile&&) noexcept = default;
 
-std::string gribPackingProblem(const std::string& path)
+namespace {
+
+/// Walks the GRIB messages of a file by their section lengths, reading
+/// headers only, so that a large file costs a few reads per message.
+/// `onSection5(message, templateNumber)` is called for each data
+/// representation section of a GRIB2 message and may stop the walk by
+/// returning false. Returns the number of messages found.
+int walkGribMessages(const std::string& path, const std::function<bool(int, unsigned)>& onSection5)
 {
-    // What GDAL 3.6's degrib decodes (g2clib templates 5.x).
-    static const std::set<unsigned> decodable = {0, 1, 2, 3, 4, 40, 41, 50, 51, 61, 200, 40000, 40010};
-    // Walk the messages by their section lengths, reading headers only, so
-    // that a large file costs a few reads per message.
     std::ifstream in(path, std::ios::binary);
     auto readAt = [&](std::uint64_t offset, unsigned char* buffer, std::size_t size) {
         in.clear();
@@ -171,17 +175,9 @@ std::string gribPackingProblem(const std::string& path)
                 const std::uint64_t sectionLength = bigEndian(header, 4);
                 if (header[0] == '7' && header[1] == '7' && header[2] == '7' && header[3] == '7')
                     break;
-                if (header[4] == 5 && readAt(section, header, 11)) {
-                    const auto templateNumber = static_cast<unsigned>(bigEndian(&header[9], 2));
-                    if (!decodable.count(templateNumber)) {
-                        const std::string name = templateNumber == 42 ? " (CCSDS/AEC compression)" : "";
-                        return "GRIB2 message " + std::to_string(message) +
-                               " uses data representation template 5." + std::to_string(templateNumber) + name +
-                               ", which GDAL " + GDALVersionInfo("RELEASE_NAME") +
-                               " cannot decode; convert the file first, e.g. with ecCodes: grib_set -r -s "
-                               "packingType=grid_simple IN.grib2 OUT.grib2";
-                    }
-                }
+                if (header[4] == 5 && readAt(section, header, 11) &&
+                    !onSection5(message, static_cast<unsigned>(bigEndian(&header[9], 2))))
+                    return message;
                 if (sectionLength < 5)
                     break;
                 section += sectionLength;
@@ -189,13 +185,38 @@ std::string gribPackingProblem(const std::string& path)
         }
         pos += std::max<std::uint64_t>(length, 8);
     }
-    return "";
+    return message;
+}
+
+} // namespace
+
+std::string gribPackingProblem(const std::string& path)
+{
+    // What GDAL 3.6's degrib decodes (g2clib templates 5.x).
+    static const std::set<unsigned> decodable = {0, 1, 2, 3, 4, 40, 41, 50, 51, 61, 200, 40000, 40010};
+    std::string problem;
+    walkGribMessages(path, [&](int message, unsigned templateNumber) {
+        if (decodable.count(templateNumber))
+            return true;
+        const std::string name = templateNumber == 42 ? " (CCSDS/AEC compression)" : "";
+        problem = "GRIB2 message " + std::to_string(message) + " uses data representation template 5." +
+                  std::to_string(templateNumber) + name + ", which GDAL " + GDALVersionInfo("RELEASE_NAME") +
+                  " cannot decode; convert the file first, e.g. with ecCodes: grib_set -r -s "
+                  "packingType=grid_simple IN.grib2 OUT.grib2";
+        return false;
+    });
+    return problem;
 }
 
 ForecastFile ForecastFile::open(const std::string& path)
 {
     registerGdalOnce();
     std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path + ": is a directory; expected a GRIB1, GRIB2 or NetCDF forecast file");
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw InputError(path + ": is not a regular file (a device, FIFO or socket); expected a GRIB1, GRIB2 or "
+                         "NetCDF forecast file");
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(path + ": forecast file not found; expected a GRIB1, GRIB2 or NetCDF file");
     ForecastFile file;
@@ -249,6 +270,12 @@ ForecastFile ForecastFile::open(const std::string& path)
 void ForecastFile::scanGrib()
 {
     GDALDataset& dataset = *datasets_->list.front();
+    const int messages = walkGribMessages(path_, [](int, unsigned) { return true; });
+    if (messages > dataset.GetRasterCount())
+        notes_.push_back(path_ + ": " + std::to_string(messages - dataset.GetRasterCount()) + " of " +
+                         std::to_string(messages) + " GRIB messages are damaged and were skipped (GDAL decoded " +
+                         std::to_string(dataset.GetRasterCount()) + "); a missing time step is interpolated "
+                         "between its neighbours");
     struct BandTime {
         ForecastVariable::Band band;
         std::optional<UtcSeconds> valid, reference;

@@ -77,6 +77,10 @@ public:
     /// "UGRD@10-HTGL (u-component of wind [m/s], 1 step), ..." for messages.
     std::string variableList() const;
 
+    /// What the plan's notes should say about the file: damaged GRIB
+    /// messages GDAL skipped.
+    const std::vector<std::string>& notes() const { return notes_; }
+
 private:
     ForecastFile() = default;
     void scanGrib();
@@ -87,6 +91,7 @@ private:
     struct Datasets;
     std::unique_ptr<Datasets> datasets_;
     std::vector<ForecastVariable> variables_;
+    std::vector<std::string> notes_;
 };
 
 /// Why GDAL cannot decode a GRIB2 file, found by reading the data

@@ -148,9 +148,14 @@ std::pair<Choice, Choice> recogniseUnnamedPair(const std::vector<ForecastFile>& 
                         fileName(files[static_cast<std::size_t>(cu.file)].path()) + " and " + cv.variable->name +
                         " from " + fileName(files[static_cast<std::size_t>(cv.file)].path()));
     } else if (cu.variable || cv.variable) {
-        notes.push_back(roleGroup(u) + ": " + (cu.variable ? cu.variable->name : cv.variable->name) +
-                        " found without its other component; not used");
-        return {};
+        // Planning on without it would sail the voyage in calm water or
+        // still sea and say nothing: a file cut short or a component left
+        // out of a download is refused.
+        const Choice& found = cu.variable ? cu : cv;
+        throw InputError(files[static_cast<std::size_t>(found.file)].path() + ": " + roleGroup(u) + " component " +
+                         found.variable->name + " (" + std::string(roleKey(cu.variable ? u : v)) + ") found without its other "
+                         "component " + std::string(roleKey(cu.variable ? v : u)) + " in any forecast file; expected both U and V "
+                         "(" + holdings(files) + ")");
     }
     return {cu, cv};
 }
@@ -287,6 +292,9 @@ void GriddedEnvironment::loadFields(const std::vector<ForecastFile>& files, cons
         if (!c.variable)
             continue;
         const ForecastFile& file = files[static_cast<std::size_t>(c.file)];
+        for (const std::string& note : file.notes())
+            if (std::find(notes_.begin(), notes_.end(), note) == notes_.end())
+                notes_.push_back(note);
         std::string unitNote;
         GriddedField field = file.read(*c.variable, roleFieldKind(role), &unitNote);
         if (!unitNote.empty())
@@ -525,6 +533,8 @@ Coverage GriddedEnvironment::coverage(const std::vector<LatLon>& corridor, doubl
     Coverage result;
     if (std::optional<std::string> shortfall = corridorShortfall(corridor))
         return {false, std::move(*shortfall), false, {}};
+    if (std::optional<std::string> shortfall = noDataShortfall(corridor, fromTime_s, result.notes))
+        return {false, std::move(*shortfall), false, {}};
     for (const auto& l : loaded_) {
         if (outsideForecast_ == OutsideForecast::Error) {
             if (std::optional<std::string> shortfall = timeShortfall(*l, fromTime_s, toTime_s))
@@ -564,6 +574,36 @@ std::optional<std::string> GriddedEnvironment::corridorShortfall(const std::vect
                    fixedText(latMax, 2) + " (point " + std::to_string(i + 1) + " of the corridor, " +
                    positionText(corridor[i], 2) + ", is outside)";
         }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> GriddedEnvironment::noDataShortfall(const std::vector<LatLon>& corridor, double fromTime_s,
+                                                               std::vector<std::string>& notes) const
+{
+    if (corridor.empty())
+        return std::nullopt;
+    for (const auto& l : loaded_) {
+        // At the departure, or the field's nearest valid time when it is held.
+        double t = static_cast<double>(departure_utc_) + fromTime_s;
+        if (const std::optional<ValidTimes> valid = validTimesOf(l->variable))
+            t = std::clamp(t, static_cast<double>(valid->first_utc), static_cast<double>(valid->last_utc));
+        std::size_t holes = 0, firstHole = 0;
+        for (std::size_t i = 0; i < corridor.size(); ++i)
+            if (std::isnan(l->field.valueAt(corridor[i], t)) && holes++ == 0)
+                firstHole = i;
+        if (holes == 0)
+            continue;
+        const std::string what = describeField(l->role, l->file, l->variable.name) + " has no data (NoData) at ";
+        for (const std::size_t end : {std::size_t{0}, corridor.size() - 1})
+            if (std::isnan(l->field.valueAt(corridor[end], t)))
+                return "forecast data have a hole on the route: " + what + (end == 0 ? "the departure " : "the arrival ") +
+                       positionText(corridor[end], 2) + " at " + formatIsoUtc(static_cast<UtcSeconds>(t)) +
+                       "; expected values all along the route (a damaged or masked forecast, not a route that "
+                       "cannot be sailed)";
+        notes.push_back(what + std::to_string(holes) + " of " + std::to_string(corridor.size()) +
+                        " grid nodes on the route at departure (first at " + positionText(corridor[firstHole], 2) +
+                        "); legs through them are not sailed");
     }
     return std::nullopt;
 }

@@ -1,6 +1,7 @@
 #include "routefiles/FormatReaders.h"
 #include "routefiles/NumberText.h"
 #include "util/Error.h"
+#include "util/JsonInput.h"
 
 #include <algorithm>
 #include <cctype>
@@ -137,7 +138,8 @@ Route csvRouteFromText(const std::string& text, const std::string& where)
             }
             const std::optional<double> v = parseNumber(cellText);
             if (!v)
-                throw InputError(place + "column '" + name + "' is '" + cellText + "', expected a number");
+                throw InputError(place + "column '" + quotedExcerpt(name) + "' is '" + quotedExcerpt(cellText) +
+                                 "', expected a number");
             return v;
         };
         RouteWaypoint wp;
@@ -151,8 +153,14 @@ Route csvRouteFromText(const std::string& text, const std::string& where)
                 wp.*(col.field) = number(*col.index, false);
         if (utcCol && !rec.fields[*utcCol].empty())
             wp.etaUtc = rec.fields[*utcCol];
-        if (geomCol && rec.fields[*geomCol] == "Loxodrome")
-            wp.geometryToNext = LegLineType::Loxodrome;
+        if (geomCol) {
+            const std::string& geometry = rec.fields[*geomCol];
+            if (geometry == "Loxodrome")
+                wp.geometryToNext = LegLineType::Loxodrome;
+            else if (!geometry.empty() && geometry != "Orthodrome")
+                throw InputError(place + "column '" + records.front().fields[*geomCol] + "' is '" +
+                                 quotedExcerpt(geometry) + "', expected Orthodrome, Loxodrome or empty");
+        }
         route.waypoints.push_back(std::move(wp));
     }
     return route;

@@ -47,8 +47,32 @@ std::optional<std::string> timeAttribute(const XmlDocument& doc, const xmlNode* 
     return formatUtcTime(*t_s);
 }
 
+void requireValidityInOrder(const XmlDocument& doc, const xmlNode* info)
+{
+    const std::optional<std::string> start = timeAttribute(doc, info, "validityPeriodStart", "routeInfo");
+    const std::optional<std::string> stop = timeAttribute(doc, info, "validityPeriodStop", "routeInfo");
+    if (start && stop && parseUtcTime(*start)->epochSeconds() > parseUtcTime(*stop)->epochSeconds())
+        throw InputError(doc.place(info) + "routeInfo: validityPeriodStart " + *start + " is after validityPeriodStop " +
+                         *stop + ", expected the period to start before it stops");
+}
+
+/// A schedule's figures (RTZ schedule elements): speeds are not negative,
+/// directions are bearings 0-360°.
+void requireScheduleFiguresInRange(const XmlDocument& doc, const xmlNode* element, const std::string& what)
+{
+    for (const char* speed : {"speed", "speedWindow", "windSpeed", "currentSpeed"})
+        if (const auto v = doc.number(element, speed, what); v && !(*v >= 0.0))
+            throw InputError(doc.place(element) + what + ": " + speed + " " + *attributeText(element, speed) +
+                             ", expected a speed of 0 or more");
+    for (const char* direction : {"windDirection", "currentDirection"})
+        if (const auto v = doc.number(element, direction, what); v && !(*v >= 0.0 && *v <= 360.0))
+            throw InputError(doc.place(element) + what + ": " + direction + " " + *attributeText(element, direction) +
+                             ", expected a bearing from 0 to 360 degrees");
+}
+
 void readRouteInfo(const XmlDocument& doc, const xmlNode* info, Route& route)
 {
+    requireValidityInOrder(doc, info);
     route.name = attributeText(info, "routeName").value_or("");
     route.ship = attributeText(info, "vesselName").value_or("");
     route.strategy = attributeText(info, "optimizationMethod").value_or("");
@@ -100,6 +124,12 @@ std::map<long long, std::size_t> readWaypoints(const XmlDocument& doc, const xml
                              + "', expected a non-negative integer");
         if (!indexOfId.emplace(static_cast<long long>(*id), i).second)
             throw InputError(doc.place(node) + what + ": id " + *idText + " is used twice, expected unique ids");
+        if (const std::optional<std::string> revision = attributeText(node, "revision")) {
+            const std::optional<double> r = parseNumber(*revision);
+            if (!r || *r < 0 || *r != static_cast<double>(static_cast<long long>(*r)))
+                throw InputError(doc.place(node) + what + ": revision '" + *revision +
+                                 "', expected a non-negative integer");
+        }
         RouteWaypoint& wp = route.waypoints[i];
         wp.name = attributeText(node, "name").value_or("");
         const xmlNode* position = firstChildElement(node, "position");
@@ -137,6 +167,12 @@ const xmlNode* firstSchedule(const xmlNode* schedules)
 void readSchedule(const XmlDocument& doc, const xmlNode* schedules, const std::map<long long, std::size_t>& indexOfId,
                   Route& route)
 {
+    // Every schedule's figures are checked, though only the first is sailed.
+    for (const xmlNode* each : childElements(schedules, "schedule"))
+        for (const char* part : {"manual", "calculated"})
+            for (const char* name : {"scheduleElement", "sheduleElement"})
+                for (const xmlNode* e : childElements(firstChildElement(each, part), name))
+                    requireScheduleFiguresInRange(doc, e, "schedule element");
     const xmlNode* schedule = firstSchedule(schedules);
     if (!schedule)
         return;

@@ -1,11 +1,13 @@
 #include "ship/ShipModel.h"
 
 #include "util/Error.h"
+#include "util/JsonInput.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <set>
@@ -124,7 +126,7 @@ Interval rangeFromJson(const nlohmann::json& j, const std::string& where)
 {
     if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number() || !(j[0].get<double>() > 0.0) ||
         !(j[1].get<double>() > j[0].get<double>()))
-        throw InputError(where + ": expected [min, max], two positive numbers with min < max, got " + j.dump());
+        throw InputError(where + ": expected [min, max], two positive numbers with min < max, got " + jsonExcerpt(j));
     return {j[0].get<double>(), j[1].get<double>()};
 }
 
@@ -132,14 +134,43 @@ nlohmann::json rangeToJson(const Interval& r) { return nlohmann::json::array({r.
 
 nlohmann::json cubicToJson(const Cubic& c) { return nlohmann::json::array({c.a3, c.a2, c.a1, c.a0}); }
 
+std::string shortNumber(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
 double positive(const nlohmann::json& j, const std::string& key, double fallback, const std::string& where)
 {
     if (!j.contains(key))
         return fallback;
     const auto& v = j.at(key);
     if (!v.is_number() || !(v.get<double>() > 0.0))
-        throw InputError(where + "." + key + ": expected a positive number, got " + v.dump());
+        throw InputError(where + "." + key + ": expected a positive number, got " + jsonExcerpt(v));
     return v.get<double>();
+}
+
+/// A particular inside the range a real merchant ship can have (the largest
+/// afloat are about 460 m long, 70 m wide, 30 m deep in draught), so a slip
+/// such as lpp_m 1e308 or draught 500 m is refused instead of planned.
+double physical(const nlohmann::json& j, const std::string& key, double fallback, double max, const std::string& where)
+{
+    const double v = positive(j, key, fallback, where);
+    if (!std::isfinite(v) || v > max)
+        throw InputError(where + "." + key + ": " + jsonExcerpt(j.contains(key) ? j.at(key) : nlohmann::json(v)) +
+                         " is outside a ship's physical range; expected a number in (0, " + shortNumber(max) + "]");
+    return v;
+}
+
+int bladeCount(const nlohmann::json& j, const std::string& where, int fallback)
+{
+    if (!j.contains("propeller_blades"))
+        return fallback;
+    const auto& v = j.at("propeller_blades");
+    if (!v.is_number_integer() || v.get<long long>() < 2 || v.get<long long>() > 9)
+        throw InputError(where + ".propeller_blades: expected a whole number of blades from 2 to 9, got " + jsonExcerpt(v));
+    return static_cast<int>(v.get<long long>());
 }
 
 void readParticulars(const nlohmann::json& j, const std::string& where, ShipModel& s)
@@ -149,25 +180,50 @@ void readParticulars(const nlohmann::json& j, const std::string& where, ShipMode
             throw InputError(where + ".name: expected a string");
         s.name = j.at("name").get<std::string>();
     }
-    s.lpp_m = positive(j, "lpp_m", s.lpp_m, where);
-    s.beam_m = positive(j, "beam_m", s.beam_m, where);
-    s.depth_m = positive(j, "depth_m", s.depth_m, where);
-    s.draught_m = positive(j, "draught_m", s.draught_m, where);
+    s.lpp_m = physical(j, "lpp_m", s.lpp_m, 500.0, where);
+    s.beam_m = physical(j, "beam_m", s.beam_m, 100.0, where);
+    s.depth_m = physical(j, "depth_m", s.depth_m, 60.0, where);
+    s.draught_m = physical(j, "draught_m", s.draught_m, 40.0, where);
     s.blockCoefficient = positive(j, "block_coefficient", s.blockCoefficient, where);
-    s.midshipCoefficient = positive(j, "midship_coefficient", s.midshipCoefficient, where);
-    s.displacement_m3 = positive(j, "displacement_m3", s.displacement_m3, where);
-    s.propellerDiameter_m = positive(j, "propeller_diameter_m", s.propellerDiameter_m, where);
-    s.pitchRatio = positive(j, "pitch_ratio", s.pitchRatio, where);
-    s.propellerBlades = static_cast<int>(positive(j, "propeller_blades", s.propellerBlades, where));
-    s.waterDensity_kgpm3 = positive(j, "water_density_kgpm3", s.waterDensity_kgpm3, where);
+    s.midshipCoefficient = physical(j, "midship_coefficient", s.midshipCoefficient, 1.0, where);
+    s.displacement_m3 = physical(j, "displacement_m3", s.displacement_m3, 1.0e6, where);
+    s.propellerDiameter_m = physical(j, "propeller_diameter_m", s.propellerDiameter_m, 15.0, where);
+    s.pitchRatio = physical(j, "pitch_ratio", s.pitchRatio, 3.0, where);
+    s.propellerBlades = bladeCount(j, where, s.propellerBlades);
+    s.waterDensity_kgpm3 = physical(j, "water_density_kgpm3", s.waterDensity_kgpm3, 1100.0, where);
+    if (s.waterDensity_kgpm3 < 950.0)
+        throw InputError(where + ".water_density_kgpm3: " + shortNumber(s.waterDensity_kgpm3) +
+                         " is not sea or fresh water; expected 950 to 1100 kg/m³");
     if (j.contains("wake_fraction")) {
         const auto& w = j.at("wake_fraction");
         if (!w.is_number() || w.get<double>() < 0.0 || w.get<double>() >= 1.0)
-            throw InputError(where + ".wake_fraction: expected a number in [0, 1), got " + w.dump());
+            throw InputError(where + ".wake_fraction: expected a number in [0, 1), got " + jsonExcerpt(w));
         s.wakeFraction = w.get<double>();
     }
     if (s.blockCoefficient >= 1.0)
         throw InputError(where + ".block_coefficient: expected a number in (0, 1), got " + std::to_string(s.blockCoefficient));
+    if (s.draught_m > s.depth_m)
+        throw InputError(where + ".draught_m: " + shortNumber(s.draught_m) + " m is more than the depth_m " +
+                         shortNumber(s.depth_m) + " m; expected a draught within the hull's depth");
+}
+
+/// K_Q(J) must be positive where the ship sails: at every J the calm-water
+/// speed gives over the fitted rpm range. A non-positive torque coefficient
+/// would make every leg unsailable, blamed on the sea instead of the ship.
+void requirePositiveTorque(const ShipModel& s, const std::string& where)
+{
+    constexpr int kSamples = 32;
+    for (int i = 0; i <= kSamples; ++i) {
+        const double rpm = s.fittedRpm.min + (s.fittedRpm.max - s.fittedRpm.min) * i / kSamples;
+        const double n_rps = rpm / 60.0;
+        const double j = s.calmSpeed_mps(n_rps) * (1.0 - s.wakeFraction) / (n_rps * s.propellerDiameter_m);
+        const double kq = s.torqueCoefficient(j);
+        if (!(kq > 0.0) || !std::isfinite(kq))
+            throw InputError(where + ".kq_coefficients: K_Q(" + shortNumber(j) + ") = " + shortNumber(kq) +
+                             " at " + shortNumber(rpm) + " rpm in calm water; expected a positive torque coefficient "
+                             "over the fitted rpm range " + shortNumber(s.fittedRpm.min) + "-" +
+                             shortNumber(s.fittedRpm.max));
+    }
 }
 
 /// The three curves and the ranges they were fitted over: a curve fitted to
@@ -209,14 +265,18 @@ ShipModel shipFromJson(const nlohmann::json& j, const std::string& where)
     for (const auto& [key, value] : j.items())
         if (!known.count(key))
             throw InputError(where + ": unknown key '" + key + "'");
+    if (j.contains("preset") && !j.at("preset").is_string())
+        throw InputError(where + ".preset: expected a preset name (a string) such as \"7000teu-paper\", got " +
+                         jsonExcerpt(j.at("preset")));
     ShipModel s = j.contains("preset") ? shipPreset(j.at("preset").get<std::string>()) : ShipModel{};
     readParticulars(j, where, s);
     readCurves(j, where, s);
     if (j.contains("extrapolate")) {
         if (!j.at("extrapolate").is_boolean())
-            throw InputError(where + ".extrapolate: expected true or false, got " + j.at("extrapolate").dump());
+            throw InputError(where + ".extrapolate: expected true or false, got " + jsonExcerpt(j.at("extrapolate")));
         s.extrapolate = j.at("extrapolate").get<bool>();
     }
+    requirePositiveTorque(s, where);
     return s;
 }
 
