@@ -2,6 +2,7 @@
 // calls passage_core; all the work is in the library.
 #include "cli/Commands.h"
 
+#include "util/AtomicFile.h"
 #include "util/Error.h"
 
 #include <iostream>
@@ -39,6 +40,7 @@ void printUsage(std::ostream& out)
 int main(int argc, char** argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
+    core::removeTemporaryFilesOnSignals();
     try {
         if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
             printUsage(std::cout);

@@ -44,6 +44,13 @@ std::vector<std::string> etaCurveSettings(const std::string& text)
 
 } // namespace
 
+void printNoDataCause(const Plan& plan)
+{
+    for (const std::string& note : plan.notes)
+        if (note.find("(NoData)") != std::string::npos)
+            std::cerr << "passage-cli: the forecast has a hole on the route, which may be why: " << note << "\n";
+}
+
 int runPlan(std::vector<std::string> args)
 {
     VoyageArgs va = takeVoyageArgs(args);
@@ -74,6 +81,9 @@ int runPlan(std::vector<std::string> args)
     const Plan plan = planner.run();
     if (!quiet)
         std::cout << planTable(plan);
+    // The plan JSON and every route file are committed together, once all
+    // are written: a failed export leaves none of them.
+    OutputTransaction outputs;
     if (!jsonOut.empty())
         writeFileAtomically(jsonOut, planToJson(plan).dump(2) + "\n");
     if (!exportDir.empty()) {
@@ -85,6 +95,7 @@ int runPlan(std::vector<std::string> args)
             if (r.feasible)
                 exportResult(r, exportFormats, exportDir, options);
     }
+    outputs.commit();
     std::vector<std::string> infeasible;
     for (const auto& r : plan.results)
         if (!r.feasible)
@@ -94,6 +105,7 @@ int runPlan(std::vector<std::string> args)
                   << plan.results.size() << " strategies:\n";
         for (const auto& s : infeasible)
             std::cerr << "  " << s << "\n";
+        printNoDataCause(plan);
         return kExitInfeasible;
     }
     return kExitOk;
