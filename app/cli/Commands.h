@@ -1,5 +1,6 @@
 #pragma once
 // Shared pieces of passage-cli's commands.
+#include "plan/Plan.h"
 #include "voyage/Voyage.h"
 
 #include <nlohmann/json.hpp>
@@ -36,6 +37,10 @@ VoyageArgs takeVoyageArgs(std::vector<std::string>& args);
 
 /// The validated voyage: the file (or preset), then --set, then --strategy.
 core::Voyage loadVoyage(const VoyageArgs& a);
+
+/// Where no route was found, says so when the forecast has NoData on the
+/// route: the likelier cause than the sea met on the way.
+void printNoDataCause(const core::Plan& plan);
 
 int runPlan(std::vector<std::string> args);
 int runPreset(const std::vector<std::string>& args);

@@ -145,6 +145,7 @@ int runEvaluate(std::vector<std::string> args)
         writeFileAtomically(a.jsonOut, planToJson(plan).dump(2) + "\n");
     if (!r.feasible) {
         std::cerr << "passage-cli: the route cannot be sailed so: " << r.infeasibleReason << "\n";
+        printNoDataCause(plan);
         return kExitInfeasible;
     }
     return kExitOk;

@@ -533,8 +533,7 @@ Coverage GriddedEnvironment::coverage(const std::vector<LatLon>& corridor, doubl
     Coverage result;
     if (std::optional<std::string> shortfall = corridorShortfall(corridor))
         return {false, std::move(*shortfall), false, {}};
-    if (std::optional<std::string> shortfall = noDataShortfall(corridor, fromTime_s, result.notes))
-        return {false, std::move(*shortfall), false, {}};
+    noteNoDataHoles(corridor, fromTime_s, result.notes);
     for (const auto& l : loaded_) {
         if (outsideForecast_ == OutsideForecast::Error) {
             if (std::optional<std::string> shortfall = timeShortfall(*l, fromTime_s, toTime_s))
@@ -578,11 +577,11 @@ std::optional<std::string> GriddedEnvironment::corridorShortfall(const std::vect
     return std::nullopt;
 }
 
-std::optional<std::string> GriddedEnvironment::noDataShortfall(const std::vector<LatLon>& corridor, double fromTime_s,
-                                                               std::vector<std::string>& notes) const
+void GriddedEnvironment::noteNoDataHoles(const std::vector<LatLon>& corridor, double fromTime_s,
+                                         std::vector<std::string>& notes) const
 {
     if (corridor.empty())
-        return std::nullopt;
+        return;
     for (const auto& l : loaded_) {
         // At the departure, or the field's nearest valid time when it is held.
         double t = static_cast<double>(departure_utc_) + fromTime_s;
@@ -594,18 +593,17 @@ std::optional<std::string> GriddedEnvironment::noDataShortfall(const std::vector
                 firstHole = i;
         if (holes == 0)
             continue;
-        const std::string what = describeField(l->role, l->file, l->variable.name) + " has no data (NoData) at ";
-        for (const std::size_t end : {std::size_t{0}, corridor.size() - 1})
-            if (std::isnan(l->field.valueAt(corridor[end], t)))
-                return "forecast data have a hole on the route: " + what + (end == 0 ? "the departure " : "the arrival ") +
-                       positionText(corridor[end], 2) + " at " + formatIsoUtc(static_cast<UtcSeconds>(t)) +
-                       "; expected values all along the route (a damaged or masked forecast, not a route that "
-                       "cannot be sailed)";
-        notes.push_back(what + std::to_string(holes) + " of " + std::to_string(corridor.size()) +
-                        " grid nodes on the route at departure (first at " + positionText(corridor[firstHole], 2) +
-                        "); legs through them are not sailed");
+        // A note, not an error: a wave or current model masks its own coast,
+        // and a route near it may still be sailed around the hole. Where no
+        // route is left, the CLI names the hole as the likely cause.
+        const bool atEnd = std::isnan(l->field.valueAt(corridor.front(), t)) ||
+                           std::isnan(l->field.valueAt(corridor.back(), t));
+        notes.push_back(describeField(l->role, l->file, l->variable.name) + " has no data (NoData) at " +
+                        std::to_string(holes) + " of " + std::to_string(corridor.size()) +
+                        " grid nodes on the route at " + formatIsoUtc(static_cast<UtcSeconds>(t)) + " (first at " +
+                        positionText(corridor[firstHole], 2) + (atEnd ? ", the departure or arrival among them" : "") +
+                        "): a hole in the forecast; legs through it are not sailed");
     }
-    return std::nullopt;
 }
 
 std::optional<std::string> GriddedEnvironment::timeShortfall(const Loaded& l, double fromTime_s, double toTime_s) const

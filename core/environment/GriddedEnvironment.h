@@ -170,10 +170,9 @@ private:
     std::optional<std::string> corridorShortfall(const std::vector<LatLon>& corridor) const;
     std::optional<std::string> timeShortfall(const Loaded& l, double fromTime_s, double toTime_s) const;
     std::optional<std::string> holdNote(const Loaded& l, double fromTime_s, double toTime_s) const;
-    /// NoData on the route at departure: an error at either end of the
-    /// corridor (no leg can start or end there), a note elsewhere.
-    std::optional<std::string> noDataShortfall(const std::vector<LatLon>& corridor, double fromTime_s,
-                                               std::vector<std::string>& notes) const;
+    /// A note per field with NoData (every surrounding cell missing) at
+    /// grid nodes of the route at departure.
+    void noteNoDataHoles(const std::vector<LatLon>& corridor, double fromTime_s, std::vector<std::string>& notes) const;
 
     std::vector<std::shared_ptr<const Loaded>> loaded_;
     const Loaded* byRole_[kForecastRoleCount] = {};

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -802,11 +803,14 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
     try {
         value = parseJsonInput(text, "--set '" + quotedExcerpt(key) + "'");
     } catch (const InputError&) {
-        // Text that starts like JSON was meant as JSON: its error stands.
+        // An object, an array, a string or a number was meant as JSON: its
+        // error (depth, duplicate key, 1e400) stands.
+        static const std::regex jsonNumber(R"(\s*-?[0-9]+(\.[0-9]+)?([eE][+-]?[0-9]+)?\s*)");
         const auto first = text.find_first_not_of(" \t\r\n");
-        if (first != std::string::npos && std::string("{[\"-0123456789").find(text[first]) != std::string::npos)
+        if ((first != std::string::npos && std::string("{[\"").find(text[first]) != std::string::npos) ||
+            std::regex_match(text, jsonNumber))
             throw;
-        value = text; // a bare word such as radians or paper-astar
+        value = text; // a bare word such as radians, paper-astar or 2026-06-01T00:00:00Z
     }
     nlohmann::json* node = &doc;
     std::string path;

@@ -62,7 +62,7 @@ TEST(BadInputSilent, AForecastWithUButNoVIsRefused)
     expectRefused(r, {both[0], "u10", "without its other component", "expected both U and V"});
 }
 
-TEST(BadInputSilent, NoDataAtTheArrivalIsAHoleNotAnUnsailableSea)
+TEST(BadInputSilent, NoDataAtTheArrivalIsNamedAsTheCauseNotTheSea)
 {
     const std::string dir = passage::test::scratchDirectory("badinput_nodata_hole");
     // No wind value within 1.5° of the arrival, 30N 150W: stored as the
@@ -78,8 +78,13 @@ TEST(BadInputSilent, NoDataAtTheArrivalIsAHoleNotAnUnsailableSea)
                                {"v10", "northward_wind", "m s-1",
                                 [&](double lon, double lat, int) { return hole(lon, lat) ? std::nan("") : 0.0; }, 0.01});
     const CliRun r = run("plan --quiet " + forecastVoyage(dir, {dir + "/u10.nc", dir + "/v10.nc"}));
-    expectRefused(r, {"hole on the route", "u10", "NoData", "the arrival 30.00N 150.00W", "not a route that cannot be sailed"});
-    EXPECT_EQ(r.output.find("no route can be sailed"), std::string::npos) << r.output;
+    // The grid: 10 stages of 52 nm (1° of longitude at 30N), one node at each
+    // end and 5 across the 9 inner stages: 47. All four cells around a node
+    // are in the hole at the arrival (150W) and at the 5 nodes of the stage
+    // before it (near 151W); the stage near 152W has the 152W column: 6 of 47.
+    expectRefused(r, {"the forecast has a hole on the route, which may be why", "u10", "has no data (NoData) at 6 of 47",
+                      "the departure or arrival among them"},
+                  3);
 }
 
 TEST(BadInputSilent, ADirectoryGivenAsAForecastSaysSo)
