@@ -836,12 +836,16 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
             // A section the file leaves out (limits, grid, ship, ...) is
             // created, as every effective voyage has it; anything else is unknown.
             static const nlohmann::json sections = voyageToJson(voyageFromJson(voyagePresetJson("paper"), "paper"));
-            std::string slashed = path;
-            std::replace(slashed.begin(), slashed.end(), '.', '/');
+            // RFC 6901 escapes: a key holding '~' or '/' (found by fuzz_voyage)
+            // made json_pointer throw, an exit 1 "internal error".
+            std::string slashed;
+            for (const char c : path)
+                slashed += c == '.' ? std::string("/") : c == '~' ? std::string("~0") : c == '/' ? std::string("~1")
+                                                                                           : std::string(1, c);
             const nlohmann::json::json_pointer pointer("/" + slashed);
             const bool optionalSection = path == "eta_curve"; // written only when asked for
             if (!optionalSection && (!sections.contains(pointer) || !sections.at(pointer).is_object()))
-                throw InputError("--set '" + setting + "': unknown key '" + path + "'");
+                throw InputError("--set '" + quotedExcerpt(setting) + "': unknown key '" + quotedExcerpt(path) + "'");
             (*node)[part] = nlohmann::json::object();
         }
         nlohmann::json& next = (*node)[part];
