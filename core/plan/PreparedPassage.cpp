@@ -1,4 +1,5 @@
 #include "plan/PreparedPassage.h"
+#include "plan/WorkLimit.h"
 
 #include "plan/DerivedResults.h"
 
@@ -202,6 +203,7 @@ bool PreparedPassage::build(const ProgressCallback& progress)
     } else {
         base_ = greatCircleBase(voyage_);
     }
+    requireWorkWithinLimit(voyage_, base_.distance_nm);
     if (const auto note = stageReadingNote(voyage_, base_.isGreatCircle))
         seaNotes_.push_back(*note);
     if (base_.isGreatCircle) {

@@ -6,11 +6,13 @@
 #include "environment/ForecastRole.h"
 #include "geo/Geodesy.h"
 #include "util/Error.h"
+#include "util/JsonInput.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -97,7 +99,7 @@ public:
         }
         const auto& v = j_.at(key);
         if (!v.is_number())
-            fail(key, "expected a number, got " + v.dump());
+            fail(key, "expected a number, got " + jsonExcerpt(v));
         const double d = v.get<double>();
         if (!(d >= lo && d <= hi))
             fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(d));
@@ -110,7 +112,7 @@ public:
             return fallback;
         const auto& v = j_.at(key);
         if (!v.is_number_integer())
-            fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+            fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + jsonExcerpt(v));
         const long long d = v.get<long long>();
         if (d < lo || d > hi)
             fail(key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(d));
@@ -123,7 +125,7 @@ public:
             return fallback;
         const auto& v = j_.at(key);
         if (!v.is_boolean())
-            fail(key, "expected true or false, got " + v.dump());
+            fail(key, "expected true or false, got " + jsonExcerpt(v));
         return v.get<bool>();
     }
 
@@ -133,7 +135,7 @@ public:
             return fallback;
         const auto& v = j_.at(key);
         if (!v.is_string())
-            fail(key, "expected a string, got " + v.dump());
+            fail(key, "expected a string, got " + jsonExcerpt(v));
         return v.get<std::string>();
     }
 
@@ -150,7 +152,7 @@ public:
             for (const auto& e : table)
                 if (v.get<std::string>() == e.name)
                     return e.value;
-        fail(key, "expected one of " + names + ", got " + v.dump());
+        fail(key, "expected one of " + names + ", got " + jsonExcerpt(v));
     }
 
     Reader object(const std::string& key)
@@ -178,11 +180,11 @@ public:
             return {};
         const auto& v = j_.at(key);
         if (!v.is_array())
-            fail(key, "expected an array of " + std::string(what) + ", got " + v.dump());
+            fail(key, "expected an array of " + std::string(what) + ", got " + jsonExcerpt(v));
         std::vector<std::string> out;
         for (size_t i = 0; i < v.size(); ++i) {
             if (!v[i].is_string() || v[i].get<std::string>().empty())
-                fail(key + "[" + std::to_string(i) + "]", "expected " + std::string(what) + ", got " + v[i].dump());
+                fail(key + "[" + std::to_string(i) + "]", "expected " + std::string(what) + ", got " + jsonExcerpt(v[i]));
             out.push_back(v[i].get<std::string>());
         }
         return out;
@@ -355,13 +357,13 @@ std::map<ForecastRole, std::string> readForecastVariables(Reader& e)
     std::map<ForecastRole, std::string> out;
     const auto& vars = e.raw("variables");
     if (!vars.is_object())
-        e.fail("variables", "expected an object such as {\"wind_u\": \"UGRD\"}, got " + vars.dump());
+        e.fail("variables", "expected an object such as {\"wind_u\": \"UGRD\"}, got " + jsonExcerpt(vars));
     for (const auto& [key, value] : vars.items()) {
         const auto role = roleFromKey(key);
         if (!role)
             e.fail("variables." + key, "unknown key; expected one of " + allRoleKeys());
         if (!value.is_string() || value.get<std::string>().empty())
-            e.fail("variables." + key, "expected a variable name (string), got " + value.dump());
+            e.fail("variables." + key, "expected a variable name (string), got " + jsonExcerpt(value));
         out[*role] = value.get<std::string>();
     }
     return out;
@@ -374,10 +376,10 @@ ForecastFilesSettings readForecastFiles(Reader& e)
         e.fail("files", "missing; expected a list of forecast files for source \"files\"");
     const auto& files = e.raw("files");
     if (!files.is_array() || files.empty())
-        e.fail("files", "expected a non-empty list of forecast file names, got " + files.dump());
+        e.fail("files", "expected a non-empty list of forecast file names, got " + jsonExcerpt(files));
     for (const auto& name : files) {
         if (!name.is_string() || name.get<std::string>().empty())
-            e.fail("files", "expected file names (strings), found " + name.dump());
+            e.fail("files", "expected file names (strings), found " + jsonExcerpt(name));
         f.files.push_back(name.get<std::string>());
     }
     if (e.has("variables"))
@@ -563,9 +565,9 @@ std::vector<Strategy> readStrategies(Reader& r)
     for (const auto& name : s) {
         const std::optional<Strategy> strategy = name.is_string() ? strategyFromName(name.get<std::string>()) : std::nullopt;
         if (!strategy)
-            r.fail("strategies", "unknown strategy " + name.dump() + "; expected any of " + allStrategyNamesText());
+            r.fail("strategies", "unknown strategy " + jsonExcerpt(name) + "; expected any of " + allStrategyNamesText());
         if (std::find(strategies.begin(), strategies.end(), *strategy) != strategies.end())
-            r.fail("strategies", "strategy " + name.dump() + " listed twice");
+            r.fail("strategies", "strategy " + jsonExcerpt(name) + " listed twice");
         strategies.push_back(*strategy);
     }
     return strategies;
@@ -704,6 +706,7 @@ Voyage voyageFromJson(const nlohmann::json& doc, const std::string& where)
         v.etaCurve = readEtaCurve(r.object("eta_curve"));
     if (r.has("refinement"))
         v.refinement = readRefinement(r.object("refinement"));
+    v.maxWork = r.number("max_work", v.maxWork, 1.0, 1.0e15);
     r.finish();
     requireShipCanSail(v, where);
     return v;
@@ -763,6 +766,8 @@ nlohmann::json voyageToJson(const Voyage& v)
     if (v.etaCurve.enabled())
         j["eta_curve"] = {{"from_h", v.etaCurve.from_h}, {"to_h", v.etaCurve.to_h}, {"step_h", v.etaCurve.step_h}};
     j["refinement"] = {{"max_rounds", v.refinement.maxRounds}, {"tolerance_pct", v.refinement.tolerance_pct}};
+    if (v.maxWork != kDefaultMaxWork)
+        j["max_work"] = v.maxWork;
     return j;
 }
 
@@ -802,26 +807,7 @@ nlohmann::json readVoyageFile(const std::string& path)
     const std::string text = buffer.str();
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError("voyage file '" + path + "': the file is empty; expected a JSON object");
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        // Turn the byte offset into a line and column a user can find.
-        const size_t offset = std::min(static_cast<size_t>(e.byte > 0 ? e.byte - 1 : 0), text.size());
-        size_t line = 1, column = 1;
-        for (size_t i = 0; i < offset; ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        std::string what = e.what();
-        const auto pos = what.find("syntax error");
-        throw InputError("voyage file '" + path + "': line " + std::to_string(line) + ", column " +
-                         std::to_string(column) + ": malformed JSON (" +
-                         (pos == std::string::npos ? what : what.substr(pos)) + ")");
-    }
+    return parseJsonInput(text, "voyage file '" + path + "'");
 }
 
 /// --set departure.port=CNSHA replaces the position the file or preset gave
@@ -843,9 +829,16 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
     const std::string text = setting.substr(eq + 1);
     nlohmann::json value;
     try {
-        value = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error&) {
-        value = text; // a bare word such as radians or paper-astar
+        value = parseJsonInput(text, "--set '" + quotedExcerpt(key) + "'");
+    } catch (const InputError&) {
+        // An object, an array, a string or a number was meant as JSON: its
+        // error (depth, duplicate key, 1e400) stands.
+        static const std::regex jsonNumber(R"(\s*-?[0-9]+(\.[0-9]+)?([eE][+-]?[0-9]+)?\s*)");
+        const auto first = text.find_first_not_of(" \t\r\n");
+        if ((first != std::string::npos && std::string("{[\"").find(text[first]) != std::string::npos) ||
+            std::regex_match(text, jsonNumber))
+            throw;
+        value = text; // a bare word such as radians, paper-astar or 2026-06-01T00:00:00Z
     }
     nlohmann::json* node = &doc;
     std::string path;
@@ -871,12 +864,16 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
             // A section the file leaves out (limits, grid, ship, ...) is
             // created, as every effective voyage has it; anything else is unknown.
             static const nlohmann::json sections = voyageToJson(voyageFromJson(voyagePresetJson("paper"), "paper"));
-            std::string slashed = path;
-            std::replace(slashed.begin(), slashed.end(), '.', '/');
+            // RFC 6901 escapes: a key holding '~' or '/' (found by fuzz_voyage)
+            // made json_pointer throw, an exit 1 "internal error".
+            std::string slashed;
+            for (const char c : path)
+                slashed += c == '.' ? std::string("/") : c == '~' ? std::string("~0") : c == '/' ? std::string("~1")
+                                                                                           : std::string(1, c);
             const nlohmann::json::json_pointer pointer("/" + slashed);
             const bool optionalSection = path == "eta_curve"; // written only when asked for
             if (!optionalSection && (!sections.contains(pointer) || !sections.at(pointer).is_object()))
-                throw InputError("--set '" + setting + "': unknown key '" + path + "'");
+                throw InputError("--set '" + quotedExcerpt(setting) + "': unknown key '" + quotedExcerpt(path) + "'");
             (*node)[part] = nlohmann::json::object();
         }
         nlohmann::json& next = (*node)[part];
