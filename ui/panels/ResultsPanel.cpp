@@ -3,13 +3,17 @@
 #include "map/MapStyle.h"
 #include "panels/PanelWords.h"
 #include "panels/PositionEditor.h"
+#include "land/LandMask.h"
 #include "plan/ShipPosition.h"
 #include "util/NumberFormat.h"
 
 #include <QHeaderView>
+
 #include <QScrollArea>
 #include <QStyledItemDelegate>
 #include <QSignalBlocker>
+
+#include <filesystem>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -24,6 +28,21 @@ QString formatNumber(double value, int decimals)
 }
 
 namespace {
+
+/// The folder of passage's shipped resources with a trailing slash (the
+/// parent of the shipped land's folder); empty when the land is not found.
+QString shippedResourceFolder()
+{
+    static const QString folder = [] {
+        try {
+            const std::filesystem::path land(core::defaultLandPath());
+            return QString::fromStdString(land.parent_path().parent_path().string()) + QLatin1Char('/');
+        } catch (const std::exception&) {
+            return QString();
+        }
+    }();
+    return folder;
+}
 
 QTableWidgetItem* cell(const QString& text, bool number = true)
 {
@@ -322,11 +341,16 @@ void ResultsPanel::setPlan(std::shared_ptr<const core::Plan> plan, const std::st
         QStringList notes;
         for (const std::string& n : plan_->notes)
             notes << inPanelWords(n, gcIsBase);
-        notes_->setText(notes.join(QStringLiteral("  ·  ")));
+        // Shipped files (the land) by their place among passage's resources,
+        // not by where this copy is installed; the tooltip has the whole path.
+        const QString all = notes.join(QStringLiteral("  ·  "));
+        notes_->setText(QString(all).replace(shippedResourceFolder(), QString()));
+        notes_->setToolTip(all);
         fitNotesHeight();
         etaChart_->setResults(plan_->results, plan_->voyage.timeLimit_h, gcIsBase);
     } else {
         notes_->clear();
+        notes_->setToolTip(QString());
         fitNotesHeight();
         etaChart_->clear();
     }

@@ -817,6 +817,10 @@ std::optional<core::Voyage> VoyagePanel::voyage(QStringList* problemsOut)
         paper.gyreSemiAxisLat_deg = num("Gyre semi-axis lat");
         v.environment.field = paper;
     }
+    // The paper's one sea per stage belongs to its field; any other sea is
+    // read along the way, as `--set environment.source=` does in the CLI.
+    if (source != "paper" && v.environment.sampling == core::SeaReading::Stage)
+        v.environment.sampling = core::SeaReading::Distance;
     v.departureTime = departureTimeSet_->isChecked()
         ? std::optional(core::UtcTime::fromEpochSeconds(double(departureTime_->dateTime().toSecsSinceEpoch())))
         : std::nullopt;

@@ -142,6 +142,12 @@ TEST(WindowLayout, LaptopWithAForecast)
     const QString gfs = QStringLiteral(PASSAGE_TEST_DATA_DIR "/forecast/gfs.t12z.pgrbf120.2p5deg.10m_wind.grib2");
     ASSERT_TRUE(optimisedAt(w, QSize(1366, 768), gfs)) << w.lastError().toStdString();
     ASSERT_NE(w.map()->scene().environment, nullptr);
+    // The forecast is read along the way, not once per stage as the paper
+    // preset the window started from reads its own field: the CLI's
+    // `--set environment.source=files` plans the same 1191.6 t.
+    EXPECT_EQ(w.plan()->voyage.environment.sampling, core::SeaReading::Distance);
+    ASSERT_NE(w.plan()->find("variable-rpm"), nullptr);
+    EXPECT_NEAR(w.plan()->find("variable-rpm")->fuel_t, 1191.6, 0.05);
     expectLegendCoversNothingOfTheVoyage(w);
     expectTablesFit(w);
     expectMatchesControl(w, QStringLiteral("forecast_optimised_1366x768"));
