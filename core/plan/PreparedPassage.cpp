@@ -35,26 +35,13 @@ constexpr double kClosureNoteRadius_nm = 600.0;
 /// The part of a refined solve's progress the coarse solves take.
 constexpr double kCoarseShareOfRefinedSolve = 0.25;
 
-/// The land file a voyage names, resolved against its folder; empty for none.
-std::string landPath(const Voyage& v)
-{
-    if (v.land == "none")
-        return {};
-    if (v.land == "default")
-        return defaultLandPath();
-    std::filesystem::path p(v.land);
-    if (p.is_relative() && !v.baseDirectory.empty())
-        p = std::filesystem::path(v.baseDirectory) / p;
-    return p.lexically_normal().string();
-}
-
 /// Land polygons are read once per file per process: the window plans again
 /// on every change, and reading and indexing the 1:50m coast takes longer
 /// than a whole static solve. A failed read is not cached, so a file fixed
 /// on disk is read again.
 LandMaskPtr landFor(const Voyage& v)
 {
-    const std::string path = landPath(v);
+    const std::string path = landPathOf(v);
     if (path.empty())
         return nullptr;
     static std::mutex mutex;
@@ -144,6 +131,18 @@ GriddedEnvironmentOptions griddedOptions(const ForecastFilesSettings& f, const V
     if (v.departureTime)
         options.departureTime_utc = v.departureTime->wholeSeconds();
     return options;
+}
+
+std::string landPathOf(const Voyage& v)
+{
+    if (v.land == "none")
+        return {};
+    if (v.land == "default")
+        return defaultLandPath();
+    std::filesystem::path p(v.land);
+    if (p.is_relative() && !v.baseDirectory.empty())
+        p = std::filesystem::path(v.baseDirectory) / p;
+    return p.lexically_normal().string();
 }
 
 EnvironmentPtr makeEnvironment(const Voyage& v)

@@ -124,6 +124,9 @@ using PreparedPassagePtr = std::shared_ptr<const PreparedPassage>;
 /// The environment a voyage asks for (paper analytic field, calm, files).
 EnvironmentPtr makeEnvironment(const Voyage& voyage);
 
+/// The land file a voyage names, resolved against its folder; empty for none.
+std::string landPathOf(const Voyage& voyage);
+
 /// The forecast files' settings as GriddedEnvironment takes them: file names
 /// relative to the voyage file's folder, the voyage's departure.
 GriddedEnvironmentOptions griddedOptions(const ForecastFilesSettings& files, const Voyage& voyage);

@@ -1,5 +1,7 @@
 #include "plan/TrackAtSea.h"
 
+#include "plan/PreparedPassage.h"
+
 #include "geo/Geodesy.h"
 #include "land/LandMask.h"
 #include "util/Error.h"
@@ -11,20 +13,6 @@
 
 namespace passage::core {
 namespace {
-
-/// The land file a voyage names, resolved against its folder; empty for none
-/// (the rule PreparedPassage applies).
-std::string landFile(const Voyage& v)
-{
-    if (v.land == "none")
-        return {};
-    if (v.land == "default")
-        return defaultLandPath();
-    std::filesystem::path p(v.land);
-    if (p.is_relative() && !v.baseDirectory.empty())
-        p = std::filesystem::path(v.baseDirectory) / p;
-    return p.lexically_normal().string();
-}
 
 constexpr double kSampleSpacing_nm = 1.0;
 
@@ -57,7 +45,7 @@ double longestLandRun_nm(const LandMask& land, const LatLon& a, const LatLon& b,
 
 void requireTrackAtSea(const Voyage& voyage, const std::vector<LatLon>& track, const std::string& where)
 {
-    const std::string path = landFile(voyage);
+    const std::string path = landPathOf(voyage);
     if (path.empty() || track.size() < 2)
         return;
     const LandMask land = LandMask::load(path);

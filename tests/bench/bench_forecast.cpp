@@ -79,35 +79,6 @@ Voyage forecastVoyage(const ForecastGrid& grid = {})
     return voyageFromJson(doc, "bench_forecast");
 }
 
-} // namespace
-
-// Reading the four files, the land check and the exact time-dependent solve
-// (variable-rpm, plus the great circle at fixed rpm it is measured against).
-static void BM_ForecastVariableRpm(benchmark::State& state)
-{
-    const Voyage v = forecastVoyage();
-    double fuel_t = 0.0, gap_pct = 0.0, expanded = 0.0;
-    for (auto _ : state) {
-        const Planner planner(v);
-        const Plan p = planner.run();
-        const StrategyResult* r = p.find("variable-rpm");
-        if (!r || !r->feasible) {
-            state.SkipWithError(r ? r->infeasibleReason.c_str() : "no variable-rpm result");
-            return;
-        }
-        fuel_t = r->fuel_t;
-        gap_pct = r->gap_pct;
-        expanded = static_cast<double>(r->expandedNodes);
-        benchmark::DoNotOptimize(p.results.data());
-    }
-    state.counters["fuel_t"] = fuel_t;
-    state.counters["gap_pct"] = gap_pct;
-    state.counters["expanded"] = expanded;
-}
-BENCHMARK(BM_ForecastVariableRpm)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-
-namespace {
-
 double peakMemory_MB()
 {
     rusage u{};
@@ -120,7 +91,7 @@ double peakMemory_MB()
 void runForecastGrid(benchmark::State& state, const ForecastGrid& grid)
 {
     const Voyage v = forecastVoyage(grid);
-    double gap_pct = 0.0, size = 0.0, fuel_t = 0.0;
+    double gap_pct = 0.0, size = 0.0, fuel_t = 0.0, expanded = 0.0;
     for (auto _ : state) {
         const Planner planner(v);
         const Plan p = planner.run();
@@ -131,6 +102,7 @@ void runForecastGrid(benchmark::State& state, const ForecastGrid& grid)
         }
         gap_pct = r->gap_pct;
         fuel_t = r->fuel_t;
+        expanded = static_cast<double>(r->expandedNodes);
         size = static_cast<double>(planner.passage()->routeGraph().edgeCount()) *
                static_cast<double>(planner.voyage().rpm.levels().size());
         benchmark::DoNotOptimize(p.results.data());
@@ -138,10 +110,20 @@ void runForecastGrid(benchmark::State& state, const ForecastGrid& grid)
     state.counters["edges_x_options"] = size;
     state.counters["gap_pct"] = gap_pct;
     state.counters["fuel_t"] = fuel_t;
+    state.counters["expanded"] = expanded;
     state.counters["peak_MB"] = peakMemory_MB();
 }
 
 } // namespace
+
+// Reading the four files, the land check and the exact time-dependent solve
+// (variable-rpm, plus the great circle at fixed rpm it is measured against).
+static void BM_ForecastVariableRpm(benchmark::State& state)
+{
+    runForecastGrid(state, {});
+}
+BENCHMARK(BM_ForecastVariableRpm)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
 
 // bench_plan's growth matrix on the 10-day forecast (variable rpm; the
 // corridor kept at ±630 nm as in the run above): stages, then lateral nodes
