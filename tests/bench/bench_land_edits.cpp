@@ -59,6 +59,16 @@ void BM_CopyLandUnedited(benchmark::State& state)
 }
 BENCHMARK(BM_CopyLandUnedited)->Unit(benchmark::kMillisecond);
 
+// Reading and indexing the shipped 1:50m land (1420 polygons): what the first
+// plan of a process pays, before the planner's per-file cache holds it.
+void BM_LoadShippedLand(benchmark::State& state)
+{
+    const std::string path = defaultLandPath();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(LandMask::load(path).vertexCount());
+}
+BENCHMARK(BM_LoadShippedLand)->Unit(benchmark::kMillisecond);
+
 } // namespace
 
 BENCHMARK_MAIN();
