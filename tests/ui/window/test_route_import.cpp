@@ -9,6 +9,7 @@
 #include "routefiles/RouteReader.h"
 #include "routefiles/RouteWriter.h"
 #include "window/MainWindow.h"
+#include "WindowRuns.h"
 
 #include <QFile>
 #include <QSignalSpy>
@@ -23,14 +24,9 @@ using namespace passage::ui;
 
 namespace {
 
-bool optimiseAndWait(MainWindow& w)
+bool optimiseAndWait(MainWindow& w, int timeout_ms = 60000)
 {
-    QSignalSpy done(&w, &MainWindow::optimisationFinished);
-    if (!w.startOptimisation())
-        return false;
-    if (done.isEmpty() && !done.wait(60000))
-        return false;
-    return done.first().first().toBool();
+    return passage::ui::test::optimiseAndWait(w, timeout_ms);
 }
 
 /// Imports through the menu's slot and waits for the worker; the signal's ok flag.

@@ -13,6 +13,7 @@
 #include "routefiles/RouteReader.h"
 #include "routefiles/RouteWriter.h"
 #include "window/MainWindow.h"
+#include "WindowRuns.h"
 
 #include <QLineEdit>
 #include <QMenuBar>
@@ -43,12 +44,7 @@ void typeInto(QLineEdit* field, const QString& text)
 
 bool optimiseAndWait(MainWindow& w, int timeout_ms = 120000)
 {
-    QSignalSpy done(&w, &MainWindow::optimisationFinished);
-    if (!w.startOptimisation())
-        return false;
-    if (done.isEmpty() && !done.wait(timeout_ms))
-        return false;
-    return done.first().first().toBool();
+    return passage::ui::test::optimiseAndWait(w, timeout_ms);
 }
 
 bool importAndWait(MainWindow& w, const QString& path)
