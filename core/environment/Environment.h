@@ -95,6 +95,15 @@ public:
     /// Conditions at a position and a time (seconds since the voyage's
     /// departure time).
     virtual Conditions at(const LatLon& position, double time_s) const = 0;
+    /// at(position, times_s[i]) into out[i] for each of `count` times: one
+    /// place met at many times (the rpm levels of a leg reach each piece at
+    /// their own). Fields on a grid find the place once; the results are
+    /// at()'s, bit for bit.
+    virtual void atTimes(const LatLon& position, const double* times_s, int count, Conditions* out) const
+    {
+        for (int i = 0; i < count; ++i)
+            out[i] = at(position, times_s[i]);
+    }
     /// True when `at` depends on time_s.
     virtual bool timeDependent() const { return false; }
     /// A one-line human description ("paper analytic field, radians", ...).

@@ -399,11 +399,17 @@ const GriddedField* GriddedEnvironment::field(ForecastRole role) const
 
 double GriddedEnvironment::sample(const Loaded& l, const LatLon& position, double time_utc) const
 {
+    GriddedField::PlaceReader at(l.field, position);
+    return sample(l, at, time_utc);
+}
+
+double GriddedEnvironment::sample(const Loaded& l, GriddedField::PlaceReader& at, double time_utc) const
+{
     if (outsideForecast_ == OutsideForecast::Hold) {
         const std::vector<UtcSeconds>& times = l.field.validTimes();
         time_utc = std::clamp(time_utc, static_cast<double>(times.front()), static_cast<double>(times.back()));
     }
-    return l.field.valueAt(position, time_utc);
+    return at.at(time_utc);
 }
 
 BeaufortDetail GriddedEnvironment::beaufortAt(const LatLon& position, double time_s) const
@@ -420,31 +426,50 @@ BeaufortDetail GriddedEnvironment::beaufortAt(const LatLon& position, double tim
     return {0.0, 0.0};
 }
 
-Conditions GriddedEnvironment::at(const LatLon& position, double time_s) const
+template <typename Value>
+Conditions GriddedEnvironment::conditionsFrom(const Value& value, double t) const
 {
-    const double t = static_cast<double>(departure_utc_) + time_s;
     Conditions c;
     if (bnSource_ == BeaufortSource::Wind) {
-        const double u = sample(*byRole_[0], position, t);
-        const double v = sample(*byRole_[1], position, t);
+        const double u = value(0, t);
+        const double v = value(1, t);
         const double speed = std::hypot(u, v);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWindSpeed(speed) : beaufortFromWindSpeed(speed);
         // Meteorological convention: the bearing the wind blows from.
         c.weatherFrom_deg = std::isnan(speed) ? kNaN : normaliseBearing(std::atan2(-u, -v) * kRadToDeg);
     } else if (bnSource_ == BeaufortSource::Waves) {
-        const double hs = sample(*byRole_[2], position, t);
+        const double hs = value(2, t);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWaveHeight(hs) : beaufortFromWaveHeight(hs);
-        c.weatherFrom_deg = byRole_[3] ? sample(*byRole_[3], position, t) : kNaN;
+        c.weatherFrom_deg = byRole_[3] ? value(3, t) : kNaN;
     }
     if (byRole_[2])
-        c.waveHeight_m = sample(*byRole_[2], position, t);
-    if (const Loaded* period = byRole_[roleIndex(ForecastRole::WavePeriod)])
-        c.wavePeriod_s = sample(*period, position, t);
+        c.waveHeight_m = value(2, t);
+    if (byRole_[roleIndex(ForecastRole::WavePeriod)])
+        c.wavePeriod_s = value(roleIndex(ForecastRole::WavePeriod), t);
     if (byRole_[4] && byRole_[5]) {
-        c.currentEast_mps = sample(*byRole_[4], position, t);
-        c.currentNorth_mps = sample(*byRole_[5], position, t);
+        c.currentEast_mps = value(4, t);
+        c.currentNorth_mps = value(5, t);
     }
     return c;
+}
+
+Conditions GriddedEnvironment::at(const LatLon& position, double time_s) const
+{
+    const auto value = [&](size_t role, double t) { return sample(*byRole_[role], position, t); };
+    return conditionsFrom(value, static_cast<double>(departure_utc_) + time_s);
+}
+
+void GriddedEnvironment::atTimes(const LatLon& position, const double* times_s, int count, Conditions* out) const
+{
+    // Each field's cells around the place, and their sums at each step met,
+    // found once for all the times.
+    std::optional<GriddedField::PlaceReader> readers[kForecastRoleCount];
+    for (size_t role = 0; role < kForecastRoleCount; ++role)
+        if (byRole_[role])
+            readers[role].emplace(byRole_[role]->field, position);
+    const auto value = [&](size_t role, double t) { return sample(*byRole_[role], *readers[role], t); };
+    for (int i = 0; i < count; ++i)
+        out[i] = conditionsFrom(value, static_cast<double>(departure_utc_) + times_s[i]);
 }
 
 bool GriddedEnvironment::timeDependent() const

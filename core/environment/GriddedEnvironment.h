@@ -111,6 +111,7 @@ public:
     ~GriddedEnvironment() override;
 
     Conditions at(const LatLon& position, double time_s) const override;
+    void atTimes(const LatLon& position, const double* times_s, int count, Conditions* out) const override;
     bool timeDependent() const override;
     std::string describe() const override;
     std::vector<DataSource> sources() const override;
@@ -167,6 +168,11 @@ private:
     /// A field's value at a UTC time, held at its nearest valid time when
     /// outsideForecast_ is Hold.
     double sample(const Loaded& l, const LatLon& position, double time_utc) const;
+    double sample(const Loaded& l, GriddedField::PlaceReader& at, double time_utc) const;
+    /// The conditions from a field reader: value(role, UTC time), NaN for a
+    /// role no file gives. at() and atTimes() share it, so they agree.
+    template <typename Value>
+    Conditions conditionsFrom(const Value& value, double time_utc) const;
     std::optional<std::string> corridorShortfall(const std::vector<LatLon>& corridor) const;
     std::optional<std::string> timeShortfall(const Loaded& l, double fromTime_s, double toTime_s) const;
     std::optional<std::string> holdNote(const Loaded& l, double fromTime_s, double toTime_s) const;

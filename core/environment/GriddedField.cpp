@@ -102,61 +102,94 @@ double GriddedField::valueAt(const LatLon& position, UtcSeconds time_s) const
 
 double GriddedField::valueAt(const LatLon& position, double time_s) const
 {
-    const double column = columnOf(position.lon_deg);
-    const double row = rowOf(position.lat_deg);
-    if (std::isnan(column) || std::isnan(row) || !coversTime(time_s))
-        return kNaN;
+    return PlaceReader(*this, position).at(time_s);
+}
 
-    // Time: the two steps around time_s and their weights.
-    std::size_t step0 = 0, step1 = 0;
-    double timeWeight1 = 0.0;
-    if (validTimes_.size() > 1) {
-        const auto upper = std::upper_bound(validTimes_.begin(), validTimes_.end(), time_s,
-                                            [](double t, UtcSeconds v) { return t < static_cast<double>(v); });
-        step1 = std::min<std::size_t>(static_cast<std::size_t>(upper - validTimes_.begin()), validTimes_.size() - 1);
-        step0 = step1 > 0 ? step1 - 1 : 0;
-        const double t0 = static_cast<double>(validTimes_[step0]);
-        const double t1 = static_cast<double>(validTimes_[step1]);
-        timeWeight1 = t1 > t0 ? std::clamp((time_s - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
-    }
-
-    // Space: the 4 surrounding cells; column wraps on global grids.
+GriddedField::PlaceReader::PlaceReader(const GriddedField& field, const LatLon& position) : field_(&field)
+{
+    const double column = field.columnOf(position.lon_deg);
+    const double row = field.rowOf(position.lat_deg);
+    if (std::isnan(column) || std::isnan(row))
+        return;
+    // The 4 surrounding cells; column wraps on global grids.
     const int c0 = static_cast<int>(std::floor(column));
-    const int r0 = std::min(static_cast<int>(std::floor(row)), lat_.count - 1);
+    const int r0 = std::min(static_cast<int>(std::floor(row)), field.lat_.count - 1);
     const double fc = column - c0;
     const double fr = row - r0;
-    const int c1 = wraps_ ? (c0 + 1) % lon_.count : std::min(c0 + 1, lon_.count - 1);
-    const int r1 = std::min(r0 + 1, lat_.count - 1);
-    const int columns[2] = {std::min(c0, lon_.count - 1), c1};
-    const int rows[2] = {r0, r1};
-    const double columnWeights[2] = {1.0 - fc, fc};
-    const double rowWeights[2] = {1.0 - fr, fr};
-    const std::size_t steps[2] = {step0, step1};
-    const double stepWeights[2] = {1.0 - timeWeight1, timeWeight1};
+    covered_ = true;
+    columns_[0] = std::min(c0, field.lon_.count - 1);
+    columns_[1] = field.wraps_ ? (c0 + 1) % field.lon_.count : std::min(c0 + 1, field.lon_.count - 1);
+    rows_[0] = r0;
+    rows_[1] = std::min(r0 + 1, field.lat_.count - 1);
+    columnWeights_[0] = 1.0 - fc;
+    columnWeights_[1] = fc;
+    rowWeights_[0] = 1.0 - fr;
+    rowWeights_[1] = fr;
+}
 
-    double weightPresent = 0.0, sum = 0.0, sumSin = 0.0, sumCos = 0.0;
-    for (int s = 0; s < 2; ++s) {
-        for (int r = 0; r < 2; ++r) {
-            for (int c = 0; c < 2; ++c) {
-                const double w = stepWeights[s] * rowWeights[r] * columnWeights[c];
-                if (w <= 0.0)
-                    continue;
-                const double v = sample(steps[s], rows[r], columns[c]);
-                if (std::isnan(v))
-                    continue;
-                weightPresent += w;
-                if (kind_ == Kind::DirectionDeg) {
-                    sumSin += w * std::sin(v * kDegToRad);
-                    sumCos += w * std::cos(v * kDegToRad);
-                } else {
-                    sum += w * v;
-                }
+const GriddedField::PlaceReader::StepSums& GriddedField::PlaceReader::sumsAt(std::size_t step)
+{
+    for (int i = 0; i < cached_; ++i)
+        if (cache_[i].step == step)
+            return cache_[i];
+    StepSums& s = cache_[nextSlot_];
+    nextSlot_ = (nextSlot_ + 1) % 4;
+    cached_ = std::min(cached_ + 1, 4);
+    s = StepSums{step};
+    for (int r = 0; r < 2; ++r) {
+        for (int c = 0; c < 2; ++c) {
+            const double w = rowWeights_[r] * columnWeights_[c];
+            if (w <= 0.0)
+                continue;
+            const double v = field_->sample(step, rows_[r], columns_[c]);
+            if (std::isnan(v))
+                continue;
+            s.weight += w;
+            if (field_->kind_ == Kind::DirectionDeg) {
+                s.sumSin += w * std::sin(v * kDegToRad);
+                s.sumCos += w * std::cos(v * kDegToRad);
+            } else {
+                s.sum += w * v;
             }
         }
     }
+    return s;
+}
+
+double GriddedField::PlaceReader::at(double time_s)
+{
+    if (!covered_ || !field_->coversTime(time_s))
+        return kNaN;
+    // Time: the two steps around time_s and their weights.
+    const std::vector<UtcSeconds>& times = field_->validTimes_;
+    std::size_t step0 = 0, step1 = 0;
+    double timeWeight1 = 0.0;
+    if (times.size() > 1) {
+        const auto upper = std::upper_bound(times.begin(), times.end(), time_s,
+                                            [](double t, UtcSeconds v) { return t < static_cast<double>(v); });
+        step1 = std::min<std::size_t>(static_cast<std::size_t>(upper - times.begin()), times.size() - 1);
+        step0 = step1 > 0 ? step1 - 1 : 0;
+        const double t0 = static_cast<double>(times[step0]);
+        const double t1 = static_cast<double>(times[step1]);
+        timeWeight1 = t1 > t0 ? std::clamp((time_s - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+    }
+    const std::size_t steps[2] = {step0, step1};
+    const double stepWeights[2] = {1.0 - timeWeight1, timeWeight1};
+
+    // Each step's bilinear sums, weighed by the step's share of the time.
+    double weightPresent = 0.0, sum = 0.0, sumSin = 0.0, sumCos = 0.0;
+    for (int k = 0; k < 2; ++k) {
+        if (stepWeights[k] <= 0.0)
+            continue;
+        const StepSums& s = sumsAt(steps[k]);
+        weightPresent += stepWeights[k] * s.weight;
+        sum += stepWeights[k] * s.sum;
+        sumSin += stepWeights[k] * s.sumSin;
+        sumCos += stepWeights[k] * s.sumCos;
+    }
     if (weightPresent < 0.5)
         return kNaN;
-    if (kind_ == Kind::DirectionDeg) {
+    if (field_->kind_ == Kind::DirectionDeg) {
         // A tiny negative angle would otherwise wrap to exactly 360.
         const double bearing = normaliseBearing(std::atan2(sumSin, sumCos) * kRadToDeg);
         return bearing >= 360.0 ? 0.0 : bearing;

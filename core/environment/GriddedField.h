@@ -58,6 +58,35 @@ public:
     double valueAt(const LatLon& position, UtcSeconds time_s) const;
     double valueAt(const LatLon& position, double time_s) const;
 
+    /// One place of the field read at many times (the rpm levels of a leg
+    /// reach each of its pieces at their own times): the 4 cells around it
+    /// are found once, and each time step's bilinear sum once, then each
+    /// time only weighs two steps. valueAt() reads through one, so the two
+    /// agree bit for bit. Not thread-safe; cheap to make.
+    class PlaceReader {
+    public:
+        PlaceReader(const GriddedField& field, const LatLon& position);
+        double at(double time_s);
+
+    private:
+        /// One step's bilinear sums over the present cells.
+        struct StepSums {
+            std::size_t step = 0;
+            double sum = 0.0, weight = 0.0, sumSin = 0.0, sumCos = 0.0;
+        };
+        const StepSums& sumsAt(std::size_t step);
+
+        const GriddedField* field_;
+        bool covered_ = false;
+        int columns_[2] = {0, 0};
+        int rows_[2] = {0, 0};
+        double columnWeights_[2] = {0.0, 0.0};
+        double rowWeights_[2] = {0.0, 0.0};
+        StepSums cache_[4];
+        int cached_ = 0;
+        int nextSlot_ = 0;
+    };
+
     /// True when the position is inside the grid's extent (values there may
     /// still be missing).
     bool covers(const LatLon& position) const;

@@ -199,16 +199,51 @@ void LegModel::atRpsLevels(const LegGeometry& leg, const double* rps, int count,
 {
     if (leg.samples.empty() || count <= 0)
         return;
-    // A static sea is the same at every piece whatever the level's timing:
-    // each piece is looked up once for all levels. A sea that changes in
-    // time is shared at the first piece only, where every level starts.
+    if (!environment_->timeDependent()) {
+        // A static sea is the same at every piece whatever the level's
+        // timing: each piece is looked up once for all levels.
+        thread_local std::vector<Conditions> seas;
+        seas.clear();
+        for (const LegSample& s : leg.samples)
+            seas.push_back(environment_->at(s.midpoint, departure_s));
+        for (int i = 0; i < count; ++i)
+            out[i] = atRpsGiven(leg, rps[i], departure_s, seas.data(), seas.size());
+        return;
+    }
+    // A sea that changes in time: piece by piece, every level still sailing
+    // meets the piece at its own time, and the place is looked up once for
+    // them all. Each level adds its pieces in order, as atRps() does.
+    thread_local std::vector<LegSum> sums;
+    thread_local std::vector<int> sailing;
+    thread_local std::vector<double> times;
     thread_local std::vector<Conditions> seas;
-    seas.clear();
-    const size_t shared = environment_->timeDependent() ? 1 : leg.samples.size();
-    for (size_t i = 0; i < shared; ++i)
-        seas.push_back(environment_->at(leg.samples[i].midpoint, departure_s));
-    for (int i = 0; i < count; ++i)
-        out[i] = atRpsGiven(leg, rps[i], departure_s, seas.data(), shared);
+    sums.assign(static_cast<size_t>(count), LegSum(departure_s));
+    sailing.resize(static_cast<size_t>(count));
+    for (int i = 0; i < count; ++i) {
+        sailing[static_cast<size_t>(i)] = i;
+        out[i] = LegOutcome{};
+    }
+    for (const LegSample& s : leg.samples) {
+        times.clear();
+        for (int i : sailing)
+            times.push_back(sums[static_cast<size_t>(i)].now_s());
+        seas.resize(times.size());
+        environment_->atTimes(s.midpoint, times.data(), static_cast<int>(times.size()), seas.data());
+        size_t kept = 0;
+        for (size_t j = 0; j < sailing.size(); ++j) {
+            const int i = sailing[j];
+            const Piece p = pieceAtRps(s, seas[j], rps[i]);
+            if (!p.feasible)
+                continue;
+            sums[static_cast<size_t>(i)].add(s.distance_m / p.sog_mps, rps[i], p.power_W, p);
+            sailing[kept++] = i;
+        }
+        sailing.resize(kept);
+    }
+    for (int i : sailing) {
+        out[i] = sums[static_cast<size_t>(i)].finish(leg.distance_m);
+        out[i].fuel_kg = fuelForEnergy_kg(out[i].energy_J);
+    }
 }
 
 LegOutcome LegModel::atRpsGiven(const LegGeometry& leg, double rps, double departure_s, const Conditions* given,

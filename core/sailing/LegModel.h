@@ -67,10 +67,12 @@ public:
 
     /// Sail the leg at a fixed propeller speed (fixed-rpm and variable-rpm).
     LegOutcome atRps(const LegGeometry& leg, double rps, double departure_s) const;
-    /// atRps for `count` propeller speeds at once, into out[0..count). Every
-    /// level starts the leg at the same time, so the sea at the first sample
-    /// is looked up once for all (with forecast files that look-up costs
-    /// more than the ship's physics); in a static sea every sample is.
+    /// atRps for `count` propeller speeds at once, into out[0..count), with
+    /// the same results bit for bit. In a static sea every sample is looked
+    /// up once for all levels; in a sea that changes in time each sample's
+    /// place is found once (Environment::atTimes) and read at every level's
+    /// own time there: with forecast files the look-up costs more than the
+    /// ship's physics.
     void atRpsLevels(const LegGeometry& leg, const double* rps, int count, double departure_s, LegOutcome* out) const;
     /// Hold a speed over ground (fixed-speed): each piece's rpm is the one
     /// that makes good `speedOverGround_mps` after weather and current.

@@ -8,6 +8,7 @@
 #include "geo/Geodesy.h"
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
+#include "sailing/LegModel.h"
 #include "util/Error.h"
 #include "support/InputErrorOf.h"
 #include "voyage/Voyage.h"
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -436,4 +438,110 @@ TEST(SyntheticForecast, HighestWaveHeightOfEachLegIsReportedInJsonAndCsv)
     const Plan calm = Planner(voyageFromJson(j, "calm")).run();
     ASSERT_TRUE(calm.find("fixed-rpm")->feasible);
     EXPECT_TRUE(resultToJson(*calm.find("fixed-rpm")).at("legs").at(0).at("wave_height_m").is_null());
+}
+
+namespace {
+
+/// A wind that turns and strengthens over a day, with a dry cell (NaN) in
+/// the middle of the grid, and an eddying current, every 3 h: nothing
+/// bilinear reproduces exactly, so equal results mean the same arithmetic.
+std::shared_ptr<const GriddedEnvironment> turningWind(const std::string& dir, OutsideForecast outside)
+{
+    const SyntheticGrid grid{170.0, 0.5, 21, 40.0, -0.5, 11};
+    const std::vector<double> hours{0.0, 3.0, 6.0, 9.0, 12.0, 15.0, 18.0, 21.0, 24.0};
+    const auto dry = [](double lon, double lat) { return lon == 175.0 && lat == 37.5; };
+    const auto nanOr = [&](double lon, double lat, double v) {
+        return dry(lon, lat) ? std::numeric_limits<double>::quiet_NaN() : v;
+    };
+    writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                {"u10", "eastward_wind", "m s-1", [&](double lon, double lat, int s) {
+                     return nanOr(lon, lat, 4.0 + 9.0 * std::sin(0.3 * lon + 0.7 * s) * std::cos(0.2 * lat));
+                 }});
+    writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                {"v10", "northward_wind", "m s-1", [&](double lon, double lat, int s) {
+                     return nanOr(lon, lat, 6.0 * std::cos(0.25 * lon - 0.5 * s + 0.1 * lat));
+                 }});
+    writeNetcdf(dir + "/uo.nc", grid, hours, "2026-06-01T00:00:00",
+                {"uo", "eastward_sea_water_velocity", "m s-1",
+                 [&](double lon, double lat, int s) { return nanOr(lon, lat, 0.4 * std::sin(lat + 0.2 * s)); }});
+    writeNetcdf(dir + "/vo.nc", grid, hours, "2026-06-01T00:00:00",
+                {"vo", "northward_sea_water_velocity", "m s-1",
+                 [&](double lon, double lat, int) { return nanOr(lon, lat, -0.3 * std::cos(lon)); }});
+    GriddedEnvironmentOptions o;
+    o.files = {dir + "/u10.nc", dir + "/v10.nc", dir + "/uo.nc", dir + "/vo.nc"};
+    o.outsideForecast = outside;
+    o.departureTime_utc = kEpoch2026;
+    return std::make_shared<const GriddedEnvironment>(o);
+}
+
+void expectSameBits(const Conditions& a, const Conditions& b, const std::string& where)
+{
+    // NaN == NaN here: the same bits, missing or not.
+    const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+    EXPECT_TRUE(same(a.beaufort, b.beaufort)) << where << ": BN " << a.beaufort << " vs " << b.beaufort;
+    EXPECT_TRUE(same(a.weatherFrom_deg, b.weatherFrom_deg)) << where;
+    EXPECT_TRUE(same(a.waveHeight_m, b.waveHeight_m)) << where;
+    EXPECT_TRUE(same(a.currentEast_mps, b.currentEast_mps)) << where;
+    EXPECT_TRUE(same(a.currentNorth_mps, b.currentNorth_mps)) << where;
+}
+
+} // namespace
+
+// The rpm levels of a leg read each of its pieces through atTimes(), the
+// place found once: it must give what at() gives, bit for bit, everywhere
+// (by a dry cell, at a grid edge, across 180°, outside the forecast held).
+TEST(SyntheticForecast, OnePlaceAtManyTimesReadsWhatEachTimeAloneReads)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_at_times");
+    for (OutsideForecast outside : {OutsideForecast::Error, OutsideForecast::Hold}) {
+        const auto envPtr = turningWind(dir, outside);
+        const GriddedEnvironment& env = *envPtr;
+        ASSERT_TRUE(env.timeDependent());
+        const std::vector<double> times{0.0, 1.0, 5399.0, 10800.0, 33333.3, 86399.9, 86400.0, 90000.0, -60.0};
+        for (const LatLon& p : std::vector<LatLon>{{37.6, 174.9}, {37.5, 175.0}, {39.99, -179.9}, {35.25, 170.1},
+                                                   {38.13, 172.71}, {40.2, 179.0}}) {
+            std::vector<Conditions> batch(times.size());
+            env.atTimes(p, times.data(), static_cast<int>(times.size()), batch.data());
+            for (size_t i = 0; i < times.size(); ++i)
+                expectSameBits(batch[i], env.at(p, times[i]),
+                               "at " + std::to_string(p.lat_deg) + ", " + std::to_string(p.lon_deg) + " and " +
+                                   std::to_string(times[i]) + " s");
+        }
+    }
+}
+
+// The levels of variable-rpm are costed together (LegModel::atRpsLevels) and
+// the route's legs one by one (atRps): the same bits, including a level too
+// slow to stem the sea and a leg through the dry cell.
+TEST(SyntheticForecast, RpmLevelsTogetherCostWhatEachLevelAloneCosts)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_rpm_levels");
+    const auto env = turningWind(dir, OutsideForecast::Hold);
+    nlohmann::json doc = voyagePresetJson("paper");
+    doc["speed_loss"]["weather_direction"] = "data";
+    const LegModel legs(voyageFromJson(doc, "test").legModelSettings(), env);
+    const std::vector<double> rps{20.0 / 60.0, 55.0 / 60.0, 72.5 / 60.0, 90.0 / 60.0, 64.0 / 60.0};
+    int feasible = 0, infeasible = 0;
+    // North of the dry cell, through it, and south of it westwards.
+    for (const auto& [from, to] : std::vector<std::pair<LatLon, LatLon>>{{{39.5, 171.0}, {38.5, 179.5}},
+                                                                        {{37.5, 173.0}, {37.5, 177.0}},
+                                                                        {{35.5, 179.0}, {36.5, 171.5}}}) {
+        const LegGeometry leg = makeLegGeometry(from, to, SeaSampling{SeaReading::Distance, 5.0, 1});
+        ASSERT_GT(leg.samples.size(), 20u);
+        for (double departure_s : {0.0, 4000.0, 50000.0}) {
+            std::vector<LegOutcome> together(rps.size());
+            legs.atRpsLevels(leg, rps.data(), static_cast<int>(rps.size()), departure_s, together.data());
+            for (size_t i = 0; i < rps.size(); ++i) {
+                const LegOutcome alone = legs.atRps(leg, rps[i], departure_s);
+                ASSERT_EQ(together[i].feasible, alone.feasible) << rps[i] * 60.0 << " rpm";
+                ++(alone.feasible ? feasible : infeasible);
+                EXPECT_EQ(together[i].fuel_kg, alone.fuel_kg) << rps[i] * 60.0 << " rpm";
+                EXPECT_EQ(together[i].time_s, alone.time_s) << rps[i] * 60.0 << " rpm";
+                EXPECT_EQ(together[i].beaufort, alone.beaufort) << rps[i] * 60.0 << " rpm";
+            }
+        }
+    }
+    // Both kinds met: levels that sail the legs and levels that cannot.
+    EXPECT_GE(feasible, 20);
+    EXPECT_GE(infeasible, 3);
 }
