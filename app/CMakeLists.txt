@@ -5,6 +5,16 @@ target_link_libraries(passage-cli PRIVATE passage_core)
 target_compile_definitions(passage-cli PRIVATE PASSAGE_CLI_VERSION="${PROJECT_VERSION}")
 install(TARGETS passage-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Reads a NetCDF/HDF forecast once in a process of its own, so that a file
+# that crashes libhdf5 is refused rather than fatal (core/environment/
+# ForecastProbe.h). Found at the install path or in this build tree, both
+# compiled into passage_environment; everything linking passage_core builds it.
+add_executable(passage-forecast-probe tools/passage-forecast-probe.cpp)
+target_link_libraries(passage-forecast-probe PRIVATE passage_environment)
+set_target_properties(passage-forecast-probe PROPERTIES AUTOMOC OFF)
+install(TARGETS passage-forecast-probe RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/passage)
+add_dependencies(passage_core passage-forecast-probe)
+
 if(PASSAGE_BUILD_GUI)
   qt_add_executable(passage gui_main.cpp)
   target_link_libraries(passage PRIVATE passage_ui passage_core Qt6::Widgets)

@@ -39,6 +39,9 @@ passage_core_folder(geo         PRIVATE_LIBS PROJ::proj)
 passage_core_folder(util        DEPS geo PUBLIC_LIBS nlohmann_json::nlohmann_json)
 passage_core_folder(ship        DEPS geo util PUBLIC_LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
 passage_core_folder(environment DEPS geo util PUBLIC_LIBS nlohmann_json::nlohmann_json PRIVATE_LIBS GDAL::GDAL)
+target_compile_definitions(passage_environment PRIVATE
+  PASSAGE_INSTALL_FORECAST_PROBE="${CMAKE_INSTALL_FULL_LIBEXECDIR}/passage/passage-forecast-probe"
+  PASSAGE_BUILD_FORECAST_PROBE="$<TARGET_FILE:passage-forecast-probe>")
 passage_core_folder(land        DEPS geo util PRIVATE_LIBS GDAL::GDAL)
 passage_core_folder(ports       DEPS geo util PUBLIC_LIBS nlohmann_json::nlohmann_json)
 passage_core_folder(seaway      DEPS land geo util PUBLIC_LIBS nlohmann_json::nlohmann_json)

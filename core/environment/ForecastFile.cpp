@@ -1,5 +1,6 @@
 #include "environment/ForecastFile.h"
 
+#include "environment/ForecastProbe.h"
 #include "environment/GdalErrorCapture.h"
 #include "util/Error.h"
 
@@ -139,8 +140,11 @@ namespace {
 /// headers only, so that a large file costs a few reads per message.
 /// `onSection5(message, templateNumber)` is called for each data
 /// representation section of a GRIB2 message and may stop the walk by
-/// returning false. Returns the number of messages found.
-int walkGribMessages(const std::string& path, const std::function<bool(int, unsigned)>& onSection5)
+/// returning false. `onMessage(message, offset, length)`, when given, is
+/// called for each message found, with its byte span as its header states it.
+/// Returns the number of messages found.
+int walkGribMessages(const std::string& path, const std::function<bool(int, unsigned)>& onSection5,
+                     const std::function<void(int, std::uint64_t, std::uint64_t)>& onMessage = {})
 {
     std::ifstream in(path, std::ios::binary);
     auto readAt = [&](std::uint64_t offset, unsigned char* buffer, std::size_t size) {
@@ -168,6 +172,8 @@ int walkGribMessages(const std::string& path, const std::function<bool(int, unsi
         ++message;
         const unsigned edition = indicator[7];
         const std::uint64_t length = edition == 2 ? bigEndian(&indicator[8], 8) : bigEndian(&indicator[4], 3);
+        if (onMessage)
+            onMessage(message, pos, length);
         if (edition == 2) {
             std::uint64_t section = pos + 16;
             unsigned char header[11];
@@ -208,9 +214,10 @@ std::string gribPackingProblem(const std::string& path)
     return problem;
 }
 
-ForecastFile ForecastFile::open(const std::string& path)
+namespace {
+
+void requireRegularFile(const std::string& path)
 {
-    registerGdalOnce();
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path + ": is a directory; expected a GRIB1, GRIB2 or NetCDF forecast file");
@@ -219,6 +226,22 @@ ForecastFile ForecastFile::open(const std::string& path)
                          "NetCDF forecast file");
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(path + ": forecast file not found; expected a GRIB1, GRIB2 or NetCDF file");
+}
+
+} // namespace
+
+ForecastFile ForecastFile::open(const std::string& path)
+{
+    requireRegularFile(path);
+    if (readsThroughNetcdfOrHdf(path))
+        requireReadableInAChildProcess(path);
+    return openInThisProcess(path);
+}
+
+ForecastFile ForecastFile::openInThisProcess(const std::string& path)
+{
+    registerGdalOnce();
+    requireRegularFile(path);
     ForecastFile file;
     file.path_ = path;
     file.datasets_ = std::make_unique<Datasets>();
@@ -267,15 +290,53 @@ ForecastFile ForecastFile::open(const std::string& path)
     return file;
 }
 
+namespace {
+
+/// The numbers (from 1) of the GRIB messages of `path` that GDAL reads no
+/// field from when given each message alone (/vsisubfile/): the ones its
+/// reader skipped in the whole file. One GDAL open per message, so only
+/// asked when the file has more messages than GDAL found fields.
+std::vector<int> unreadableGribMessages(const std::string& path)
+{
+    std::vector<int> unreadable;
+    GdalErrorCapture quiet;
+    walkGribMessages(path, [](int, unsigned) { return true; },
+                     [&](int message, std::uint64_t offset, std::uint64_t length) {
+                         const std::string span = "/vsisubfile/" + std::to_string(offset) + "_" +
+                                                  std::to_string(length) + "," + path;
+                         GDALDatasetUniquePtr one(GDALDataset::Open(span.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+                         if (!one || one->GetRasterCount() == 0)
+                             unreadable.push_back(message);
+                     });
+    return unreadable;
+}
+
+std::string numberList(const std::vector<int>& numbers)
+{
+    std::string list;
+    for (std::size_t i = 0; i < numbers.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == numbers.size() ? " and " : ", ") + std::to_string(numbers[i]);
+    return list;
+}
+
+} // namespace
+
 void ForecastFile::scanGrib()
 {
     GDALDataset& dataset = *datasets_->list.front();
     const int messages = walkGribMessages(path_, [](int, unsigned) { return true; });
-    if (messages > dataset.GetRasterCount())
-        notes_.push_back(path_ + ": " + std::to_string(messages - dataset.GetRasterCount()) + " of " +
-                         std::to_string(messages) + " GRIB messages are damaged and were skipped (GDAL decoded " +
-                         std::to_string(dataset.GetRasterCount()) + "); a missing time step is interpolated "
-                         "between its neighbours");
+    if (messages > dataset.GetRasterCount()) {
+        const std::vector<int> skipped = unreadableGribMessages(path_);
+        const std::string which =
+            skipped.empty() ? std::to_string(messages - dataset.GetRasterCount()) + " of " + std::to_string(messages) +
+                                  " GRIB messages are damaged and were skipped"
+            : skipped.size() == 1 ? "GRIB message " + numberList(skipped) + " of " + std::to_string(messages) +
+                                        " is damaged and was skipped"
+                                  : "GRIB messages " + numberList(skipped) + " of " + std::to_string(messages) +
+                                        " are damaged and were skipped";
+        notes_.push_back(path_ + ": " + which + " (GDAL decoded " + std::to_string(dataset.GetRasterCount()) +
+                         " fields); a missing time step is interpolated between its neighbours");
+    }
     struct BandTime {
         ForecastVariable::Band band;
         std::optional<UtcSeconds> valid, reference;
@@ -485,7 +546,8 @@ GriddedField ForecastFile::read(const ForecastVariable& variable, GriddedField::
         GDALRasterBand* band = dataset.GetRasterBand(ref.band);
         if (!band || band->RasterIO(GF_Read, 0, 0, nx, ny, raw.data(), nx, ny, GDT_Float64, 0, 0) != CE_None)
             throw InputError(path_ + ": cannot read band " + std::to_string(ref.band) + " of " + variable.name + " (" +
-                             errors.messages() + ")");
+                             errors.messages() + "): the file is damaged or cut short there; expected every " +
+                             (variable.fromGrib ? "GRIB message" : "variable") + " whole");
         int hasNoData = 0, hasScale = 0, hasOffset = 0;
         const double noData = band->GetNoDataValue(&hasNoData);
         double scale = band->GetScale(&hasScale);

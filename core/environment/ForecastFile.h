@@ -54,10 +54,18 @@ struct ForecastVariable {
 ///
 /// Errors are InputError naming the file: not found, not readable by this
 /// GDAL (with the GRIB2 packing template when that is the reason), not on a
-/// regular lat/lon grid.
+/// regular lat/lon grid; and, for NetCDF and HDF files, "the NetCDF/HDF5
+/// library crashed reading it" when it did so in the probe process
+/// (ForecastProbe.h).
 class ForecastFile {
 public:
+    /// NetCDF/HDF files are first read once by passage-forecast-probe, in a
+    /// process of its own, so that a file that crashes libhdf5 is an
+    /// InputError here rather than the death of this process.
     static ForecastFile open(const std::string& path);
+    /// The same without the probe: for the probe itself, and for callers that
+    /// accept a crash on a damaged file.
+    static ForecastFile openInThisProcess(const std::string& path);
     ~ForecastFile();
     ForecastFile(ForecastFile&&) noexcept;
     ForecastFile& operator=(ForecastFile&&) noexcept;

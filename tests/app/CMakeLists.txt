@@ -2,7 +2,8 @@
 passage_add_test(NAME test_app_cli
   SOURCES test_cli.cpp test_cli_ship_range_and_export.cpp test_cli_voyage_variants.cpp test_cli_forecast.cpp
           test_cli_sea_routes.cpp test_cli_eta_curve.cpp test_cli_badinput_limits.cpp test_cli_badinput_silent.cpp
-          test_cli_badinput_outputs.cpp test_cli_badinput_fuzz_replay.cpp ../fuzz/FuzzTargets.cpp
+          test_cli_badinput_outputs.cpp test_cli_badinput_fuzz_replay.cpp
+          test_cli_badinput_forecast_files.cpp ../fuzz/FuzzTargets.cpp
           ${PASSAGE_SYNTHETIC_FORECAST}
   LIBS GDAL::GDAL)
 

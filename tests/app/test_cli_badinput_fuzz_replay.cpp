@@ -31,8 +31,9 @@ TEST(BadInputFuzzReplay, EveryRegressionInputEndsInAResultOrAnInputError)
         }
     }
     // The crash classes of issue 14: deep GeoJSON coordinates and
-    // properties, deep voyage names, variables and --set values, 1e400.
-    EXPECT_GE(replayed, 6);
+    // properties, deep voyage names, variables and --set values, 1e400;
+    // and the NetCDF that crashes libhdf5 (read in passage-forecast-probe).
+    EXPECT_GE(replayed, 7);
 }
 
 TEST(BadInputFuzzReplay, RegressionRoutesAreRefusedByTheCli)

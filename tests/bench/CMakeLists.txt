@@ -29,3 +29,7 @@ target_link_libraries(bench_corridor PRIVATE passage_core benchmark::benchmark)
 add_executable(bench_port_pairs bench_port_pairs.cpp)
 target_compile_definitions(bench_port_pairs PRIVATE PASSAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(bench_port_pairs PRIVATE passage_core benchmark::benchmark)
+
+add_executable(bench_forecast_probe bench_forecast_probe.cpp)
+target_compile_definitions(bench_forecast_probe PRIVATE PASSAGE_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+target_link_libraries(bench_forecast_probe PRIVATE passage_core benchmark::benchmark)

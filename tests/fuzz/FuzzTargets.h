@@ -19,7 +19,9 @@ void gpx(const std::uint8_t* data, std::size_t size);
 void geoJson(const std::uint8_t* data, std::size_t size);
 void kml(const std::uint8_t* data, std::size_t size);
 void csv(const std::uint8_t* data, std::size_t size);
-/// A forecast file opened through GDAL and every variable read.
+/// A forecast file opened through GDAL and every variable read, as a plan
+/// opens it: NetCDF/HDF first in passage-forecast-probe (ForecastProbe.h),
+/// so a libhdf5 crash is an InputError here, not a finding.
 void forecast(const std::uint8_t* data, std::size_t size);
 
 /// The target of a name (voyage, rtz, rtzp, gpx, geojson, kml, csv,
