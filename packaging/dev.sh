@@ -5,17 +5,21 @@
 #   packaging/dev.sh test   build and pass the tests
 #   packaging/dev.sh asan   the core and CLI tests once more under AddressSanitizer + UBSan
 #                           (the GUI is left out: Qt under ASan takes most of a CI run)
+#   packaging/dev.sh fuzz   build the libFuzzer harnesses (clang, preset fuzz) and run each for
+#                           PASSAGE_FUZZ_SECONDS (default 60), as many at once as there are cores;
+#                           a crash fails, its input kept where tests/fuzz/run.sh says
 # Idempotent: installs only missing packages, rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode="${1:-run}"
-case "$mode" in run|test|asan) ;; *) echo "usage: $0 run|test|asan" >&2; exit 2 ;; esac
+case "$mode" in run|test|asan|fuzz) ;; *) echo "usage: $0 run|test|asan|fuzz" >&2; exit 2 ;; esac
 
 packages=(cmake ninja-build g++ pkg-config
           qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev
           libgdal-dev gdal-bin libproj-dev libeigen3-dev nlohmann-json3-dev libxml2-dev
           libgtest-dev libbenchmark-dev libxml2-utils fonts-dejavu-core xvfb xauth dpkg-dev file)
+if [ "$mode" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -54,5 +58,10 @@ case "$mode" in
       -DPASSAGE_BUILD_GUI=OFF
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 1200
+    ;;
+  fuzz)
+    [ -f build/fuzz/build.ninja ] || cmake --preset fuzz
+    cmake --build --preset fuzz -j"$jobs"
+    PASSAGE_FUZZ_JOBS="$jobs" tests/fuzz/run.sh "${PASSAGE_FUZZ_SECONDS:-60}" build/fuzz
     ;;
 esac

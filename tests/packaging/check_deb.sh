@@ -82,6 +82,7 @@ bindir="$prefix/bin"
 share="$prefix/share"
 have "$bindir/passage"                                  'the desktop planner'
 have "$bindir/passage-cli"                              'the command-line planner'
+have "$prefix/libexec/passage/passage-forecast-probe"   'reads NetCDF forecasts in a process of its own'
 have "$share/applications/passage.desktop"              'desktop entry'
 have "$share/icons/hicolor/scalable/apps/passage.svg"   'icon'
 have "$share/metainfo/io.passage.Passage.metainfo.xml"  'AppStream metadata'
