@@ -1,6 +1,7 @@
 #include "OptimiseJob.h"
 
 #include "plan/RouteEvaluation.h"
+#include "plan/TrackAtSea.h"
 
 #include <QElapsedTimer>
 #include <QMetaObject>
@@ -127,12 +128,16 @@ bool OptimiseJob::startEvaluation(const core::Voyage& voyage, std::vector<core::
         QElapsedTimer timer;
         timer.start();
         try {
+            // As passage-cli evaluate: a route over land is refused, not
+            // costed (here, on the worker: loading the land takes ~0.1 s).
+            core::requireTrackAtSea(voyage, track, "route file '" + path.toStdString() + "'");
             const core::EnvironmentPtr env = core::makeEnvironment(voyage);
             auto r = std::make_shared<core::StrategyResult>(core::evaluateRoute(voyage, track, core::Strategy::VariableRpm, env));
             r->importedName = label.toStdString();
             out.result = std::move(r);
         } catch (const std::exception& e) {
-            out.error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what()));
+            const QString why = QString::fromStdString(e.what());
+            out.error = why.contains(path) ? why : QStringLiteral("%1: %2").arg(path, why);
         } catch (...) {
             out.error = QStringLiteral("%1: the evaluation failed with an unknown error").arg(path);
         }

@@ -6,8 +6,10 @@
 #include "map/MapStyle.h"
 #include "plan/Planner.h"
 #include "plan/RouteEvaluation.h"
+#include "plan/TrackAtSea.h"
 #include "routefiles/RouteReader.h"
 #include "routefiles/RouteWriter.h"
+#include "util/Error.h"
 #include "window/MainWindow.h"
 #include "WindowRuns.h"
 
@@ -202,6 +204,37 @@ TEST(RouteImport, BadFilesEndInAnErrorNamingThem)
         EXPECT_FALSE(w.optimiseJob()->isEvaluating());
         std::printf("%s\n", w.lastError().toStdString().c_str());
     }
+    EXPECT_TRUE(w.importedResults().empty());
+    EXPECT_EQ(w.resultsPanel()->comparisonTable()->rowCount(), 0);
+}
+
+TEST(RouteImport, ARouteOverLandIsRefusedWithTheCliMessage)
+{
+    MainWindow w(MainWindowOptions::headless());
+    const auto voyage = w.voyagePanel()->voyage();
+    ASSERT_TRUE(voyage.has_value());
+    ASSERT_EQ(voyage->land, "default") << "the window's voyage checks the shipped land";
+    QTemporaryDir dir;
+    // Off San Francisco to Denver (39.7N 105.0W) and back out to sea: leg 0
+    // runs about 850 nm over the United States.
+    const QString path = dir.filePath(QStringLiteral("denver.csv"));
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("lat_deg,lon_deg\n37.5,-124\n39.7,-105\n30,-130\n");
+    f.close();
+    // What passage-cli evaluate says of it (EvaluateCommand.cpp).
+    std::string cli;
+    try {
+        core::requireTrackAtSea(*voyage, {{37.5, -124.0}, {39.7, -105.0}, {30.0, -130.0}},
+                                "route file '" + path.toStdString() + "'");
+    } catch (const core::InputError& e) {
+        cli = e.what();
+    }
+    ASSERT_NE(cli.find("leg 0 (waypoint 0 to 1) crosses land"), std::string::npos) << cli;
+
+    EXPECT_FALSE(importAndWait(w, path));
+    EXPECT_EQ(w.lastError().toStdString(), cli);
+    EXPECT_EQ(w.statusText().toStdString(), cli) << "shown in the status bar, where import errors go";
     EXPECT_TRUE(w.importedResults().empty());
     EXPECT_EQ(w.resultsPanel()->comparisonTable()->rowCount(), 0);
 }
