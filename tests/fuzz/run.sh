@@ -44,6 +44,10 @@ seed_files() {
 # The largest input each harness makes: route files and voyages stay small;
 # forecast seeds are up to 400 KB, and a mutation need not be larger.
 max_len() { case $1 in forecast) echo 409600 ;; *) echo 65536 ;; esac; }
+# Seconds one input may take before it counts as a hang: a NetCDF input is
+# read twice (in passage-forecast-probe, then in the harness), ~7 s under
+# ASan on a busy machine, so forecast gets more room than the route parsers.
+unit_timeout() { case $1 in forecast) echo 60 ;; *) echo 20 ;; esac; }
 
 # run_one NAME: fuzzes harness NAME; its summary goes to BUILD_DIR/fuzz-NAME.summary,
 # its exit status (0: nothing found) to BUILD_DIR/fuzz-NAME.status.
@@ -56,7 +60,7 @@ run_one() {
   summary="$build/fuzz-$name.summary"
   mkdir -p "$corpus" "$findings"
   seed_files "$name" | while read -r f; do cp "$f" "$corpus/seed-$(basename "$f")"; done
-  "$binary" "$corpus" -max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout=20 -rss_limit_mb=2560 \
+  "$binary" "$corpus" -max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout="$(unit_timeout "$name")" -rss_limit_mb=2560 \
       -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1
   status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
