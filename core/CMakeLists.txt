@@ -7,7 +7,7 @@
 # tests/core/CMakeLists.txt check that it fails, and that a downward include
 # builds). The order, lowest first:
 #   geo < util < ship, environment, land, ports < grid < sailing < search < strategy
-#       < voyage < plan < routefiles
+#       < voyage < plan < batch, routefiles
 set(PASSAGE_CORE_INCLUDE_ROOT "${CMAKE_CURRENT_BINARY_DIR}/include")
 
 # passage_core_folder(<folder> [DEPS <folders...>] [PUBLIC_LIBS <libs...>] [PRIVATE_LIBS <libs...>])
@@ -50,9 +50,11 @@ passage_core_folder(voyage      DEPS strategy search sailing grid ports seaway l
                                 PUBLIC_LIBS nlohmann_json::nlohmann_json)
 passage_core_folder(plan        DEPS voyage strategy search sailing grid seaway land environment ship geo util
                                 PRIVATE_LIBS Threads::Threads)
+passage_core_folder(batch       DEPS plan voyage strategy search sailing grid seaway land environment ship geo util
+                                PUBLIC_LIBS nlohmann_json::nlohmann_json)
 passage_core_folder(routefiles  DEPS plan strategy geo util PRIVATE_LIBS LibXml2::LibXml2 GDAL::GDAL)
 
 # Everything, for the front doors and the tests.
 add_library(passage_core INTERFACE)
 add_library(passage::core ALIAS passage_core)
-target_link_libraries(passage_core INTERFACE passage_routefiles passage_plan passage_seaway passage_ports)
+target_link_libraries(passage_core INTERFACE passage_routefiles passage_batch passage_plan passage_seaway passage_ports)

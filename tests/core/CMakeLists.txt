@@ -20,6 +20,7 @@ passage_add_test(NAME test_core_plan
           plan/test_sea_route_pairs.cpp plan/test_bucket_plans.cpp plan/test_refinement.cpp
           ${PASSAGE_SYNTHETIC_FORECAST}
   LIBS GDAL::GDAL)
+passage_add_test(NAME test_core_batch SOURCES batch/test_batch_manifest.cpp batch/test_batch_cache.cpp)
 passage_add_test(NAME test_core_routefiles
   SOURCES routefiles/test_route_basics.cpp routefiles/test_waypoint_reduction.cpp routefiles/test_rtz.cpp
           routefiles/test_round_trip.cpp routefiles/test_bad_inputs.cpp routefiles/test_golden_files.cpp)
