@@ -1,5 +1,6 @@
 add_executable(passage-cli cli_main.cpp cli/Commands.h cli/VoyageArgs.cpp cli/PlanCommand.cpp
-                           cli/SweepCommand.cpp cli/EvaluateCommand.cpp cli/PortsCommand.cpp)
+                           cli/SweepCommand.cpp cli/EvaluateCommand.cpp cli/PortsCommand.cpp
+                           cli/BatchCommand.cpp)
 target_include_directories(passage-cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(passage-cli PRIVATE passage_core)
 target_compile_definitions(passage-cli PRIVATE PASSAGE_CLI_VERSION="${PROJECT_VERSION}")

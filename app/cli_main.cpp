@@ -22,6 +22,7 @@ void printUsage(std::ostream& out)
            "       passage-cli evaluate ROUTE [--voyage V.json] --strategy fixed-rpm --rpm N\n"
            "                        | --strategy fixed-speed --speed-kn V | --strategy variable-rpm\n"
            "                        [--set KEY=VALUE]... [--json OUT.json]\n"
+           "       passage-cli batch MANIFEST.jsonl --out RESULTS.jsonl [--shard I/N]\n"
            "       passage-cli preset NAME        print a preset's voyage file (paper, paper-smooth)\n"
            "       passage-cli ports TEXT         find ports by name or UN/LOCODE (for \"departure\": {\"port\": CODE})\n"
            "       passage-cli --help | --version\n\n"
@@ -33,6 +34,12 @@ void printUsage(std::ostream& out)
            "--eta-curve also reports, for every strategy, the least fuel at each time limit from FROM_H to\n"
            "TO_H every STEP_H hours, from one search (the fuel against arrival-time curve).\n"
            "Every answer is proven within optimality_gap_pct (default 0.1 %) of the optimum over the grid.\n"
+           "batch plans every job of a JSON Lines manifest, one line a job ({\"id\", \"voyage\"}, optionally\n"
+           "\"departures\" and \"forecasts\" to cross into jobs <id>/d<i>/f<j>), appending one result line a job\n"
+           "({\"id\", \"status\": \"ok\", \"plan\"} or {\"id\", \"status\": \"error\", \"exit\", \"error\"}) to RESULTS.jsonl.\n"
+           "A rerun skips the jobs already \"ok\" there and runs the failed ones again. --shard I/N (I from 0)\n"
+           "runs the jobs whose index mod N is I; without it a Slurm job array's task takes its share\n"
+           "(SLURM_ARRAY_TASK_ID/_COUNT/_MIN); {shard} in --out is replaced by I. Exit status 3 when a job failed.\n"
            "Exit status: 0 planned, 2 bad input, 3 no route meets the constraints.\n";
 }
 
@@ -63,8 +70,10 @@ int main(int argc, char** argv)
             return cli::runEvaluate(args);
         if (command == "ports")
             return cli::runPorts(args);
+        if (command == "batch")
+            return cli::runBatch(args);
         throw core::InputError("unknown command '" + command +
-                               "'; expected plan, sweep, evaluate, preset or ports (see --help)");
+                               "'; expected plan, sweep, evaluate, batch, preset or ports (see --help)");
     } catch (const core::InputError& e) {
         std::cerr << "passage-cli: error: " << e.what() << "\n";
         return cli::kExitBadInput;

@@ -47,5 +47,6 @@ int runPreset(const std::vector<std::string>& args);
 int runSweep(std::vector<std::string> args);
 int runEvaluate(std::vector<std::string> args);
 int runPorts(const std::vector<std::string>& args);
+int runBatch(const std::vector<std::string>& args);
 
 } // namespace passage::cli

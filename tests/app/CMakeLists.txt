@@ -13,3 +13,6 @@ add_test(NAME test_app_derive_ports_reproduces
 
 # Exported routes re-evaluated through the command line (issue 12).
 passage_add_test(NAME test_app_cli_export SOURCES test_cli_export_plan.cpp)
+
+# passage-cli batch: manifests, shards, reruns (issue 15).
+passage_add_test(NAME test_app_cli_batch SOURCES test_cli_batch.cpp)
