@@ -29,3 +29,10 @@ target_link_libraries(bench_corridor PRIVATE passage_core benchmark::benchmark)
 add_executable(bench_port_pairs bench_port_pairs.cpp)
 target_compile_definitions(bench_port_pairs PRIVATE PASSAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(bench_port_pairs PRIVATE passage_core benchmark::benchmark)
+
+# Batches (issue 15): in one process through BatchCache, and through passage-cli batch --shard.
+add_executable(bench_batch bench_batch.cpp)
+target_compile_definitions(bench_batch PRIVATE PASSAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           PASSAGE_BINARY_DIR="${CMAKE_BINARY_DIR}" PASSAGE_CLI_PATH="$<TARGET_FILE:passage-cli>")
+target_link_libraries(bench_batch PRIVATE passage_core benchmark::benchmark)
+add_dependencies(bench_batch passage-cli)
