@@ -58,4 +58,7 @@ private:
     core::PreparedPassagePtr prepared_;
 };
 
+/// passage._passage.BatchCache, read_manifest, expand_manifest_line (BatchBindings.cpp).
+void bindBatch(pybind11::module_& m);
+
 } // namespace passage::python

@@ -16,7 +16,8 @@ endif()
 message(STATUS "Python module passage: for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
 
 set(PASSAGE_PYTHON_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE INTERNAL "Where the built package passage/ is")
-pybind11_add_module(_passage module.cpp JsonObjects.cpp JsonObjects.h Interruptible.h Bindings.cpp Bindings.h)
+pybind11_add_module(_passage module.cpp JsonObjects.cpp JsonObjects.h Interruptible.h Bindings.cpp Bindings.h
+                     BatchBindings.cpp)
 target_link_libraries(_passage PRIVATE passage_core)
 set_target_properties(_passage PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/passage"
                                           AUTOMOC OFF)

@@ -63,6 +63,7 @@ PYBIND11_MODULE(_passage, m)
     py::register_exception<passage::core::InputError>(m, "InputError", PyExc_ValueError);
     py::register_exception<passage::core::InfeasibleError>(m, "InfeasibleError", PyExc_RuntimeError);
     bindPlanning(m);
+    bindBatch(m);
     m.def("preset", [](const std::string& name) { return toPython(passage::core::voyagePresetJson(name)); },
           py::arg("name"));
 }

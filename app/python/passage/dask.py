@@ -18,10 +18,17 @@ worker for every departure, time limit and strategy set. A job's result
 does not depend on which worker ran it or what it ran before, so the results
 are those of run_serially, bit for bit.
 
-A job whose worker dies is run again on another worker by the scheduler; it
-is given up after ``distributed.scheduler.allowed-failures`` deaths (Dask's
-default 3; set it to 1 for "retried once") and reported as an error result.
-An exception raised by a job is retried ``retries`` times (default 1).
+A job whose worker dies is run again on another worker by the scheduler, and
+given up (an error result, exit 1, KilledWorker) once its workers died more
+than ``distributed.scheduler.allowed-failures`` times. A death counts against
+every job the worker held, so for "a dead worker loses only its job, which is
+retried once" start the scheduler with
+
+    distributed.scheduler.allowed-failures: 1
+    distributed.scheduler.worker-saturation: 1.0   # a worker holds only the job it runs
+
+(dask.config.set before LocalCluster, or the scheduler's dask config). An
+exception raised by a job is retried ``retries`` times (default 1).
 """
 
 import os as _os
@@ -126,7 +133,9 @@ def plan_many(client, jobs, *, retries=1, runner=run_job):
     index_of = {}
     for i, entry in enumerate(entries):
         if results[i] is None:
-            future = client.submit(runner, entry, key=f"passage-{entry['id']}-{i}-{batch}", pure=False,
+            # One task group ("passage-plan", the key up to its first number) for all the jobs, so
+            # that the scheduler queues them as it does a map rather than sending them all at once.
+            future = client.submit(runner, entry, key=f"passage-plan-{i}-{batch}-{entry['id']}", pure=False,
                                    retries=retries)
             index_of[future] = i
     for future in distributed.as_completed(list(index_of)):
