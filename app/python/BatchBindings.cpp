@@ -1,5 +1,5 @@
 // The batch of passage-cli batch for Python (passage.dask): the manifest's
-// jobs, and a BatchCache that runs them reusing forecasts and passages.
+// jobs (read_manifest), and a BatchCache that runs them reusing forecasts and passages.
 #include "Bindings.h"
 
 #include "Interruptible.h"
@@ -86,15 +86,6 @@ void bindBatch(py::module_& m)
         .def("forecast_reads", &BatchCache::forecastReads)
         .def("passages_prepared", &BatchCache::passagesPrepared);
     m.def("read_manifest", &manifestEntries, py::arg("path"));
-    m.def(
-        "expand_manifest_line",
-        [](const std::string& text, int line, const std::string& manifestDir) {
-            py::list jobs;
-            for (const BatchJob& job : expandManifestLine(text, line, manifestDir))
-                jobs.append(jobDict(job));
-            return jobs;
-        },
-        py::arg("text"), py::arg("line"), py::arg("manifest_dir"));
 }
 
 } // namespace passage::python

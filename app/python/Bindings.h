@@ -58,7 +58,7 @@ private:
     core::PreparedPassagePtr prepared_;
 };
 
-/// passage._passage.BatchCache, read_manifest, expand_manifest_line (BatchBindings.cpp).
+/// passage._passage.BatchCache and read_manifest (BatchBindings.cpp).
 void bindBatch(pybind11::module_& m);
 
 } // namespace passage::python

@@ -61,7 +61,6 @@ PYBIND11_MODULE(_passage, m)
 {
     m.doc() = "passage's planner (C++); use the package passage";
     py::register_exception<passage::core::InputError>(m, "InputError", PyExc_ValueError);
-    py::register_exception<passage::core::InfeasibleError>(m, "InfeasibleError", PyExc_RuntimeError);
     bindPlanning(m);
     bindBatch(m);
     m.def("preset", [](const std::string& name) { return toPython(passage::core::voyagePresetJson(name)); },

@@ -11,7 +11,7 @@ import pytest
 
 import passage
 import passage.dask
-from conftest import GFS
+from conftest import GFS, run_cli
 from fleet import QUICK, fleet_jobs, paper_over_gfs
 
 
@@ -70,6 +70,11 @@ def test_a_manifest_runs_as_passage_cli_batch_expands_it(client, tmp_path):
     assert [r["id"] for r in results] == ["fleet/d0", "fleet/d1", "broken", "solo"]
     assert results[2]["exit"] == 2 and "line 2: departures: expected a non-empty array" in results[2]["error"]
     assert results[0]["plan"]["results"] and results[1]["plan"]["voyage"]["departure_time"] == "2011-01-16T12:00:00Z"
+    # The lines passage-cli batch writes for the same manifest.
+    out = tmp_path / "results.jsonl"
+    run_cli("batch", manifest, "--out", out)
+    by_cli = {line["id"]: line for line in map(json.loads, out.read_text().splitlines())}
+    assert by_cli == {r["id"]: r for r in results}
 
 
 def test_a_dead_worker_loses_only_its_job_which_is_retried_once(client, tmp_path):

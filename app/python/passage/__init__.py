@@ -19,10 +19,10 @@ The solves run without the GIL, and Ctrl-C (KeyboardInterrupt) stops them.
 import json as _json
 import os as _os
 
-from ._passage import InfeasibleError, InputError
+from ._passage import InputError
 from . import _passage
 
-__all__ = ["plan", "evaluate", "Passage", "preset", "infeasible", "InputError", "InfeasibleError"]
+__all__ = ["plan", "evaluate", "Passage", "preset", "infeasible", "InputError"]
 
 
 def _settings_list(settings):
