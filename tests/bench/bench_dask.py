@@ -9,46 +9,58 @@ the serial run, a new LocalCluster for Dask (its start is not timed), so
 every run reads the forecast once per process and prepares its passage once
 per process, as a fresh batch does.
 
-The jobs: the paper voyage over the shipped GFS 10 m wind
-(tests/data/forecast), 25 departures 6 h apart x 8 time limits
-(240, 245, ..., 275 h) = 200 plans; --plans N runs the first N (in time-limit
-order, departures within). --write-manifest writes the same jobs as a
-passage-cli batch manifest (one line per time limit with its 25 departures).
+The jobs are tests/bench/bench_batch.cpp's (the batch helper's Google
+Benchmark of the same batch in one process and through passage-cli batch
+--shard): the paper voyage over the shipped GFS 10 m wind
+(tests/data/forecast, one step, held; weather direction from the data,
+cform_k 22 as the README's real-forecast case) x D departures 6 h apart from
+2011-01-15T12:00Z x S time limits 240, 244, ... h; D = 25 and S = 8 make the
+200 plans. They are written as a manifest (one line per time limit crossing
+the departures), and expanded by passage.dask.expand_manifest as the CLI
+expands it, so the jobs and their ids ("t240/d0", ...) are the same.
 
-    PYTHONPATH=build/release/app/python python3 tests/bench/bench_dask.py --plans 200 --repeats 3
+    PYTHONPATH=build/release/app/python python3 tests/bench/bench_dask.py --departures 25 --settings 8 --repeats 3
 """
 
 import argparse
+import datetime
 import json
 import os
 import pathlib
 import statistics
-import sys
+import tempfile
 import time
 
 HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "python"))
 
+import passage  # noqa: E402
 import passage.dask  # noqa: E402
-from fleet import departure, fleet_jobs, paper_over_gfs  # noqa: E402
 
 GFS = HERE.parent / "data" / "forecast" / "gfs.t12z.pgrbf120.2p5deg.10m_wind.grib2"
-TIME_LIMITS_H = [240 + 5 * i for i in range(8)]
-DEPARTURES = 25
+FIRST_DEPARTURE = datetime.datetime(2011, 1, 15, 12, tzinfo=datetime.timezone.utc)
 
 
-def all_jobs():
-    jobs = []
-    for limit in TIME_LIMITS_H:
-        jobs += fleet_jobs(GFS, DEPARTURES, [limit])
-    return jobs
+def paper_over_gfs():
+    """bench_batch.cpp's paperOverGfs()."""
+    voyage = passage.preset("paper")
+    voyage["environment"] = {"source": "files", "files": [str(GFS)], "outside_forecast": "hold"}
+    voyage["speed_loss"]["weather_direction"] = "data"
+    voyage["speed_loss"]["cform_k"] = 22
+    voyage["departure_time"] = "2011-01-15T12:00:00Z"
+    return voyage
 
 
-def write_manifest(path):
+def manifest_lines(departures, settings):
+    """bench_batch.cpp's manifestLines(): one line a time limit, each crossing the departures."""
+    times = [(FIRST_DEPARTURE + datetime.timedelta(hours=6 * d)).strftime("%Y-%m-%dT%H:%M:%SZ")
+             for d in range(departures)]
+    return [{"id": f"t{240 + 4 * s}", "voyage": dict(paper_over_gfs(), time_limit_h=240.0 + 4.0 * s),
+             "departures": times} for s in range(settings)]
+
+
+def write_manifest(path, departures, settings):
     with open(path, "w") as out:
-        for limit in TIME_LIMITS_H:
-            voyage = dict(paper_over_gfs(GFS), time_limit_h=float(limit))
-            line = {"id": f"paper/t{limit}", "voyage": voyage, "departures": [departure(i) for i in range(DEPARTURES)]}
+        for line in manifest_lines(departures, settings):
             out.write(json.dumps(line) + "\n")
 
 
@@ -86,14 +98,18 @@ def time_dask(jobs, workers):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--plans", type=int, default=200)
+    parser.add_argument("--departures", type=int, default=25)
+    parser.add_argument("--settings", type=int, default=8)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--write-manifest", metavar="PATH")
+    parser.add_argument("--write-manifest", metavar="PATH", help="write the manifest and stop")
     args = parser.parse_args()
     if args.write_manifest:
-        write_manifest(args.write_manifest)
+        write_manifest(args.write_manifest, args.departures, args.settings)
         return
-    jobs = all_jobs()[:args.plans]
+    with tempfile.TemporaryDirectory() as folder:
+        manifest = pathlib.Path(folder) / "fleet.jsonl"
+        write_manifest(manifest, args.departures, args.settings)
+        jobs = passage.dask.expand_manifest(manifest)
     times = {"serial": [], "dask-1": [], "dask-2": []}
     memory = {}
     reference = None
