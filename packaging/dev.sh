@@ -18,7 +18,8 @@ case "$mode" in run|test|asan|fuzz) ;; *) echo "usage: $0 run|test|asan|fuzz" >&
 packages=(cmake ninja-build g++ pkg-config
           qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev
           libgdal-dev gdal-bin libproj-dev libeigen3-dev nlohmann-json3-dev libxml2-dev
-          libgtest-dev libbenchmark-dev libxml2-utils fonts-dejavu-core xvfb xauth dpkg-dev file)
+          libgtest-dev libbenchmark-dev libxml2-utils fonts-dejavu-core xvfb xauth dpkg-dev file
+          pybind11-dev python3-dev python3-pytest python3-distributed python3-psutil)
 if [ "$mode" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
@@ -32,6 +33,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc)"
+# The Python module and its tests are built for Debian's interpreter, the one
+# python3-pytest and python3-distributed are installed for (not another
+# python3 that may come first on PATH).
+python="-DPython3_EXECUTABLE=/usr/bin/python3"
 configure() { # dir, extra args
   local dir="$1"; shift
   if [ ! -f "$dir/build.ninja" ]; then
@@ -42,7 +47,7 @@ configure() { # dir, extra args
 
 case "$mode" in
   run)
-    configure build/release -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr
+    configure build/release -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr $python
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x build/release/app/passage ]; then
       exec build/release/app/passage
     fi
@@ -50,7 +55,7 @@ case "$mode" in
     exec build/release/app/passage-cli plan
     ;;
   test)
-    configure build/release -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr
+    configure build/release -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr $python
     ctest --test-dir build/release --output-on-failure -j"$jobs" --timeout 600
     ;;
   asan)
