@@ -31,19 +31,9 @@ namespace {
 /// variables of the process running the tests.
 passage::test::CliRun runWith(const std::string& environment, const std::string& args)
 {
-    passage::test::CliRun r;
-    const std::string cmd = "env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT -u SLURM_ARRAY_TASK_MIN "
-                            "-u SLURM_ARRAY_TASK_MAX -u SLURM_ARRAY_TASK_STEP " +
-                            environment + " " + PASSAGE_CLI_PATH + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buf{};
-    while (fgets(buf.data(), buf.size(), pipe))
-        r.output += buf.data();
-    const int st = pclose(pipe);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
+    return passage::test::runShell("env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT -u SLURM_ARRAY_TASK_MIN "
+                                   "-u SLURM_ARRAY_TASK_MAX -u SLURM_ARRAY_TASK_STEP " +
+                                   environment + " " + PASSAGE_CLI_PATH + " " + args);
 }
 
 passage::test::CliRun run(const std::string& args) { return runWith("", args); }

@@ -13,10 +13,11 @@ struct CliRun {
     std::string output; // stdout and stderr together
 };
 
-inline CliRun runCli(const std::string& args)
+/// A shell command line, its stdout and stderr together.
+inline CliRun runShell(const std::string& commandLine)
 {
     CliRun r;
-    const std::string cmd = std::string(PASSAGE_CLI_PATH) + " " + args + " 2>&1";
+    const std::string cmd = commandLine + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe)
         return r;
@@ -27,5 +28,7 @@ inline CliRun runCli(const std::string& args)
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     return r;
 }
+
+inline CliRun runCli(const std::string& args) { return runShell(std::string(PASSAGE_CLI_PATH) + " " + args); }
 
 } // namespace passage::test
