@@ -25,6 +25,7 @@ fail() { echo "smoke-test: FAILED: $*" >&2; exit 1; }
 [[ $(id -u) -eq 0 ]] || fail "run as root (it starts slurmctld, slurmd and munged)"
 if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
     say "installing slurm-wlm and munge"
+    apt-get update -q >/dev/null
     DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurm-wlm munge >/dev/null
 fi
 mkdir -p "$work"/{state,spool,log,results}
