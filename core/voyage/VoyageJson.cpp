@@ -807,7 +807,13 @@ nlohmann::json readVoyageFile(const std::string& path)
     const std::string text = buffer.str();
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError("voyage file '" + path + "': the file is empty; expected a JSON object");
-    return parseJsonInput(text, "voyage file '" + path + "'");
+    nlohmann::json doc = parseJsonInput(text, "voyage file '" + path + "'");
+    // --set and the voyage's keys work on an object; a number or an array
+    // at the top (found by fuzz_voyage) made --set an exit 1 "internal error".
+    if (!doc.is_object())
+        throw InputError("voyage file '" + path + "': the top level is " + std::string(doc.type_name()) +
+                         "; expected a JSON object of voyage keys, e.g. {\"time_limit_h\": 240}");
+    return doc;
 }
 
 /// --set departure.port=CNSHA replaces the position the file or preset gave
@@ -843,6 +849,9 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
     nlohmann::json* node = &doc;
     std::string path;
     size_t start = 0;
+    if (!doc.is_object())
+        throw InputError("--set '" + quotedExcerpt(setting) + "': the voyage is " + std::string(doc.type_name()) +
+                         ", not an object of keys");
     while (true) {
         const auto dot = key.find('.', start);
         const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);

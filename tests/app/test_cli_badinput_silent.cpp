@@ -104,6 +104,20 @@ TEST(BadInputSilent, DuplicateKeysInVoyageAndGeoJsonAreRefused)
     expectRefused(run("evaluate " + route + " --quiet"), {route, "coordinates", "given twice"});
 }
 
+// Found by fuzz_voyage in CI: a voyage file that is a number or an array,
+// with a --set, was exit 1 "internal error" (nlohmann's type_error 305).
+TEST(BadInputSilent, AVoyageFileThatIsNotAnObjectIsRefusedWithOrWithoutSet)
+{
+    const std::string dir = passage::test::scratchDirectory("badinput_voyage_not_object");
+    const std::string number = writeText(dir + "/number.json", "2e7");
+    const std::string array = writeText(dir + "/array.json", "[1, 2]");
+    expectRefused(run("plan --quiet " + number + " --set departure.port=CNSHA"),
+                  {number, "the top level is number", "expected a JSON object"});
+    expectRefused(run("plan --quiet " + array + " --set grid.stages=3"),
+                  {array, "the top level is array", "expected a JSON object"});
+    expectRefused(run("plan --quiet " + array), {array, "the top level is array"});
+}
+
 TEST(BadInputSilent, AShipOutsidePhysicalSenseIsRefused)
 {
     expectRefused(run("plan --quiet --set ship.lpp_m=1e308"), {"ship.lpp_m", "physical range", "(0, 500]"});
