@@ -6,10 +6,18 @@
 #include "routefiles/XmlDocument.h"
 #include "util/Error.h"
 
+#include <cmath>
 #include <map>
 
 namespace passage::core {
 namespace {
+
+/// A whole number from 0 to 2^53 (exact in a double). Casting a larger one
+/// to long long is undefined (found by fuzz_rtz: an id of 3.3e42).
+bool isWholeNonNegative(double x)
+{
+    return x >= 0.0 && x <= 9007199254740992.0 && std::floor(x) == x;
+}
 
 const char* const kRtzNamespaces[] = {"http://www.cirm.org/RTZ/1/0", "http://www.cirm.org/RTZ/1/1",
                                       "http://www.cirm.org/RTZ/1/2"};
@@ -119,14 +127,14 @@ std::map<long long, std::size_t> readWaypoints(const XmlDocument& doc, const xml
         const std::string what = "waypoint " + std::to_string(i);
         const std::optional<std::string> idText = attributeText(node, "id");
         const std::optional<double> id = idText ? parseNumber(*idText) : std::nullopt;
-        if (!id || *id < 0 || *id != static_cast<double>(static_cast<long long>(*id)))
+        if (!id || !isWholeNonNegative(*id))
             throw InputError(doc.place(node) + what + ": id '" + idText.value_or("")
                              + "', expected a non-negative integer");
         if (!indexOfId.emplace(static_cast<long long>(*id), i).second)
             throw InputError(doc.place(node) + what + ": id " + *idText + " is used twice, expected unique ids");
         if (const std::optional<std::string> revision = attributeText(node, "revision")) {
             const std::optional<double> r = parseNumber(*revision);
-            if (!r || *r < 0 || *r != static_cast<double>(static_cast<long long>(*r)))
+            if (!r || !isWholeNonNegative(*r))
                 throw InputError(doc.place(node) + what + ": revision '" + *revision +
                                  "', expected a non-negative integer");
         }
@@ -189,7 +197,7 @@ void readSchedule(const XmlDocument& doc, const xmlNode* schedules, const std::m
     }
     for (const xmlNode* e : elements) {
         const std::optional<double> id = doc.number(e, "waypointId", "schedule element");
-        const bool integral = id && *id >= 0 && *id == static_cast<double>(static_cast<long long>(*id));
+        const bool integral = id && isWholeNonNegative(*id);
         const auto found = integral ? indexOfId.find(static_cast<long long>(*id)) : indexOfId.end();
         if (found == indexOfId.end())
             throw InputError(doc.place(e) + "schedule element: waypointId '"
