@@ -1,6 +1,8 @@
 #!/bin/sh
 # Runs every libFuzzer harness for a bounded time over its seed corpus.
 #   tests/fuzz/run.sh [SECONDS_EACH] [BUILD_DIR]     (defaults: 45, build/fuzz)
+#   PASSAGE_FUZZ_SEED=N   libFuzzer's -seed (default 1: a CI run mutates the same way each time,
+#                         so it fails on what a change broke; 0 for a random seed)
 #   PASSAGE_FUZZ_JOBS=N   harnesses run at once (default 1; packaging/dev.sh fuzz
 #                         gives the number of cores), in batches of N
 # Build first:  cmake --preset fuzz && cmake --build --preset fuzz
@@ -60,7 +62,7 @@ run_one() {
   summary="$build/fuzz-$name.summary"
   mkdir -p "$corpus" "$findings"
   seed_files "$name" | while read -r f; do cp "$f" "$corpus/seed-$(basename "$f")"; done
-  "$binary" "$corpus" -max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout="$(unit_timeout "$name")" -rss_limit_mb=2560 \
+  "$binary" "$corpus" -seed="${PASSAGE_FUZZ_SEED:-1}" -max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout="$(unit_timeout "$name")" -rss_limit_mb=2560 \
       -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1
   status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
