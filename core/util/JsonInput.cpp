@@ -96,7 +96,9 @@ std::string quotedExcerpt(const std::string& text)
 
 std::string jsonExcerpt(const Json& value)
 {
-    return quotedExcerpt(value.dump());
+    // Invalid UTF-8 in a bare --set word (found by fuzz_voyage) made dump()
+    // throw type_error 316 out of the error message being built.
+    return quotedExcerpt(value.dump(-1, ' ', false, Json::error_handler_t::replace));
 }
 
 std::string lineAndColumn(const std::string& text, std::size_t offset)
