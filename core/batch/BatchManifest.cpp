@@ -1,6 +1,7 @@
 #include "batch/BatchJob.h"
 
 #include "util/Error.h"
+#include "util/JsonInput.h"
 #include "util/UtcTime.h"
 #include "voyage/Voyage.h"
 
@@ -27,7 +28,7 @@ std::string requireId(const nlohmann::json& line, int lineNumber)
     if (it == line.end())
         failAt(lineNumber, "id", "missing; expected a job name, e.g. \"id\": \"tokyo-sf\"");
     if (!it->is_string() || it->get<std::string>().empty())
-        failAt(lineNumber, "id", it->dump() + " is not a non-empty string");
+        failAt(lineNumber, "id", jsonExcerpt(*it) + " is not a non-empty string");
     const std::string id = it->get<std::string>();
     for (const char c : id)
         if (static_cast<unsigned char>(c) < 0x20)
@@ -48,7 +49,7 @@ std::vector<std::string> departuresOf(const nlohmann::json& line, int lineNumber
         const nlohmann::json& d = (*it)[i];
         const std::string key = "departures[" + std::to_string(i) + "]";
         if (!d.is_string() || !parseUtcTime(d.get<std::string>()))
-            failAt(lineNumber, key, d.dump() + " is not an ISO 8601 UTC time; expected e.g. \"2026-06-01T00:00:00Z\"");
+            failAt(lineNumber, key, jsonExcerpt(d) + " is not an ISO 8601 UTC time; expected e.g. \"2026-06-01T00:00:00Z\"");
         departures.push_back(d.get<std::string>());
     }
     return departures;
@@ -71,7 +72,7 @@ std::vector<nlohmann::json> forecastsOf(const nlohmann::json& line, int lineNumb
         for (const auto& name : files)
             good = good && name.is_string() && !name.get<std::string>().empty();
         if (!good)
-            failAt(lineNumber, key, f.dump() + " is not a file name or a non-empty array of file names");
+            failAt(lineNumber, key, jsonExcerpt(f) + " is not a file name or a non-empty array of file names");
         forecasts.push_back(files);
     }
     return forecasts;
@@ -109,7 +110,7 @@ std::vector<BatchJob> expandManifestLine(const std::string& text, int lineNumber
         failAt(lineNumber, "", std::string("not JSON (") + e.what() + "); expected one JSON object a line");
     }
     if (!line.is_object())
-        failAt(lineNumber, "", "expected a JSON object {\"id\": ..., \"voyage\": {...}}, got " + line.dump());
+        failAt(lineNumber, "", "expected a JSON object {\"id\": ..., \"voyage\": {...}}, got " + jsonExcerpt(line));
     for (const auto& [key, value] : line.items())
         if (key != "id" && key != "voyage" && key != "departures" && key != "forecasts")
             failAt(lineNumber, key, "unknown key; expected id, voyage, departures or forecasts");
