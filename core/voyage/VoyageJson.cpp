@@ -7,6 +7,7 @@
 #include "geo/Geodesy.h"
 #include "util/Error.h"
 #include "util/JsonInput.h"
+#include "util/Utf8.h"
 
 #include <algorithm>
 #include <cmath>
@@ -833,6 +834,11 @@ void applySetting(nlohmann::json& doc, const std::string& setting)
         throw InputError("--set '" + setting + "': expected KEY=VALUE, e.g. grid.stages=80");
     const std::string key = setting.substr(0, eq);
     const std::string text = setting.substr(eq + 1);
+    // A bare word is stored as a JSON string, which must be UTF-8: other
+    // bytes (found by fuzz_voyage) made writing the plan JSON throw later.
+    requireUtf8(key, "--set: the key", "type it in a UTF-8 terminal; keys are ASCII, e.g. grid.stages");
+    requireUtf8(text, "--set '" + quotedExcerpt(key) + "': the value",
+                "type it in a UTF-8 terminal, or check the shell's locale (LANG)");
     nlohmann::json value;
     try {
         value = parseJsonInput(text, "--set '" + quotedExcerpt(key) + "'");

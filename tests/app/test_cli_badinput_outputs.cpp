@@ -114,3 +114,25 @@ TEST(BadInputOutputs, ASignalRemovesTheTemporaryFiles)
     EXPECT_EQ(WTERMSIG(status), SIGTERM);
     EXPECT_TRUE(filesIn(dir).empty()) << filesIn(dir).front();
 }
+
+// A --set word becomes a JSON string in the plan's "voyage", and JSON text
+// is UTF-8: a Latin-1 byte used to pass the voyage reader and then make
+// writing the plan throw, exit 1 "internal error" after the solve.
+TEST(BadInputOutputs, ASetValueThatIsNotUtf8IsRefusedBeforeTheSolve)
+{
+    const std::string dir = passage::test::scratchDirectory("badinput_out_not_utf8");
+    const CliRun r = run("plan --quiet --strategy fixed-rpm --set 'departure.name=Tokyo Bay \xE9' --json " + dir +
+                         "/plan.json");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--set 'departure.name': the value: byte 0xE9 at offset 10 is not UTF-8"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    EXPECT_TRUE(filesIn(dir).empty());
+
+    // The same name in UTF-8 is planned and written back as given.
+    const CliRun ok = run("plan --quiet --strategy fixed-rpm --set grid.stages=10 --set grid.lateral_nodes=2 "
+                          "--set 'departure.name=Tokyo Bay \xC3\xA9' --json " + dir + "/plan.json");
+    ASSERT_EQ(ok.status, 0) << ok.output;
+    EXPECT_NE(readText(dir + "/plan.json").find("\"name\": \"Tokyo Bay \xC3\xA9\""), std::string::npos);
+}

@@ -1,6 +1,6 @@
 # One executable per core folder.
 passage_add_test(NAME test_core_geo SOURCES geo/test_geodesy.cpp)
-passage_add_test(NAME test_core_util SOURCES util/test_coordinate_text.cpp)
+passage_add_test(NAME test_core_util SOURCES util/test_coordinate_text.cpp util/test_utf8.cpp)
 passage_add_test(NAME test_core_ship SOURCES ship/test_ship_model.cpp ship/test_speed_loss.cpp)
 passage_add_test(NAME test_core_sailing SOURCES sailing/test_current.cpp sailing/test_sampling_along.cpp)
 passage_add_test(NAME test_core_environment
