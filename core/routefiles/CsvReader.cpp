@@ -2,6 +2,7 @@
 #include "routefiles/NumberText.h"
 #include "util/Error.h"
 #include "util/JsonInput.h"
+#include "util/Utf8.h"
 
 #include <algorithm>
 #include <cctype>
@@ -83,6 +84,11 @@ std::string normalisedHeader(std::string s)
 
 Route csvRouteFromText(const std::string& text, const std::string& where)
 {
+    // Waypoint names reach the plan's JSON and the map's labels, which take
+    // UTF-8 only; a Latin-1 export is refused where it is read, by place.
+    if (const std::size_t bad = firstInvalidUtf8(text); bad != std::string::npos)
+        requireUtf8(text, where + ": " + lineAndColumn(text, bad),
+                    "re-save the file as UTF-8, e.g. a spreadsheet's \"CSV UTF-8\" format");
     const std::vector<CsvRecord> records = parseCsv(text, where);
     if (records.empty())
         throw InputError(where + ": is empty, expected a CSV header with lat/lon columns");

@@ -246,3 +246,31 @@ TEST(AtomicWrites, ExportResultWritesNothingWhenItCannotWriteEverything)
         expectMentions(e.what(), {dir.file("missing/fixed-rpm.kml")});
     }
 }
+
+// Names reach the plan's JSON and the map, which take UTF-8 only. A CSV is
+// bytes without a declared encoding, so a Latin-1 export is refused by line
+// and column; an XML file says its encoding, so libxml2 converts a declared
+// ISO-8859-1 and refuses bytes that contradict the declaration.
+TEST(BadInputs, TextThatIsNotUtf8IsRefusedOrConvertedAsItsFormatSays)
+{
+    ScratchDir dir;
+    const std::string csv = dir.file("latin1.csv");
+    writeText(csv, "name,lat_deg,lon_deg\nOslo,59.9,10.7\n\xC5lesund,62.5,6.1\n");
+    expectMentions(readError(csv), {csv, "line 3, column 1", "byte 0xC5", "not UTF-8", "CSV UTF-8"});
+
+    const std::string utf8Csv = dir.file("utf8.csv");
+    writeText(utf8Csv, "name,lat_deg,lon_deg\nOslo,59.9,10.7\n\xC3\x85lesund,62.5,6.1\n");
+    EXPECT_EQ(readRoute(utf8Csv).waypoints.at(1).name, "\xC3\x85lesund");
+
+    const std::string rtz = dir.file("latin1.rtz");
+    writeText(rtz, rtzWith("    <waypoint id=\"0\" name=\"Oslo\"><position lat=\"59.9\" lon=\"10.7\"/></waypoint>\n"
+                           "    <waypoint id=\"1\" name=\"\xC5lesund\"><position lat=\"62.5\" lon=\"6.1\"/></waypoint>\n"));
+    expectMentions(readError(rtz), {rtz, "line 6", "malformed XML"});
+
+    const std::string gpx = dir.file("declared-latin1.gpx");
+    writeText(gpx, "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n"
+                   "<gpx version=\"1.1\" creator=\"t\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n  <rte>\n"
+                   "    <rtept lat=\"59.9\" lon=\"10.7\"><name>Oslo</name></rtept>\n"
+                   "    <rtept lat=\"62.5\" lon=\"6.1\"><name>\xC5lesund</name></rtept>\n  </rte>\n</gpx>\n");
+    EXPECT_EQ(readRoute(gpx).waypoints.at(1).name, "\xC3\x85lesund");
+}
