@@ -4,6 +4,8 @@
 
 #include "util/AtomicFile.h"
 #include "util/Error.h"
+#include "util/JsonInput.h"
+#include "util/Utf8.h"
 
 #include <iostream>
 
@@ -50,6 +52,14 @@ int main(int argc, char** argv)
     std::vector<std::string> args(argv + 1, argv + argc);
     core::removeTemporaryFilesOnSignals();
     try {
+        // Any argument can reach the plan's JSON, which is UTF-8 only: a
+        // route's file name is in its notes, and a Latin-1 one made writing
+        // the JSON throw after the work was done.
+        for (std::size_t i = 0; i < args.size(); ++i)
+            if (const std::size_t bad = core::firstInvalidUtf8(args[i]); bad != std::string::npos)
+                core::requireUtf8(args[i], "argument " + std::to_string(i + 1) + " (after '" +
+                                               core::quotedExcerpt(args[i].substr(0, bad)) + "')",
+                                  "file names and values must be UTF-8: rename the file, or use a UTF-8 locale");
         if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
             printUsage(std::cout);
             return args.empty() ? cli::kExitBadInput : cli::kExitOk;

@@ -124,7 +124,7 @@ TEST(BadInputOutputs, ASetValueThatIsNotUtf8IsRefusedBeforeTheSolve)
     const CliRun r = run("plan --quiet --strategy fixed-rpm --set 'departure.name=Tokyo Bay \xE9' --json " + dir +
                          "/plan.json");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find("--set 'departure.name': the value: byte 0xE9 at offset 10 is not UTF-8"),
+    EXPECT_NE(r.output.find("argument 6 (after 'departure.name=Tokyo Bay '): byte 0xE9 at offset 25 is not UTF-8"),
               std::string::npos)
         << r.output;
     EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
@@ -135,4 +135,20 @@ TEST(BadInputOutputs, ASetValueThatIsNotUtf8IsRefusedBeforeTheSolve)
                           "--set 'departure.name=Tokyo Bay \xC3\xA9' --json " + dir + "/plan.json");
     ASSERT_EQ(ok.status, 0) << ok.output;
     EXPECT_NE(readText(dir + "/plan.json").find("\"name\": \"Tokyo Bay \xC3\xA9\""), std::string::npos);
+}
+
+// A route's file name is in the plan's notes ("evaluated route: ..."): a
+// Latin-1 name made evaluate throw type_error 316 after costing the route.
+TEST(BadInputOutputs, AFileNameThatIsNotUtf8IsRefusedNamingTheArgument)
+{
+    const std::string dir = passage::test::scratchDirectory("badinput_out_name_not_utf8");
+    const CliRun planned = run("plan --quiet --strategy fixed-rpm --set grid.stages=10 --set grid.lateral_nodes=2 "
+                               "--export-dir " + dir + " --json " + dir + "/plan.json");
+    ASSERT_EQ(planned.status, 0) << planned.output;
+    fs::rename(dir + "/fixed-rpm.geojson", dir + "/r\xE9.geojson");
+    const CliRun r = run("evaluate '" + dir + "/r\xE9.geojson' --json " + dir + "/evaluated.json");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("argument 2 (after '" + dir + "/r'): byte 0xE9"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("rename the file"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/evaluated.json"));
 }

@@ -78,6 +78,15 @@ TEST(Voyage, SetParsesValuesAndRefusesUnknownPaths)
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "nothing"); }).find("KEY=VALUE"), std::string::npos);
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "weather.k=1"); }).find("unknown key 'weather'"), std::string::npos);
     EXPECT_NE(inputErrorOf([&] { applySetting(j, "time_limit_h.x=1"); }).find("not an object"), std::string::npos);
+    // A bare word becomes a JSON string, which must be UTF-8 (the Python
+    // module's settings= and the fuzzers reach here without the CLI's check).
+    EXPECT_EQ(inputErrorOf([&] { applySetting(j, "departure.name=caf\xE9"); }),
+              "--set 'departure.name': the value: byte 0xE9 at offset 3 is not UTF-8; expected UTF-8 text "
+              "(type it in a UTF-8 terminal, or check the shell's locale (LANG))");
+    EXPECT_NE(inputErrorOf([&] { applySetting(j, "gr\xFFid.stages=3"); }).find("--set: the key: byte 0xFF at offset 2"),
+              std::string::npos);
+    applySetting(j, "departure.name=caf\xC3\xA9");
+    EXPECT_EQ(voyageFromJson(j, "x").departure.name, "caf\xC3\xA9");
 }
 
 TEST(Voyage, MalformedFileNamesLineAndColumn)
