@@ -34,6 +34,7 @@ function(passage_core_folder folder)
 endfunction()
 
 find_package(LibXml2 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 passage_core_folder(geo         PRIVATE_LIBS PROJ::proj)
 passage_core_folder(util        DEPS geo PUBLIC_LIBS nlohmann_json::nlohmann_json)
@@ -55,7 +56,7 @@ passage_core_folder(plan        DEPS voyage strategy search sailing grid seaway 
                                 PRIVATE_LIBS Threads::Threads)
 passage_core_folder(batch       DEPS plan voyage strategy search sailing grid seaway land environment ship geo util
                                 PUBLIC_LIBS nlohmann_json::nlohmann_json)
-passage_core_folder(routefiles  DEPS plan strategy geo util PRIVATE_LIBS LibXml2::LibXml2 GDAL::GDAL)
+passage_core_folder(routefiles  DEPS plan strategy geo util PRIVATE_LIBS LibXml2::LibXml2 GDAL::GDAL ZLIB::ZLIB)
 
 # Everything, for the front doors and the tests.
 add_library(passage_core INTERFACE)

@@ -1,13 +1,13 @@
 #include "routefiles/RouteReader.h"
 
 #include "routefiles/FormatReaders.h"
+#include "routefiles/ZipArchive.h"
+#include "util/Utf8.h"
 #include "geo/Geodesy.h"
 #include "util/NumberFormat.h"
 #include "util/UtcTime.h"
 #include "util/Error.h"
 
-#include <cpl_string.h>
-#include <cpl_vsi.h>
 
 #include <algorithm>
 #include <cctype>
@@ -56,17 +56,13 @@ std::string mib(std::uint64_t bytes)
 /// Refuses a ZIP bomb before inflating it: the entry's size as the archive
 /// states it, against kMaxRtzpEntryBytes and, beyond 1 MiB, against
 /// kMaxRtzpRatio times the archive's own size.
-void checkRtzpEntrySize(const std::string& path, const std::string& entryPath, const std::string& where)
+void checkRtzpEntrySize(const ZipEntry& entry, std::uint64_t archiveSize, const std::string& where)
 {
-    VSIStatBufL entry{};
-    VSIStatBufL archive{};
-    if (VSIStatL(entryPath.c_str(), &entry) != 0 || VSIStatL(path.c_str(), &archive) != 0)
-        return;  // the read below reports it
-    const auto size = static_cast<std::uint64_t>(entry.st_size);
+    const std::uint64_t size = entry.size;
     if (size > kMaxRtzpEntryBytes)
         throw InputError(where + ": decompresses to " + mib(size) + "; expected at most " + mib(kMaxRtzpEntryBytes) +
                          " (the RTZP size limit)");
-    const auto packed = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(archive.st_size));
+    const auto packed = std::max<std::uint64_t>(1, archiveSize);
     if (size > kRtzpRatioFreeBytes && size / packed > kMaxRtzpRatio)
         throw InputError(where + ": decompresses to " + mib(size) + " from a " + mib(packed) + " package, " +
                          std::to_string(size / packed) + " times its size; expected at most " +
@@ -74,43 +70,27 @@ void checkRtzpEntrySize(const std::string& path, const std::string& entryPath, c
 }
 
 /// The one RTZ file at the root of an RTZP package (a ZIP archive, IEC 61174
-/// Ed. 4), read through GDAL's /vsizip/ so no ZIP library is needed.
+/// Ed. 4), read by passage's own ZipArchive (its header says why not GDAL's
+/// /vsizip/).
 std::string readRtzpRoute(const std::string& path, const std::string& where, std::string& entryName)
 {
-    // Braces let /vsizip/ open an archive whose name does not end in .zip.
-    const std::string archive = "/vsizip/{" + path + "}";
-    char** entries = VSIReadDir(archive.c_str());
-    if (!entries)
-        throw InputError(where + ": is not a ZIP archive, expected an RTZP package holding one .rtz file");
-    std::vector<std::string> rtzEntries;
-    for (int i = 0; entries[i]; ++i) {
-        const std::string name = entries[i];
-        std::string lower = name;
+    const ZipArchive archive(path, where, "an RTZP package holding one .rtz file");
+    std::vector<const ZipEntry*> rtzEntries;
+    for (const ZipEntry& e : archive.entries()) {
+        std::string lower = e.name;
         std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (lower.size() > 4 && lower.compare(lower.size() - 4, 4, ".rtz") == 0)
-            rtzEntries.push_back(name);
+        if (lower.find('/') == std::string::npos && lower.size() > 4 && lower.compare(lower.size() - 4, 4, ".rtz") == 0)
+            rtzEntries.push_back(&e);
     }
-    CSLDestroy(entries);
     if (rtzEntries.size() != 1)
         throw InputError(where + ": holds " + std::to_string(rtzEntries.size())
                          + " .rtz files at its root, expected exactly one");
-    entryName = rtzEntries.front();
-    const std::string entryPath = archive + "/" + entryName;
-    checkRtzpEntrySize(path, entryPath, where + " entry '" + entryName + "'");
-    VSILFILE* file = VSIFOpenL(entryPath.c_str(), "rb");
-    if (!file)
-        throw InputError(where + ": cannot read entry '" + entryName + "'");
-    std::string text;
-    char buf[65536];
-    std::size_t n;
-    // The ZIP directory can lie about the size: the read stops at the limit too.
-    while ((n = VSIFReadL(buf, 1, sizeof buf, file)) > 0 && text.size() <= kMaxRtzpEntryBytes)
-        text.append(buf, n);
-    VSIFCloseL(file);
-    if (text.size() > kMaxRtzpEntryBytes)
-        throw InputError(where + " entry '" + entryName + "': decompresses to more than " + mib(kMaxRtzpEntryBytes) +
-                         "; expected a route of at most " + mib(kMaxRtzpEntryBytes));
-    return text;
+    const ZipEntry& entry = *rtzEntries.front();
+    entryName = utf8Printable(entry.name); // ZIP names are CP437 unless flagged UTF-8
+    const std::string entryWhere = where + " entry '" + entryName + "'";
+    checkRtzpEntrySize(entry, archive.fileSize(), entryWhere);
+    // The directory can lie about the size: the read stops at the limit too.
+    return archive.read(entry, kMaxRtzpEntryBytes, entryWhere);
 }
 
 } // namespace

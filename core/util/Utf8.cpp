@@ -48,6 +48,22 @@ std::size_t firstInvalidUtf8(std::string_view text)
     return std::string_view::npos;
 }
 
+std::string utf8Printable(std::string_view text)
+{
+    std::string out;
+    while (!text.empty()) {
+        const std::size_t bad = firstInvalidUtf8(text);
+        if (bad == std::string_view::npos) {
+            out += text;
+            break;
+        }
+        out += text.substr(0, bad);
+        out += "\xEF\xBF\xBD"; // U+FFFD REPLACEMENT CHARACTER
+        text.remove_prefix(bad + 1);
+    }
+    return out;
+}
+
 void requireUtf8(std::string_view text, const std::string& where, const std::string& hint)
 {
     const std::size_t bad = firstInvalidUtf8(text);

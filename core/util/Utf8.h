@@ -14,6 +14,11 @@ namespace passage::core {
 /// nothing past U+10FFFF), or std::string_view::npos when all of it is UTF-8.
 std::size_t firstInvalidUtf8(std::string_view text);
 
+/// `text` with each byte that is not part of well-formed UTF-8 replaced by
+/// U+FFFD, for quoting a name from a binary format (a ZIP entry's) in a
+/// message that goes to JSON or Python.
+std::string utf8Printable(std::string_view text);
+
 /// Throws InputError "<where>: byte 0xE9 at offset 7 is not UTF-8; expected
 /// UTF-8 text (<hint>)" when `text` is not UTF-8. `hint` says how to fix it.
 void requireUtf8(std::string_view text, const std::string& where,

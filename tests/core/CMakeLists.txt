@@ -23,7 +23,8 @@ passage_add_test(NAME test_core_plan
 passage_add_test(NAME test_core_batch SOURCES batch/test_batch_manifest.cpp batch/test_batch_cache.cpp)
 passage_add_test(NAME test_core_routefiles
   SOURCES routefiles/test_route_basics.cpp routefiles/test_waypoint_reduction.cpp routefiles/test_rtz.cpp
-          routefiles/test_round_trip.cpp routefiles/test_bad_inputs.cpp routefiles/test_golden_files.cpp)
+          routefiles/test_round_trip.cpp routefiles/test_bad_inputs.cpp routefiles/test_golden_files.cpp
+          routefiles/test_zip_archive.cpp)
 passage_add_test(NAME test_core_layering SOURCES test_layering.cpp)
 
 # Layering (core/CMakeLists.txt): a folder sees only its own headers and the

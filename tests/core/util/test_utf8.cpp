@@ -10,6 +10,7 @@
 using passage::core::firstInvalidUtf8;
 using passage::core::InputError;
 using passage::core::requireUtf8;
+using passage::core::utf8Printable;
 
 namespace {
 constexpr std::size_t kAllGood = std::string_view::npos;
@@ -52,4 +53,11 @@ TEST(Utf8, TheErrorNamesTheInputTheByteAndTheFix)
                                "expected UTF-8 text (check LANG)");
     }
     EXPECT_NO_THROW(requireUtf8("caf\xC3\xA9", "name"));
+}
+
+TEST(Utf8, PrintableTextReplacesEachBadByte)
+{
+    EXPECT_EQ(utf8Printable("D\xE9""faultWaypoint.rtz"), "D\xEF\xBF\xBD""faultWaypoint.rtz");
+    EXPECT_EQ(utf8Printable("\xFF\xFE"), "\xEF\xBF\xBD\xEF\xBF\xBD");
+    EXPECT_EQ(utf8Printable("\xC3\xA5lesund"), "\xC3\xA5lesund");
 }
