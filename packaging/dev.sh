@@ -17,7 +17,7 @@ case "$mode" in run|test|asan|fuzz) ;; *) echo "usage: $0 run|test|asan|fuzz" >&
 
 packages=(cmake ninja-build g++ pkg-config
           qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev
-          libgdal-dev gdal-bin libproj-dev libeigen3-dev nlohmann-json3-dev libxml2-dev
+          libgdal-dev gdal-bin libproj-dev libeigen3-dev nlohmann-json3-dev libxml2-dev zlib1g-dev
           libgtest-dev libbenchmark-dev libxml2-utils fonts-dejavu-core xvfb xauth dpkg-dev file
           pybind11-dev python3-dev python3-pytest python3-distributed python3-psutil)
 if [ "$mode" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi

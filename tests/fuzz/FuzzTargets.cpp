@@ -8,6 +8,9 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <dirent.h>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -16,6 +19,35 @@ namespace passage::fuzz {
 namespace {
 
 using namespace passage::core;
+
+int openDescriptors()
+{
+    int n = 0;
+    if (DIR* d = ::opendir("/proc/self/fd")) {
+        while (::readdir(d))
+            ++n;
+        ::closedir(d);
+    }
+    return n;
+}
+
+/// A parser that keeps a file open per input runs a long-lived process (the
+/// window, a batch) out of descriptors: GDAL's /vsizip/ did (fuzz_rtzp,
+/// 2026-12-15). Every 1024 inputs the open descriptors are counted, and more
+/// than 64 beyond the first count is a finding.
+void checkDescriptorsKept()
+{
+    static long long inputs = 0;
+    static const int first = openDescriptors();
+    if (++inputs % 1024 != 0)
+        return;
+    const int now = openDescriptors();
+    if (now > first + 64) {
+        std::fprintf(stderr, "passage fuzz: %d file descriptors open after %lld inputs, %d at the start: a parser "
+                             "keeps files open\n", now, inputs, first);
+        std::abort();
+    }
+}
 
 std::string text(const std::uint8_t* data, std::size_t size)
 {
@@ -28,6 +60,7 @@ void route(const std::uint8_t* data, std::size_t size, RouteFormat format)
         (void)routeFromText(text(data, size), format, "fuzz input");
     } catch (const InputError&) {
     }
+    checkDescriptorsKept();
 }
 
 /// A file of this process for parsers that open a path (GDAL, /vsizip/).
@@ -68,6 +101,7 @@ void voyageWithSetting(const std::uint8_t* data, std::size_t size)
         (void)voyageFromJson(doc, "fuzz voyage");
     } catch (const InputError&) {
     }
+    checkDescriptorsKept();
 }
 
 void rtz(const std::uint8_t* data, std::size_t size) { route(data, size, RouteFormat::Rtz11); }
@@ -84,6 +118,7 @@ void rtzp(const std::uint8_t* data, std::size_t size)
         (void)readRoute(path);
     } catch (const InputError&) {
     }
+    checkDescriptorsKept();
 }
 
 void forecast(const std::uint8_t* data, std::size_t size)
@@ -100,6 +135,7 @@ void forecast(const std::uint8_t* data, std::size_t size)
             (void)file.read(v, GriddedField::Kind::Scalar);
     } catch (const InputError&) {
     }
+    checkDescriptorsKept();
 }
 
 Target targetNamed(const std::string& name)

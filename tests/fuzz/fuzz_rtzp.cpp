@@ -1,4 +1,4 @@
-// libFuzzer harness: an RTZP package (ZIP through GDAL's /vsizip/).
+// libFuzzer harness: an RTZP package (ZIP, through routefiles/ZipArchive).
 #include "FuzzTargets.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

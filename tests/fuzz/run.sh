@@ -65,15 +65,16 @@ run_one() {
   "$binary" "$corpus" -seed="${PASSAGE_FUZZ_SEED:-1}" -max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout="$(unit_timeout "$name")" -rss_limit_mb=2560 \
       -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1
   status=$?
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
+  # A crash after the run's end prints the final stats a second time.
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1)
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1)
   echo "fuzz_$name: ${runs:-?} runs in $seconds s (${rate:-?}/s), $cov, $ft, corpus $(ls "$corpus" | wc -l) files, exit $status" >"$summary"
   if [ $status -ne 0 ]; then
     grep -m3 -E 'ERROR|SUMMARY|runtime error|deadly signal' "$log" | sed 's/^/  /' >>"$summary"
     echo "  log: $log" >>"$summary"
-    sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | while read -r input; do
+    sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | sort -u | while read -r input; do
       echo "  crashing input kept at $input ($(wc -c <"$input") bytes)" >>"$summary"
       if [ "$(wc -c <"$input")" -lt 65536 ]; then
         echo "  its bytes (base64 -d > $(basename "$input")):" >>"$summary"
