@@ -8,7 +8,6 @@
 #include "util/UtcTime.h"
 #include "util/Error.h"
 
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
