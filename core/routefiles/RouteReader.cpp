@@ -20,13 +20,18 @@
 namespace passage::core {
 namespace {
 
-std::string readWholeFile(const std::string& path, const std::string& where)
+void requireRouteFile(const std::string& path, const std::string& where)
 {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
         throw InputError(where + ": does not exist, expected a route file");
     if (std::filesystem::is_directory(path, ec))
         throw InputError(where + ": is a directory, expected a route file");
+}
+
+std::string readWholeFile(const std::string& path, const std::string& where)
+{
+    requireRouteFile(path, where);
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError(where + ": cannot be opened for reading");
@@ -205,7 +210,7 @@ Route readRoute(const std::string& path, RouteFormat format)
     const std::string where = "route file '" + path + "'";
     Route route;
     if ((format == RouteFormat::Rtz10 || format == RouteFormat::Rtz11) && isRtzp(path)) {
-        readWholeFile(path, where);  // the same message for a missing file or a directory
+        requireRouteFile(path, where);  // the same message for a missing file or a directory
         std::string entry;
         const std::string text = readRtzpRoute(path, where, entry);
         route = routeFromText(text, format, where + " entry '" + entry + "'");
