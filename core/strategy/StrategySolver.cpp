@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <memory>
 
 namespace passage::core {
@@ -687,20 +688,40 @@ private:
             o.bound = &bound;
             o.prune_kg = incumbent;
             o.keepGoing = keepGoing();
-            const BucketSearchResult upper = bucketSearch(costs, o);
-            throwIfCancelled(upper.cancelled);
-            expanded_ += upper.labels;
-            if (upper.found && upper.fuel_kg < incumbent) {
-                incumbent = upper.fuel_kg;
-                bestPath = upper.path;
+            BucketSearchResult upper, low;
+            if (timeDependent_ && ctx_.threads > 1 && incumbent < kInfinity) {
+                // On a sea that changes in time each search takes minutes on
+                // one core (every label costs its legs at its own times), so
+                // the lower one runs beside the upper, pruned against the
+                // route found before this round instead of this round's: it
+                // keeps a few more labels, and is a bound all the same.
+                BucketSearchOptions lowerOptions = o;
+                lowerOptions.lowerBound = true;
+                auto lowerRun = std::async(std::launch::async, [&] { return bucketSearch(costs, lowerOptions); });
+                upper = bucketSearch(costs, o);
+                low = lowerRun.get();
+                throwIfCancelled(upper.cancelled || low.cancelled);
+                expanded_ += upper.labels + low.labels;
+                if (upper.found && upper.fuel_kg < incumbent) {
+                    incumbent = upper.fuel_kg;
+                    bestPath = upper.path;
+                }
+            } else {
+                upper = bucketSearch(costs, o);
+                throwIfCancelled(upper.cancelled);
+                expanded_ += upper.labels;
+                if (upper.found && upper.fuel_kg < incumbent) {
+                    incumbent = upper.fuel_kg;
+                    bestPath = upper.path;
+                }
+                if (closed())
+                    break;
+                o.lowerBound = true;
+                o.prune_kg = incumbent;
+                low = bucketSearch(costs, o);
+                throwIfCancelled(low.cancelled);
+                expanded_ += low.labels;
             }
-            if (closed())
-                break;
-            o.lowerBound = true;
-            o.prune_kg = incumbent;
-            const BucketSearchResult low = bucketSearch(costs, o);
-            throwIfCancelled(low.cancelled);
-            expanded_ += low.labels;
             lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
             resolution_s /= 4.0;
         }
