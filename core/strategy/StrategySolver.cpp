@@ -689,6 +689,14 @@ private:
             o.prune_kg = incumbent;
             o.keepGoing = keepGoing();
             BucketSearchResult upper, low;
+            auto takeUpper = [&] {
+                throwIfCancelled(upper.cancelled);
+                expanded_ += upper.labels;
+                if (upper.found && upper.fuel_kg < incumbent) {
+                    incumbent = upper.fuel_kg;
+                    bestPath = upper.path;
+                }
+            };
             if (timeDependent_ && ctx_.threads > 1 && incumbent < kInfinity) {
                 // On a sea that changes in time each search takes minutes on
                 // one core (every label costs its legs at its own times), so
@@ -700,20 +708,12 @@ private:
                 auto lowerRun = std::async(std::launch::async, [&] { return bucketSearch(costs, lowerOptions); });
                 upper = bucketSearch(costs, o);
                 low = lowerRun.get();
-                throwIfCancelled(upper.cancelled || low.cancelled);
-                expanded_ += upper.labels + low.labels;
-                if (upper.found && upper.fuel_kg < incumbent) {
-                    incumbent = upper.fuel_kg;
-                    bestPath = upper.path;
-                }
+                takeUpper();
+                throwIfCancelled(low.cancelled);
+                expanded_ += low.labels;
             } else {
                 upper = bucketSearch(costs, o);
-                throwIfCancelled(upper.cancelled);
-                expanded_ += upper.labels;
-                if (upper.found && upper.fuel_kg < incumbent) {
-                    incumbent = upper.fuel_kg;
-                    bestPath = upper.path;
-                }
+                takeUpper();
                 if (closed())
                     break;
                 o.lowerBound = true;
