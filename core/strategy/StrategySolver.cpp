@@ -709,8 +709,6 @@ private:
                 upper = bucketSearch(costs, o);
                 low = lowerRun.get();
                 takeUpper();
-                throwIfCancelled(low.cancelled);
-                expanded_ += low.labels;
             } else {
                 upper = bucketSearch(costs, o);
                 takeUpper();
@@ -719,9 +717,9 @@ private:
                 o.lowerBound = true;
                 o.prune_kg = incumbent;
                 low = bucketSearch(costs, o);
-                throwIfCancelled(low.cancelled);
-                expanded_ += low.labels;
             }
+            throwIfCancelled(low.cancelled);
+            expanded_ += low.labels;
             lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
             resolution_s /= 4.0;
         }
