@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace passage::core {
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A label: how one node was reached. Candidates waiting in a node's buckets
 // and the labels kept have the same shape.
@@ -25,7 +28,8 @@ struct Label {
     // Lower-bound mode on a sea that changes in time: the latest time of the
     // labels merged. Every path merged into this label is at the node
     // between time_s and latest_s, so a leg is costed at both ends of that
-    // span and the less of each is taken.
+    // span and the less of each is taken. The span never leaves its bucket
+    // (see offerPieces).
     double latest_s = 0.0;
 };
 
@@ -41,14 +45,25 @@ class BucketSearch {
 public:
     BucketSearch(const ArcCosts& costs, const BucketSearchOptions& options)
         : costs_(costs), graph_(costs.graph()), o_(options), T_s_(options.timeLimit_s * (1.0 + 1e-12)),
-          lambda_(options.bound->lambda), earliest_s_(leastTimeFromSource(costs)), nodes_(static_cast<size_t>(graph_.nodeCount())),
-          dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options())),
-          latestTime_s_(static_cast<size_t>(costs.options())), latestFuel_kg_(static_cast<size_t>(costs.options()))
+          lambda_(options.bound->lambda), bucketShift_s_(spans() ? bucketShift(options) : 0.0),
+          earliest_s_(leastTimeFromSource(costs)), nodes_(static_cast<size_t>(graph_.nodeCount())),
+          dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options()))
     {
     }
 
     BucketSearchResult run()
     {
+        if (spans()) {
+            // Two rows per out-edge of the most edges any node has (costedAt).
+            int most = 0;
+            for (int v = 0; v < graph_.nodeCount(); ++v)
+                most = std::max(most, graph_.outEnd(v) - graph_.outBegin(v));
+            costed_.resize(2 * static_cast<size_t>(most));
+            for (CostedRow& r : costed_) {
+                r.time_s.resize(static_cast<size_t>(costs_.options()));
+                r.fuel_kg.resize(static_cast<size_t>(costs_.options()));
+            }
+        }
         prepareCurveCut();
         const int source = graph_.source();
         if (o_.bound->leastTimeToGo_s[static_cast<size_t>(source)] > T_s_)
@@ -77,7 +92,46 @@ private:
         return b;
     }
 
-    long long bucketIndex(double time_s) const { return static_cast<long long>(std::floor(time_s / o_.resolution_s)); }
+    long long bucketIndex(double time_s) const
+    {
+        return static_cast<long long>(std::floor((time_s + bucketShift_s_) / o_.resolution_s));
+    }
+    double bucketStart(long long k) const { return static_cast<double>(k) * o_.resolution_s - bucketShift_s_; }
+
+    /// How far the buckets of a span-carrying search are shifted so that the
+    /// time limit is the edge of one: a label at the arrival then either
+    /// arrives in time with every path it holds or is not kept.
+    static double bucketShift(const BucketSearchOptions& o)
+    {
+        return std::ceil(o.timeLimit_s / o.resolution_s) * o.resolution_s - o.timeLimit_s;
+    }
+
+    /// Lower-bound mode on a sea that changes in time: a candidate whose span
+    /// of times crosses buckets' edges is cut there, and each piece, with the
+    /// candidate's fuel and value, goes to its own bucket. Its paths are each
+    /// in one of the pieces, so together they still hold them all, and no
+    /// label's span grows past a bucket as it would if merged labels took the
+    /// union of their spans (by the arrival a label then held paths 7-21 h
+    /// apart on the 10-day benchmark, each leg costed at the better end).
+    void offerPieces(int node, const Label& c)
+    {
+        NodeBuckets& b = bucketsOf(node);
+        const long long last = b.base + static_cast<long long>(b.slots.size()) - 1;
+        const long long first = std::clamp(bucketIndex(c.time_s), b.base, last);
+        const long long end = std::clamp(bucketIndex(c.latest_s), first, last);
+        const double rest_s = o_.bound->leastTimeToGo_s[static_cast<size_t>(node)];
+        for (long long k = first; k <= end; ++k) {
+            Label piece = c;
+            piece.time_s = std::max(c.time_s, bucketStart(k));
+            piece.latest_s = std::max(piece.time_s, std::min(c.latest_s, bucketStart(k + 1)));
+            // A piece that starts where no path can still arrive in time
+            // holds only paths at that instant, which the piece before holds.
+            if (k > first && piece.time_s + rest_s >= o_.timeLimit_s)
+                break;
+            if (worthOffering(node, piece.time_s, piece.fuel_kg, piece.value, piece.latest_s))
+                offer(node, piece);
+        }
+    }
 
     /// A candidate label at `node`: kept in its bucket when it improves it.
     void offer(int node, const Label& c)
@@ -127,6 +181,8 @@ private:
             return;
         std::sort(b.filled.begin(), b.filled.end());
         arrivalsFrom_ = labels_.size();
+        for (CostedRow& r : costed_)
+            r.departure_s = kNaN; // rows of the node swept before
         // Earlier labels kept: the one least in fuel (the last) and, in
         // lower-bound mode, the one least in value. A label either of them
         // beats in both is dominated.
@@ -173,16 +229,33 @@ private:
             expandEdge(id, from, e);
     }
 
-    /// Lower-bound mode on a sea that changes in time, for a label whose
-    /// paths span more than an instant: costs the edge again at the span's
-    /// end into latestTime_s_ and latestFuel_kg_. False when there is no span
-    /// to cost.
-    bool lowerSpan(const Label& from, int e)
+    /// Every option of an edge departing at one time, in lower-bound mode on
+    /// a sea that changes in time.
+    struct CostedRow {
+        double departure_s = kNaN;
+        std::vector<double> time_s, fuel_kg;
+    };
+
+    /// Edge `e` (out of the node being swept) costed at `departure_s`. Each
+    /// out-edge keeps the two rows it was last costed at: a label's span
+    /// often starts at the bucket edge where the label before it ends, so
+    /// the weather is looked up there once for both. `keep`, the row the
+    /// caller still reads, is not overwritten.
+    const CostedRow& costedAt(int e, double departure_s, const double* keep)
     {
-        if (!spans() || from.latest_s <= from.time_s)
-            return false;
-        costs_.evaluateAll(e, from.latest_s, latestTime_s_.data(), latestFuel_kg_.data());
-        return true;
+        const size_t slot = 2 * static_cast<size_t>(e - graph_.outBegin(graph_.edge(e).from));
+        CostedRow* rows[2] = {&costed_[slot], &costed_[slot + 1]};
+        for (CostedRow* r : rows)
+            if (r->departure_s == departure_s)
+                return *r;
+        // Overwrite a row not used yet or the one costed earlier, unless the
+        // caller reads it.
+        CostedRow* row = std::isnan(rows[0]->departure_s) || rows[0]->departure_s < rows[1]->departure_s ? rows[0] : rows[1];
+        if (row->time_s.data() == keep)
+            row = row == rows[0] ? rows[1] : rows[0];
+        costs_.evaluateAll(e, departure_s, row->time_s.data(), row->fuel_kg.data());
+        row->departure_s = departure_s;
+        return *row;
     }
 
     /// One option of an edge as a lower-bound label spanning two departure
@@ -226,13 +299,23 @@ private:
                       passes(from.time_s + timeRow[k], from.fuel_kg + fuelRow[k], valueOf(timeRow[k], fuelRow[k]));
             if (!any)
                 return;
-            costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
-            timeRow = dynamicTime_s_.data();
-            fuelRow = dynamicFuel_kg_.data();
+            if (spans()) {
+                const CostedRow& early = costedAt(e, from.time_s, nullptr);
+                timeRow = early.time_s.data();
+                fuelRow = early.fuel_kg.data();
+            } else {
+                costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
+                timeRow = dynamicTime_s_.data();
+                fuelRow = dynamicFuel_kg_.data();
+            }
         }
-        const bool span = lowerSpan(from, e);
-        const double* latestTimeRow = span ? latestTime_s_.data() : timeRow;
-        const double* latestFuelRow = span ? latestFuel_kg_.data() : fuelRow;
+        const double* latestTimeRow = timeRow;
+        const double* latestFuelRow = fuelRow;
+        if (spans() && from.latest_s > from.time_s) {
+            const CostedRow& late = costedAt(e, from.latest_s, timeRow);
+            latestTimeRow = late.time_s.data();
+            latestFuelRow = late.fuel_kg.data();
+        }
         for (int k = 0; k < costs_.options(); ++k) {
             if (timeRow[k] == kInfinity && latestTimeRow[k] == kInfinity)
                 continue;
@@ -242,9 +325,12 @@ private:
             const double f = from.fuel_kg + c.leastFuel_kg;
             const double value = o_.lowerBound ? from.value + c.leastValue : f + lambda_ * t;
             const double latest = std::max(t, from.latest_s + c.mostTime_s);
-            if (!passes(t, f, value) || !worthOffering(w, t, f, value, latest))
+            if (!passes(t, f, value))
                 continue;
-            offer(w, {t, f, id, e, k, value, latest});
+            if (spans())
+                offerPieces(w, {t, f, id, e, k, value, latest});
+            else if (worthOffering(w, t, f, value, latest))
+                offer(w, {t, f, id, e, k, value, latest});
         }
     }
 
@@ -306,11 +392,14 @@ private:
     // that is the one worth most to the rest of the voyage; keeping the
     // least fuel alone would keep the latest and drift late stage by stage.
     const double lambda_;
+    // Lower-bound mode on a sea that changes in time: how far the buckets are
+    // shifted (bucketShift()); 0 otherwise.
+    const double bucketShift_s_;
     const std::vector<double> earliest_s_;
     std::vector<NodeBuckets> nodes_;
     std::vector<Label> labels_;
     std::vector<double> dynamicTime_s_, dynamicFuel_kg_;
-    std::vector<double> latestTime_s_, latestFuel_kg_;
+    std::vector<CostedRow> costed_; // lower-bound mode on a sea that changes in time: costedAt()
     std::vector<double> curveSuffixMax_;
     size_t arrivalsFrom_ = 0; // the first label of the node being swept
     BucketSearchResult result_;

@@ -32,9 +32,12 @@ struct BucketSearchOptions {
     /// λ·limit. The second does not drift as merged times do. On a sea that
     /// changes in time a label also keeps the latest time merged, each leg
     /// is costed at both ends of that span and the less taken, and a label
-    /// covers another only when its span holds the other's: the bound holds
-    /// where a leg's cost over a span of departure times is no less than the
-    /// lesser at its ends.
+    /// covers another only when its span holds the other's. There the
+    /// buckets are shifted so that the limit is the edge of one, and a
+    /// candidate whose span crosses buckets' edges is cut into one piece per
+    /// bucket, so no span is wider than a bucket. The bound holds where a
+    /// leg's cost over a span of departure times is no less than the lesser
+    /// at its ends.
     bool lowerBound = false;
     /// Labels that cannot come under this fuel (the bound's fuel to go added)
     /// are dropped; kInfinity for none.
