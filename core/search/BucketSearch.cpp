@@ -128,9 +128,23 @@ private:
             // holds only paths at that instant, which the piece before holds.
             if (k > first && piece.time_s + rest_s >= o_.timeLimit_s)
                 break;
+            tighten(piece);
             if (worthOffering(node, piece.time_s, piece.fuel_kg, piece.value, piece.latest_s))
                 offer(node, piece);
         }
+    }
+
+    /// Lower-bound mode on a sea that changes in time, where a label's span
+    /// holds the times of all its paths: each of them burns at least the
+    /// label's value less λ times its latest time, and its fuel + λ·time is
+    /// at least the label's fuel + λ times its earliest. A cut candidate's
+    /// pieces each carry the least fuel and value of all its paths, which may
+    /// be at the other pieces' times; this raises them. (Raising a merged
+    /// label as well changed nothing on the 10-day benchmark.)
+    void tighten(Label& l) const
+    {
+        l.fuel_kg = std::max(l.fuel_kg, l.value - lambda_ * l.latest_s);
+        l.value = std::max(l.value, l.fuel_kg + lambda_ * l.time_s);
     }
 
     /// A candidate label at `node`: kept in its bucket when it improves it.

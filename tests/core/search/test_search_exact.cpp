@@ -245,9 +245,10 @@ TEST(ExactSearch, CoarseBucketsStillBoundTightlyOnALongVoyage)
 }
 
 // On a sea that changes in time the lower mode costs a merged label's legs
-// over the span of times its paths are at the node; it still bounds the
-// brute-force optimum (each leg costed when it is sailed) at every bucket
-// width, and the upper mode's route is a real one that meets the limit.
+// over the span of times its paths are at the node, cut at the buckets'
+// edges; it still bounds the brute-force optimum (each leg costed when it is
+// sailed) at every bucket width, and the upper mode's route is a real one
+// that meets the limit.
 // Costing a merged label at its earliest time only, as before, gave a
 // "bound" 1.8 % above this optimum (180.1 t against 176.9 t) at coarse buckets.
 TEST(ExactSearch, OnASeaThatChangesInTimeTheBucketsStillBracketBruteForce)
@@ -262,7 +263,7 @@ TEST(ExactSearch, OnASeaThatChangesInTimeTheBucketsStillBracketBruteForce)
         ASSERT_LT(truth, kInfinity);
         const LagrangianBound b = computeLagrangianBound(*c->costs, T);
         EXPECT_LE(b.lowerBound_kg, truth * (1.0 + 1e-12));
-        for (double resolution_s : {14400.0, 7200.0, 3600.0, 1800.0, 360.0}) {
+        for (double resolution_s : {14400.0, 7200.0, 3600.0, 1800.0, 360.0, 60.0, 10.0}) {
             SCOPED_TRACE("limit " + std::to_string(factor) + " x the least time, buckets of " +
                          std::to_string(resolution_s) + " s");
             BucketSearchOptions o;
@@ -276,6 +277,12 @@ TEST(ExactSearch, OnASeaThatChangesInTimeTheBucketsStillBracketBruteForce)
             ASSERT_TRUE(lower.found);
             EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
             EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
+            // Pruned against the route, as the planner runs it: what it
+            // proves (its least, or the route when nothing comes under it)
+            // still bounds the optimum.
+            o.prune_kg = upper.fuel_kg;
+            const BucketSearchResult pruned = bucketSearch(*c->costs, o);
+            EXPECT_LE(pruned.found ? std::min(pruned.fuel_kg, upper.fuel_kg) : upper.fuel_kg, truth * (1.0 + 1e-12));
             double t = 0.0, f = 0.0;
             for (const auto& s : upper.path) {
                 double dt = 0.0, df = 0.0;
