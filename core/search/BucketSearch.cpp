@@ -9,6 +9,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// Lower-bound mode on a sea that changes in time: labels also carry the least
+// fuel + m·λ·time for these m (see tighten()).
+constexpr int kSteep = 2;
+constexpr double kSteepFactor[kSteep] = {2.0, 4.0};
+
 // A label: how one node was reached. Candidates waiting in a node's buckets
 // and the labels kept have the same shape.
 struct Label {
@@ -31,6 +36,9 @@ struct Label {
     // span and the less of each is taken. The span never leaves its bucket
     // (see offerPieces).
     double latest_s = 0.0;
+    // Lower-bound mode on a sea that changes in time: the least fuel +
+    // kSteepFactor[i]·λ·time of the paths merged, as `value` is for λ.
+    double steep[kSteep] = {kInfinity, kInfinity};
 };
 
 // The buckets of one node, over the window of times a ship can be there:
@@ -68,9 +76,11 @@ public:
         const int source = graph_.source();
         if (o_.bound->leastTimeToGo_s[static_cast<size_t>(source)] > T_s_)
             return result_;
-        offer(source, {0.0, 0.0, -1, -1, -1, 0.0, 0.0});
+        offer(source, {0.0, 0.0, -1, -1, -1, 0.0, 0.0, {0.0, 0.0}});
         for (int v = 0; v < graph_.nodeCount(); ++v) {
-            if ((v & 63) == 0 && o_.keepGoing && !o_.keepGoing()) {
+            // On a sea that changes in time a node's labels look the weather
+            // up again and take milliseconds, so every node asks.
+            if (((v & 63) == 0 || costs_.timeDependent()) && o_.keepGoing && !o_.keepGoing()) {
                 result_.cancelled = true;
                 return result_;
             }
@@ -129,22 +139,28 @@ private:
             if (k > first && piece.time_s + rest_s >= o_.timeLimit_s)
                 break;
             tighten(piece);
-            if (worthOffering(node, piece.time_s, piece.fuel_kg, piece.value, piece.latest_s))
+            if (worthOffering(node, piece))
                 offer(node, piece);
         }
     }
 
     /// Lower-bound mode on a sea that changes in time, where a label's span
     /// holds the times of all its paths: each of them burns at least the
-    /// label's value less λ times its latest time, and its fuel + λ·time is
-    /// at least the label's fuel + λ times its earliest. A cut candidate's
-    /// pieces each carry the least fuel and value of all its paths, which may
-    /// be at the other pieces' times; this raises them. (Raising a merged
-    /// label as well changed nothing on the 10-day benchmark.)
+    /// label's value less λ times its latest time (and so for each steeper
+    /// multiplier), and its fuel + λ·time is at least the label's fuel + λ
+    /// times its earliest. A cut candidate's pieces each carry the least fuel
+    /// and values of all its paths, which may be at the other pieces' times;
+    /// this raises them. On the 10-day benchmark the floors from λ took the
+    /// gap from 0.64 % to 0.33 % after two rounds, those of 2λ and 4λ to
+    /// 0.19 %. (Raising a merged label as well changed nothing.)
     void tighten(Label& l) const
     {
         l.fuel_kg = std::max(l.fuel_kg, l.value - lambda_ * l.latest_s);
+        for (int i = 0; i < kSteep; ++i)
+            l.fuel_kg = std::max(l.fuel_kg, l.steep[i] - kSteepFactor[i] * lambda_ * l.latest_s);
         l.value = std::max(l.value, l.fuel_kg + lambda_ * l.time_s);
+        for (int i = 0; i < kSteep; ++i)
+            l.steep[i] = std::max(l.steep[i], l.fuel_kg + kSteepFactor[i] * lambda_ * l.time_s);
     }
 
     /// A candidate label at `node`: kept in its bucket when it improves it.
@@ -159,11 +175,15 @@ private:
             // The bucket's label takes the least time and the least fuel of all.
             const double t = std::min(s.time_s, c.time_s), value = std::min(s.value, c.value);
             const double latest = s.fuel_kg == kInfinity ? c.latest_s : std::max(s.latest_s, c.latest_s);
+            double steep[kSteep];
+            for (int i = 0; i < kSteep; ++i)
+                steep[i] = std::min(s.steep[i], c.steep[i]);
             if (c.fuel_kg < s.fuel_kg)
                 s = c;
             s.time_s = t;
             s.value = value;
             s.latest_s = latest;
+            std::copy(steep, steep + kSteep, s.steep);
         } else if (s.fuel_kg == kInfinity || c.fuel_kg + lambda_ * c.time_s < s.fuel_kg + lambda_ * s.time_s) {
             s = c;
         }
@@ -171,13 +191,13 @@ private:
 
     /// Whether a candidate is worth offering: not already beaten in its
     /// bucket, and able to come under prune_kg with the fuel still to burn.
-    bool worthOffering(int node, double time_s, double fuel_kg, double value, double latest_s)
+    bool worthOffering(int node, const Label& c)
     {
+        const double time_s = c.time_s, fuel_kg = c.fuel_kg;
         NodeBuckets& b = bucketsOf(node);
         const long long k = std::clamp(bucketIndex(time_s) - b.base, 0LL, static_cast<long long>(b.slots.size()) - 1);
         const Label& s = b.slots[static_cast<size_t>(k)];
-        if (s.fuel_kg <= fuel_kg && s.time_s <= time_s && (!o_.lowerBound || s.value <= value) &&
-            (!spans() || s.latest_s >= latest_s))
+        if (s.time_s <= time_s && dominates(s, c))
             return false;
         if (!o_.lowerBound && s.fuel_kg + lambda_ * s.time_s <= fuel_kg + lambda_ * time_s)
             return false;
@@ -224,11 +244,18 @@ private:
     }
 
     /// An earlier label (no later, by the sweep's order) that burns no more
-    /// and, in lower-bound mode, has no greater value.
+    /// and, in lower-bound mode, has no greater value (nor steeper ones, nor a
+    /// span that does not hold the other's, on a sea that changes in time).
     bool dominates(const Label& earlier, const Label& s) const
     {
-        return earlier.fuel_kg <= s.fuel_kg && (!o_.lowerBound || earlier.value <= s.value) &&
-               (!spans() || earlier.latest_s >= s.latest_s);
+        if (!(earlier.fuel_kg <= s.fuel_kg && (!o_.lowerBound || earlier.value <= s.value)))
+            return false;
+        if (!spans())
+            return true;
+        for (int i = 0; i < kSteep; ++i)
+            if (earlier.steep[i] > s.steep[i])
+                return false;
+        return earlier.latest_s >= s.latest_s;
     }
 
     /// Whether lower-bound labels carry the span of times of their paths: on
@@ -286,6 +313,13 @@ private:
                 std::min(valueOf(time0_s, fuel0_kg), valueOf(time1_s, fuel1_kg)), std::max(finite(time0_s), finite(time1_s))};
     }
 
+    /// The less, of a span's two ends, of fuel + m·λ·time.
+    double leastSteep(double m, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
+    {
+        auto steepOf = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + m * lambda_ * t; };
+        return std::min(steepOf(time0_s, fuel0_kg), steepOf(time1_s, fuel1_kg));
+    }
+
     void expandEdge(int id, const Label& from, int e)
     {
         const int w = graph_.edge(e).to;
@@ -341,10 +375,15 @@ private:
             const double latest = std::max(t, from.latest_s + c.mostTime_s);
             if (!passes(t, f, value))
                 continue;
-            if (spans())
-                offerPieces(w, {t, f, id, e, k, value, latest});
-            else if (worthOffering(w, t, f, value, latest))
-                offer(w, {t, f, id, e, k, value, latest});
+            Label candidate{t, f, id, e, k, value, latest};
+            if (spans()) {
+                for (int i = 0; i < kSteep; ++i)
+                    candidate.steep[i] = from.steep[i] + leastSteep(kSteepFactor[i], timeRow[k], fuelRow[k],
+                                                                    latestTimeRow[k], latestFuelRow[k]);
+                offerPieces(w, candidate);
+            } else if (worthOffering(w, candidate)) {
+                offer(w, candidate);
+            }
         }
     }
 
@@ -387,8 +426,14 @@ private:
             // time, fuel and value; it burns at least that label's fuel and
             // at least its value less λ·limit.
             double bound = kInfinity;
-            for (size_t id = arrivalsFrom_; id < labels_.size(); ++id)
-                bound = std::min(bound, std::max(labels_[id].fuel_kg, labels_[id].value - lambda_ * o_.timeLimit_s));
+            for (size_t id = arrivalsFrom_; id < labels_.size(); ++id) {
+                const Label& l = labels_[id];
+                double least = std::max(l.fuel_kg, l.value - lambda_ * o_.timeLimit_s);
+                if (spans())
+                    for (int i = 0; i < kSteep; ++i)
+                        least = std::max(least, l.steep[i] - kSteepFactor[i] * lambda_ * o_.timeLimit_s);
+                bound = std::min(bound, least);
+            }
             result_.fuel_kg = bound;
         }
         result_.time_s = labels_[static_cast<size_t>(best)].time_s;

@@ -35,9 +35,12 @@ struct BucketSearchOptions {
     /// covers another only when its span holds the other's. There the
     /// buckets are shifted so that the limit is the edge of one, and a
     /// candidate whose span crosses buckets' edges is cut into one piece per
-    /// bucket, so no span is wider than a bucket. The bound holds where a
-    /// leg's cost over a span of departure times is no less than the lesser
-    /// at its ends.
+    /// bucket, so no span is wider than a bucket. Labels there also carry the
+    /// least fuel + 2λ·time and + 4λ·time, a piece's fuel is raised to each
+    /// value less its multiplier × the piece's latest time (no path it holds
+    /// burns less), and the answer takes the largest of these bounds too.
+    /// The bound holds where a leg's cost over a span of departure times is
+    /// no less than the lesser at its ends.
     bool lowerBound = false;
     /// Labels that cannot come under this fuel (the bound's fuel to go added)
     /// are dropped; kInfinity for none.
@@ -52,7 +55,8 @@ struct BucketSearchOptions {
     /// come under that fuel. Empty for none.
     std::vector<double> curveLimits_s;
     std::vector<double> curveUpper_kg;
-    /// Called every few hundred nodes; return false to cancel.
+    /// Called every 64 nodes (every node on a sea that changes in time);
+    /// return false to cancel.
     std::function<bool()> keepGoing;
 };
 

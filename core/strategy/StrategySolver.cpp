@@ -23,6 +23,7 @@ constexpr double kCo2PerFuel = 3.114;
 constexpr double kFirstBuckets = 8000.0;
 constexpr int kBucketRounds = 4;
 constexpr double kTimeDependentBucket_s = 360.0;
+constexpr int kTimeDependentRounds = 3;
 // The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
 // steps over three decades.
 constexpr int kCurveSweep = 48;
@@ -671,13 +672,15 @@ private:
         double lower = bound.lowerBound_kg;
         auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
         // With a sea that changes in time every label looks the weather up
-        // again for each edge, so buckets are kept at 0.1 h and refined once:
-        // there the lower-bound mode costs each leg over the span of times
-        // its merged paths can be there, which finer buckets narrow only
-        // slowly (1.76 % to 1.55 % for 3.4 times the work on the 10-day
-        // benchmark); the gap reported is what they did prove.
+        // again for each edge, so buckets start at 0.1 h and are refined
+        // twice at most: there the lower-bound mode costs each leg over the
+        // span of times its paths can be there, a bucket wide, and its cut
+        // pieces let a path's fuel move up to a bucket earlier at each node
+        // (on the 10-day benchmark the bound is 1.2 %, 0.19 % and 0.04 % below
+        // the route at 360, 90 and 22.5 s); the gap reported is what they did
+        // prove.
         double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
-        const int rounds = timeDependent_ ? 2 : kBucketRounds;
+        const int rounds = timeDependent_ ? kTimeDependentRounds : kBucketRounds;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {

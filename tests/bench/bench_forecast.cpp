@@ -5,15 +5,19 @@
 //   /usr/bin/time -v build/tests/bench/bench_forecast --benchmark_repetitions=3
 //   BENCH_SEARCH=astar build/tests/bench/bench_forecast   (the voyage's "search" for comparison)
 //   build/tests/bench/bench_forecast --benchmark_filter='Stages|Lateral|Rpm' --benchmark_format=json | python3 tests/bench/fit_growth.py
+//   build/tests/bench/bench_forecast --benchmark_filter=ForecastCancelLatency
 #include "support/SyntheticForecast.h"
 
 #include "plan/Planner.h"
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include <sys/resource.h>
 
@@ -148,5 +152,25 @@ static void BM_ForecastRpmStep(benchmark::State& state)
     runForecastGrid(state, grid);
 }
 BENCHMARK(BM_ForecastRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// Cancel latency on the 10-day voyage: the time from asking the plan to stop
+// until it returns, asked 60 s in (the first round's bucket searches) and
+// 150 s in (the second's). The counter cancel_ms is the longest of the runs.
+static void BM_ForecastCancelLatency(benchmark::State& state)
+{
+    const Planner planner(forecastVoyage());
+    double worst_ms = 0.0;
+    for (auto _ : state) {
+        std::atomic<bool> stop{false};
+        std::thread solve([&] { benchmark::DoNotOptimize(planner.run([&](double, const std::string&) { return !stop.load(); })); });
+        std::this_thread::sleep_for(std::chrono::seconds(state.range(0)));
+        const auto asked = std::chrono::steady_clock::now();
+        stop.store(true);
+        solve.join();
+        worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count());
+    }
+    state.counters["cancel_ms"] = worst_ms;
+}
+BENCHMARK(BM_ForecastCancelLatency)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();
