@@ -23,7 +23,10 @@ constexpr double kCo2PerFuel = 3.114;
 constexpr double kFirstBuckets = 8000.0;
 constexpr int kBucketRounds = 4;
 constexpr double kTimeDependentBucket_s = 360.0;
-constexpr int kTimeDependentRounds = 3;
+// A sea that changes in time: at most this many rounds, and none whose
+// searches would keep more labels than this (about four times the last).
+constexpr int kTimeDependentRounds = 6;
+constexpr long long kTimeDependentLabelBudget = 2'000'000;
 // The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
 // steps over three decades.
 constexpr int kCurveSweep = 48;
@@ -672,13 +675,15 @@ private:
         double lower = bound.lowerBound_kg;
         auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
         // With a sea that changes in time every label looks the weather up
-        // again for each edge, so buckets start at 0.1 h and are refined
-        // twice at most: there the lower-bound mode costs each leg over the
-        // span of times its paths can be there, a bucket wide, and its cut
-        // pieces let a path's fuel move up to a bucket earlier at each node
-        // (on the 10-day benchmark the bound is 1.2 %, 0.19 % and 0.04 % below
-        // the route at 360, 90 and 22.5 s); the gap reported is what they did
-        // prove.
+        // again for each edge, so buckets start at 0.1 h and a finer round
+        // runs only while its searches would keep at most
+        // kTimeDependentLabelBudget labels: there the lower-bound mode costs
+        // each leg over the span of times its paths can be there, a bucket
+        // wide, and its cut pieces let a path's fuel move up to a bucket
+        // earlier at each node (on the 10-day benchmark the bound is 1.2 %,
+        // 0.19 % and 0.04 % below the route at 360, 90 and 22.5 s, and a
+        // fourth round would keep about 3.2 M labels); the gap reported is
+        // what they did prove.
         double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
         const int rounds = timeDependent_ ? kTimeDependentRounds : kBucketRounds;
         // One round always runs: the bound may prove the start within the gap,
@@ -725,6 +730,11 @@ private:
             expanded_ += low.labels;
             lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
             resolution_s /= 4.0;
+            // No label of the lower search arrives in time: no path does.
+            if (incumbent == kInfinity && !low.found)
+                break;
+            if (timeDependent_ && 4 * std::max(upper.labels, low.labels) > kTimeDependentLabelBudget)
+                break;
         }
         if (closed() || incumbent == kInfinity || timeDependent_)
             return std::min(lower, incumbent);
@@ -957,6 +967,15 @@ private:
         r.lowerBoundFuel_t = std::min(lowerBound_kg, fuel) / 1000.0;
         r.gap_pct = fuel > 0 ? 100.0 * (fuel / 1000.0 - r.lowerBoundFuel_t) / (fuel / 1000.0) : 0.0;
         r.expandedNodes = expanded_;
+        if (!exhausted_ && r.gap_pct > v_.search.optimalityGap_pct + 1e-9)
+            r.notes.push_back("proven within " + trimmedFixedText(r.gap_pct, r.gap_pct >= 0.001 ? 3 : 6) +
+                              " % of the optimum over the grid, not the " +
+                              trimmedFixedText(v_.search.optimalityGap_pct, 6) + " % of optimality_gap_pct: " +
+                              (timeDependent_ ? "on a sea that changes in time the bucket search stops after " +
+                                                    std::to_string(kTimeDependentRounds) +
+                                                    " rounds, or before a round whose searches would keep over " +
+                                                    std::to_string(kTimeDependentLabelBudget) + " labels"
+                                              : std::string("the search could not close it")));
         if (outside > 0)
             r.notes.push_back("BN above 6 on " + std::to_string(outside) +
                               " legs: outside the range where Kwon's method is stated valid");

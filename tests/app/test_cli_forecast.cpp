@@ -106,6 +106,54 @@ TEST(ForecastCli, SweepFindsTheDepartureThatLetsAMovingStormPass)
     EXPECT_NE(s["environment"]["sources"][0]["path"].get<std::string>().find("storm"), std::string::npos);
 }
 
+// A plan on a sea that changes in time whose bucket rounds stop before the
+// gap asked says so in its notes, with the gap it did prove; one that closes
+// it says nothing of the kind.
+TEST(ForecastCli, APlanNotProvenWithinTheGapAskedSaysSo)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_cli_gap_note");
+    // The moving gale of the sweep test, met by a departure at 06Z.
+    writeWind(dir, 72.0, [](double lat, double t_h) {
+        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+    });
+    nlohmann::json v = stormVoyage(dir);
+    v["departure_time"] = "2026-06-01T06:00:00Z";
+    v["time_limit_h"] = 26.0; // binding: the least time is about 24 h
+    v["rpm"]["step"] = 5.0;
+    v["refinement"] = {{"max_rounds", 0}};
+    const std::string voyage = dir + "/voyage.json";
+    writeText(voyage, v.dump(2));
+    for (const double asked : {0.1, 0.0}) {
+        const std::string out = dir + "/plan.json";
+        const CliRun planned = run("plan " + voyage + " --set optimality_gap_pct=" + std::to_string(asked) +
+                                   " --json " + out);
+        ASSERT_EQ(planned.status, 0) << planned.output;
+        const nlohmann::json r = readJson(out)["results"][0];
+        const double gap = r["gap_pct"].get<double>();
+        std::string note;
+        for (const auto& n : r["notes"])
+            if (n.get<std::string>().find("proven within") != std::string::npos)
+                note = n;
+        SCOPED_TRACE("optimality_gap_pct " + std::to_string(asked) + ", gap " + std::to_string(gap) + " %");
+        if (asked == 0.0) {
+            // Exact closure is out of reach here: the bound's pieces lose a
+            // little to a bucket of weather at every node, even after six
+            // rounds.
+            ASSERT_GT(gap, 0.0);
+            EXPECT_NE(note.find("not the 0 % of optimality_gap_pct"), std::string::npos) << note;
+            EXPECT_NE(note.find("stops after 6 rounds"), std::string::npos) << note;
+            char proven[32];
+            std::snprintf(proven, sizeof proven, "within %.*f", gap >= 0.001 ? 3 : 6, gap);
+            std::string expected = proven;
+            expected.erase(expected.find_last_not_of('0') + 1);
+            EXPECT_NE(note.find(expected + " %"), std::string::npos) << note;
+        } else {
+            EXPECT_LE(gap, asked);
+            EXPECT_EQ(note, "");
+        }
+    }
+}
+
 TEST(ForecastCli, SweepSaysWhenTheLimitsCloseLegsForEachDeparture)
 {
     const std::string dir = passage::test::scratchDirectory("forecast_cli_storm_limits");
