@@ -36,7 +36,7 @@ void printUsage(std::ostream& out)
            "--eta-curve also reports, for every strategy, the least fuel at each time limit from FROM_H to\n"
            "TO_H every STEP_H hours, from one search (the fuel against arrival-time curve).\n"
            "Every answer carries the gap it is proven within of the optimum over the grid: optimality_gap_pct\n"
-           "(default 0.1 %), or a note says why not (a sea that changes in time stops after 3 bucket rounds).\n"
+           "(default 0.1 %), or a note says why not (on a sea that changes in time the search may stop first).\n"
            "batch plans every job of a JSON Lines manifest, one line a job ({\"id\", \"voyage\"}, optionally\n"
            "\"departures\" and \"forecasts\" to cross into jobs <id>/d<i>/f<j>), appending one result line a job\n"
            "({\"id\", \"status\": \"ok\", \"plan\"} or {\"id\", \"status\": \"error\", \"exit\", \"error\"}) to RESULTS.jsonl.\n"
