@@ -307,17 +307,17 @@ private:
     };
     SpanCost spanCost(double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
     {
-        auto valueOf = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + lambda_ * t; };
         auto finite = [](double t) { return t == kInfinity ? 0.0 : t; };
-        return {std::min(time0_s, time1_s), std::min(fuel0_kg, fuel1_kg),
-                std::min(valueOf(time0_s, fuel0_kg), valueOf(time1_s, fuel1_kg)), std::max(finite(time0_s), finite(time1_s))};
+        return {std::min(time0_s, time1_s), std::min(fuel0_kg, fuel1_kg), leastAtEnds(1.0, time0_s, fuel0_kg, time1_s, fuel1_kg),
+                std::max(finite(time0_s), finite(time1_s))};
     }
 
-    /// The less, of a span's two ends, of fuel + m·λ·time.
-    double leastSteep(double m, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
+    /// The less, of a span's two ends, of fuel + m·λ·time (m = 1: the value;
+    /// the steeper ones for `steep`).
+    double leastAtEnds(double m, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
     {
-        auto steepOf = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + m * lambda_ * t; };
-        return std::min(steepOf(time0_s, fuel0_kg), steepOf(time1_s, fuel1_kg));
+        auto at = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + m * lambda_ * t; };
+        return std::min(at(time0_s, fuel0_kg), at(time1_s, fuel1_kg));
     }
 
     void expandEdge(int id, const Label& from, int e)
@@ -378,8 +378,8 @@ private:
             Label candidate{t, f, id, e, k, value, latest};
             if (spans()) {
                 for (int i = 0; i < kSteep; ++i)
-                    candidate.steep[i] = from.steep[i] + leastSteep(kSteepFactor[i], timeRow[k], fuelRow[k],
-                                                                    latestTimeRow[k], latestFuelRow[k]);
+                    candidate.steep[i] = from.steep[i] + leastAtEnds(kSteepFactor[i], timeRow[k], fuelRow[k],
+                                                                     latestTimeRow[k], latestFuelRow[k]);
                 offerPieces(w, candidate);
             } else if (worthOffering(w, candidate)) {
                 offer(w, candidate);
