@@ -25,12 +25,11 @@ double beaufortBandFromWindSpeed(double windSpeed_mps)
 {
     if (std::isnan(windSpeed_mps))
         return windSpeed_mps;
-    int band = 0;
-    for (int b = 1; b < static_cast<int>(kBandLowerBound_mps.size()); ++b) {
-        if (windSpeed_mps >= kBandLowerBound_mps[static_cast<std::size_t>(b)])
-            band = b;
-    }
-    return static_cast<double>(band);
+    // The bands' lower bounds ascend, so the band is how many of bands
+    // 1..12 the speed reaches (a binary search: this runs for every piece
+    // of every leg a time-dependent search costs).
+    const auto reached = std::upper_bound(kBandLowerBound_mps.begin() + 1, kBandLowerBound_mps.end(), windSpeed_mps);
+    return static_cast<double>(reached - (kBandLowerBound_mps.begin() + 1));
 }
 
 double beaufortFromWaveHeight(double significantWaveHeight_m)

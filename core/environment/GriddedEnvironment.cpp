@@ -416,7 +416,8 @@ BeaufortDetail GriddedEnvironment::beaufortAt(const LatLon& position, double tim
 {
     const double t = static_cast<double>(departure_utc_) + time_s;
     if (bnSource_ == BeaufortSource::Wind) {
-        const double speed = std::hypot(sample(*byRole_[0], position, t), sample(*byRole_[1], position, t));
+        const double u = sample(*byRole_[0], position, t), v = sample(*byRole_[1], position, t);
+        const double speed = std::sqrt(u * u + v * v);   // as conditionsFrom() finds it
         return {beaufortFromWindSpeed(speed), beaufortBandFromWindSpeed(speed)};
     }
     if (bnSource_ == BeaufortSource::Waves) {
@@ -433,7 +434,9 @@ Conditions GriddedEnvironment::conditionsFrom(const Value& value, double t) cons
     if (bnSource_ == BeaufortSource::Wind) {
         const double u = value(0, t);
         const double v = value(1, t);
-        const double speed = std::hypot(u, v);
+        // sqrt, not hypot: winds cannot overflow a square, and hypot was a
+        // tenth of a time-dependent search's time.
+        const double speed = std::sqrt(u * u + v * v);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWindSpeed(speed) : beaufortFromWindSpeed(speed);
         // Meteorological convention: the bearing the wind blows from.
         c.weatherFrom_deg = std::isnan(speed) ? kNaN : normaliseBearing(std::atan2(-u, -v) * kRadToDeg);

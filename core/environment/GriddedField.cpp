@@ -165,9 +165,19 @@ double GriddedField::PlaceReader::at(double time_s)
     std::size_t step0 = 0, step1 = 0;
     double timeWeight1 = 0.0;
     if (times.size() > 1) {
-        const auto upper = std::upper_bound(times.begin(), times.end(), time_s,
-                                            [](double t, UtcSeconds v) { return t < static_cast<double>(v); });
-        step1 = std::min<std::size_t>(static_cast<std::size_t>(upper - times.begin()), times.size() - 1);
+        // The first step after time_s: the last call's, while time_s is
+        // still between it and the step before (the levels of a leg reach a
+        // piece within minutes of each other), else a binary search.
+        std::size_t upper = lastUpper_;
+        if (!(upper > 0 && upper < times.size() && static_cast<double>(times[upper - 1]) <= time_s &&
+              time_s < static_cast<double>(times[upper]))) {
+            upper = static_cast<std::size_t>(
+                std::upper_bound(times.begin(), times.end(), time_s,
+                                 [](double t, UtcSeconds v) { return t < static_cast<double>(v); }) -
+                times.begin());
+            lastUpper_ = upper;
+        }
+        step1 = std::min<std::size_t>(upper, times.size() - 1);
         step0 = step1 > 0 ? step1 - 1 : 0;
         const double t0 = static_cast<double>(times[step0]);
         const double t1 = static_cast<double>(times[step1]);

@@ -85,6 +85,8 @@ public:
         StepSums cache_[4];
         int cached_ = 0;
         int nextSlot_ = 0;
+        /// at()'s last index of the first valid time after its time.
+        std::size_t lastUpper_ = 0;
     };
 
     /// True when the position is inside the grid's extent (values there may

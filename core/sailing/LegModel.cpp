@@ -176,7 +176,7 @@ LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, do
     const double cn = std::isnan(c.currentNorth_mps) ? 0.0 : c.currentNorth_mps;
     p.currentAlong_mps = ce * s.sinCourse + cn * s.cosCourse;
     const double across = ce * s.cosCourse - cn * s.sinCourse;
-    p.current_mps = std::hypot(ce, cn);
+    p.current_mps = std::sqrt(ce * ce + cn * cn);
     p.sog_mps = speedMadeGood(p.stw_mps, p.currentAlong_mps, across);
     if (std::isnan(p.sog_mps))
         return p;

@@ -44,7 +44,14 @@ double ShipModel::propellerPower_W(double n_rps, double speedThroughWater_mps) c
 {
     const double advance = speedThroughWater_mps * (1.0 - wakeFraction);
     const double j = advance / (n_rps * propellerDiameter_m);
-    const double d5 = std::pow(propellerDiameter_m, 5);
+    // The same std::pow, once per diameter: this runs for every piece of
+    // every rpm level a time-dependent search costs.
+    thread_local double lastDiameter_m = std::numeric_limits<double>::quiet_NaN(), lastD5 = 0.0;
+    if (!(propellerDiameter_m == lastDiameter_m)) {
+        lastDiameter_m = propellerDiameter_m;
+        lastD5 = std::pow(propellerDiameter_m, 5);
+    }
+    const double d5 = lastD5;
     return 2.0 * kPi * waterDensity_kgpm3 * d5 * n_rps * n_rps * n_rps * torqueCoefficient(j);
 }
 

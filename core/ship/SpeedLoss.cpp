@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace passage::core {
@@ -74,7 +75,22 @@ double kwonMu(double angle_deg, double bn)
 
 double kwonCForm(double bn, double displacement_m3, double k)
 {
-    return 0.7 * bn + std::pow(bn, 6.5) / (k * std::pow(displacement_m3, 2.0 / 3.0));
+    // The same std::pow values, found once: BN is a whole band on the WMO
+    // scale, and one ship's displacement is met again and again.
+    static const std::array<double, 13> bandPowers = [] {
+        std::array<double, 13> p{};
+        for (std::size_t b = 0; b < p.size(); ++b)
+            p[b] = std::pow(static_cast<double>(b), 6.5);
+        return p;
+    }();
+    thread_local double lastDisplacement_m3 = std::numeric_limits<double>::quiet_NaN(), lastDisplacementPower = 0.0;
+    if (!(displacement_m3 == lastDisplacement_m3)) {
+        lastDisplacement_m3 = displacement_m3;
+        lastDisplacementPower = std::pow(displacement_m3, 2.0 / 3.0);
+    }
+    const bool wholeBand = bn >= 0.0 && bn <= 12.0 && bn == std::floor(bn);
+    const double bnPower = wholeBand ? bandPowers[static_cast<std::size_t>(bn)] : std::pow(bn, 6.5);
+    return 0.7 * bn + bnPower / (k * lastDisplacementPower);
 }
 
 double SpeedLossModel::lossPercent(const ShipModel& ship, double calmSpeed_mps, double bn, double angle_deg) const
