@@ -688,8 +688,22 @@ private:
         const int rounds = timeDependent_ ? kTimeDependentRounds : kBucketRounds;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
+        // Progress on a sea that changes in time counts labels, not rounds:
+        // each round keeps about four times the last one's, and the label
+        // budget ends the rounds long before the sixth (three on the 10-day
+        // benchmark), so a round's share of the bar is its labels' share of
+        // those done and those the rounds left within the budget would keep.
+        double labelsDone = 0.0, lastLabels = 0.0;
+        auto fractionAt = [&](int round) {
+            if (!timeDependent_ || round == 0)
+                return static_cast<double>(round) / rounds;
+            double toCome = 0.0, next = 4.0 * lastLabels;
+            for (int r = round; r < rounds && next <= kTimeDependentLabelBudget; ++r, next *= 4.0)
+                toCome += next;
+            return labelsDone + toCome > 0.0 ? labelsDone / (labelsDone + toCome) : static_cast<double>(round) / rounds;
+        };
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
-            report(from + (to - from) * round / rounds, gapOf(lower, incumbent));
+            report(from + (to - from) * fractionAt(round), gapOf(lower, incumbent));
             BucketSearchOptions o;
             o.timeLimit_s = limit_s;
             o.resolution_s = resolution_s;
@@ -728,6 +742,8 @@ private:
             }
             throwIfCancelled(low.cancelled);
             expanded_ += low.labels;
+            lastLabels = static_cast<double>(std::max(upper.labels, low.labels));
+            labelsDone += lastLabels;
             lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
             resolution_s /= 4.0;
             // No label of the lower search arrives in time: no path does.
