@@ -154,6 +154,54 @@ TEST(ForecastCli, APlanNotProvenWithinTheGapAskedSaysSo)
     }
 }
 
+// The fuel against arrival-time curve on a sea that changes in time: the
+// gale voyage's curve falls as the limit grows, and at each sampled limit it
+// and a plan of that limit alone bracket the same optimum (each one's fuel
+// is at least the other's lower bound).
+TEST(ForecastCli, TheEtaCurveOnASeaThatChangesInTimeBracketsThePlansOfItsLimits)
+{
+    const std::string dir = passage::test::scratchDirectory("forecast_cli_eta_curve");
+    writeWind(dir, 72.0, [](double lat, double t_h) {
+        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+    });
+    nlohmann::json v = stormVoyage(dir);
+    v["departure_time"] = "2026-06-01T06:00:00Z";
+    v["rpm"]["step"] = 5.0;
+    v["refinement"] = {{"max_rounds", 0}};
+    const std::string voyage = dir + "/voyage.json";
+    writeText(voyage, v.dump(2));
+    const CliRun curved = run("plan " + voyage + " --set time_limit_h=30 --eta-curve 25:31:1 --json " + dir + "/curve.json");
+    ASSERT_EQ(curved.status, 0) << curved.output;
+    const nlohmann::json curve = readJson(dir + "/curve.json")["results"][0]["eta_curve"];
+    ASSERT_EQ(curve.size(), 7u) << curve.dump();
+    for (size_t i = 0; i < curve.size(); ++i) {
+        SCOPED_TRACE(curve[i].dump());
+        EXPECT_DOUBLE_EQ(curve[i]["time_limit_h"].get<double>(), 25.0 + static_cast<double>(i));
+        EXPECT_LE(curve[i]["eta_h"].get<double>(), curve[i]["time_limit_h"].get<double>() + 1e-9);
+        EXPECT_LE(curve[i]["lower_bound_fuel_t"].get<double>(), curve[i]["fuel_t"].get<double>());
+        if (i > 0)
+            EXPECT_LE(curve[i]["fuel_t"].get<double>(), curve[i - 1]["fuel_t"].get<double>());
+    }
+    // A day and a quarter of gale against a day of sailing: arriving 6 h
+    // later must save fuel.
+    EXPECT_LT(curve[6]["fuel_t"].get<double>(), curve[0]["fuel_t"].get<double>() * 0.99);
+    for (const int limit : {25, 28, 31}) {
+        const std::string out = dir + "/plan" + std::to_string(limit) + ".json";
+        const CliRun alone = run("plan " + voyage + " --set time_limit_h=" + std::to_string(limit) + " --json " + out);
+        ASSERT_EQ(alone.status, 0) << alone.output;
+        const nlohmann::json r = readJson(out)["results"][0];
+        const nlohmann::json& point = curve[static_cast<size_t>(limit - 25)];
+        SCOPED_TRACE("limit " + std::to_string(limit) + " h: curve " + point.dump() + ", alone " +
+                     std::to_string(r["fuel_t"].get<double>()) + " t, lower " +
+                     std::to_string(r["lower_bound_fuel_t"].get<double>()) + " t");
+        EXPECT_GE(r["fuel_t"].get<double>(), point["lower_bound_fuel_t"].get<double>() * (1.0 - 1e-12));
+        EXPECT_GE(point["fuel_t"].get<double>(), r["lower_bound_fuel_t"].get<double>() * (1.0 - 1e-12));
+        // Both within the default 0.1 % of the optimum over the grid.
+        EXPECT_LE(r["gap_pct"].get<double>(), 0.1);
+        EXPECT_LE(point["gap_pct"].get<double>(), 0.1);
+    }
+}
+
 TEST(ForecastCli, SweepSaysWhenTheLimitsCloseLegsForEachDeparture)
 {
     const std::string dir = passage::test::scratchDirectory("forecast_cli_storm_limits");
