@@ -686,8 +686,6 @@ private:
         // what they did prove.
         double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
         const int rounds = timeDependent_ ? kTimeDependentRounds : kBucketRounds;
-        // One round always runs: the bound may prove the start within the gap,
-        // but the buckets usually find a better path at little cost.
         // Progress on a sea that changes in time counts labels, not rounds:
         // each round keeps about four times the last one's, and the label
         // budget ends the rounds long before the sixth (three on the 10-day
@@ -702,6 +700,8 @@ private:
                 toCome += next;
             return labelsDone + toCome > 0.0 ? labelsDone / (labelsDone + toCome) : static_cast<double>(round) / rounds;
         };
+        // One round always runs: the bound may prove the start within the gap,
+        // but the buckets usually find a better path at little cost.
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
             report(from + (to - from) * fractionAt(round), gapOf(lower, incumbent));
             BucketSearchOptions o;

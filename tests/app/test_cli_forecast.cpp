@@ -182,8 +182,8 @@ TEST(ForecastCli, TheEtaCurveOnASeaThatChangesInTimeBracketsThePlansOfItsLimits)
         if (i > 0)
             EXPECT_LE(curve[i]["fuel_t"].get<double>(), curve[i - 1]["fuel_t"].get<double>());
     }
-    // A day and a quarter of gale against a day of sailing: arriving 6 h
-    // later must save fuel.
+    // Six hours more let the ship slow down (and keep the gale further
+    // astern): the curve must fall by more than 1 %.
     EXPECT_LT(curve[6]["fuel_t"].get<double>(), curve[0]["fuel_t"].get<double>() * 0.99);
     for (const int limit : {25, 28, 31}) {
         const std::string out = dir + "/plan" + std::to_string(limit) + ".json";
