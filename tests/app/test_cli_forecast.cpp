@@ -52,6 +52,24 @@ nlohmann::json stormVoyage(const std::string& windDir)
             {"departure_time", "2026-06-01T00:00:00Z"}};
 }
 
+/// Writes the moving gale of the sweep test into `dir` and, beside it, the
+/// voyage that meets it by leaving at 06Z (5 rpm steps, no refinement), with
+/// `limit_h`; returns the voyage file's path.
+std::string galeVoyage(const std::string& dir, double limit_h)
+{
+    writeWind(dir, 72.0, [](double lat, double t_h) {
+        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+    });
+    nlohmann::json v = stormVoyage(dir);
+    v["departure_time"] = "2026-06-01T06:00:00Z";
+    v["time_limit_h"] = limit_h;
+    v["rpm"]["step"] = 5.0;
+    v["refinement"] = {{"max_rounds", 0}};
+    const std::string voyage = dir + "/voyage.json";
+    writeText(voyage, v.dump(2));
+    return voyage;
+}
+
 nlohmann::json readJson(const std::string& path)
 {
     std::ifstream in(path);
@@ -112,17 +130,7 @@ TEST(ForecastCli, SweepFindsTheDepartureThatLetsAMovingStormPass)
 TEST(ForecastCli, APlanNotProvenWithinTheGapAskedSaysSo)
 {
     const std::string dir = passage::test::scratchDirectory("forecast_cli_gap_note");
-    // The moving gale of the sweep test, met by a departure at 06Z.
-    writeWind(dir, 72.0, [](double lat, double t_h) {
-        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
-    });
-    nlohmann::json v = stormVoyage(dir);
-    v["departure_time"] = "2026-06-01T06:00:00Z";
-    v["time_limit_h"] = 26.0; // binding: the least time is about 24 h
-    v["rpm"]["step"] = 5.0;
-    v["refinement"] = {{"max_rounds", 0}};
-    const std::string voyage = dir + "/voyage.json";
-    writeText(voyage, v.dump(2));
+    const std::string voyage = galeVoyage(dir, 26.0); // binding: the least time is about 24 h
     for (const double asked : {0.1, 0.0}) {
         const std::string out = dir + "/plan.json";
         const CliRun planned = run("plan " + voyage + " --set optimality_gap_pct=" + std::to_string(asked) +
@@ -161,16 +169,8 @@ TEST(ForecastCli, APlanNotProvenWithinTheGapAskedSaysSo)
 TEST(ForecastCli, TheEtaCurveOnASeaThatChangesInTimeBracketsThePlansOfItsLimits)
 {
     const std::string dir = passage::test::scratchDirectory("forecast_cli_eta_curve");
-    writeWind(dir, 72.0, [](double lat, double t_h) {
-        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
-    });
-    nlohmann::json v = stormVoyage(dir);
-    v["departure_time"] = "2026-06-01T06:00:00Z";
-    v["rpm"]["step"] = 5.0;
-    v["refinement"] = {{"max_rounds", 0}};
-    const std::string voyage = dir + "/voyage.json";
-    writeText(voyage, v.dump(2));
-    const CliRun curved = run("plan " + voyage + " --set time_limit_h=30 --eta-curve 25:31:1 --json " + dir + "/curve.json");
+    const std::string voyage = galeVoyage(dir, 30.0);
+    const CliRun curved = run("plan " + voyage + " --eta-curve 25:31:1 --json " + dir + "/curve.json");
     ASSERT_EQ(curved.status, 0) << curved.output;
     const nlohmann::json curve = readJson(dir + "/curve.json")["results"][0]["eta_curve"];
     ASSERT_EQ(curve.size(), 7u) << curve.dump();
