@@ -692,12 +692,15 @@ private:
         // benchmark), so a round's share of the bar is its labels' share of
         // those done and those the rounds left within the budget would keep.
         double labelsDone = 0.0, lastLabels = 0.0;
+        // The budget's rule: the next round keeps about four times the labels.
+        auto nextRoundFits = [](double labels) { return 4.0 * labels <= kTimeDependentLabelBudget; };
         auto fractionAt = [&](int round) {
             if (!timeDependent_ || round == 0)
                 return static_cast<double>(round) / rounds;
-            double toCome = 0.0, next = 4.0 * lastLabels;
-            for (int r = round; r < rounds && next <= kTimeDependentLabelBudget; ++r, next *= 4.0)
-                toCome += next;
+            double toCome = 0.0;
+            double last = lastLabels;
+            for (int r = round; r < rounds && nextRoundFits(last); ++r, last *= 4.0)
+                toCome += 4.0 * last;
             return labelsDone + toCome > 0.0 ? labelsDone / (labelsDone + toCome) : static_cast<double>(round) / rounds;
         };
         // One round always runs: the bound may prove the start within the gap,
@@ -749,7 +752,7 @@ private:
             // No label of the lower search arrives in time: no path does.
             if (incumbent == kInfinity && !low.found)
                 break;
-            if (timeDependent_ && 4 * std::max(upper.labels, low.labels) > kTimeDependentLabelBudget)
+            if (timeDependent_ && !nextRoundFits(lastLabels))
                 break;
         }
         if (closed() || incumbent == kInfinity || timeDependent_)
