@@ -295,6 +295,7 @@ private:
         if (row->time_s.data() == keep)
             row = row == rows[0] ? rows[1] : rows[0];
         costs_.evaluateAll(e, departure_s, row->time_s.data(), row->fuel_kg.data());
+        result_.piecesCosted += static_cast<long long>(graph_.geometry(e).samples.size());
         row->departure_s = departure_s;
         return *row;
     }
@@ -353,6 +354,7 @@ private:
                 fuelRow = early.fuel_kg.data();
             } else {
                 costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
+                result_.piecesCosted += static_cast<long long>(graph_.geometry(e).samples.size());
                 timeRow = dynamicTime_s_.data();
                 fuelRow = dynamicFuel_kg_.data();
             }

@@ -71,6 +71,10 @@ struct BucketSearchResult {
     std::vector<FrontPoint> front;
     long long labels = 0;        ///< labels kept and expanded
     long long relaxations = 0;   ///< edge options tried
+    /// On a sea that changes in time: the leg pieces whose sea was read for
+    /// a departure time (every option of a leg shares one reading), the work
+    /// a label costs there.
+    long long piecesCosted = 0;
 };
 
 /// Time-limited least-fuel path by dynamic programming over (node, arrival

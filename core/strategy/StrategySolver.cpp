@@ -24,9 +24,12 @@ constexpr double kFirstBuckets = 8000.0;
 constexpr int kBucketRounds = 4;
 constexpr double kTimeDependentBucket_s = 360.0;
 // A sea that changes in time: at most this many rounds, and none whose
-// searches would keep more labels than this (about four times the last).
+// searches would read the sea for more leg pieces than the first budget (the
+// time a round takes) or keep more labels than the second (its memory), each
+// about four times the last round's.
 constexpr int kTimeDependentRounds = 6;
-constexpr long long kTimeDependentLabelBudget = 2'000'000;
+constexpr double kTimeDependentPieceBudget = 64e6;
+constexpr double kTimeDependentLabelBudget = 8e6;
 // The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
 // steps over three decades.
 constexpr int kCurveSweep = 48;
@@ -544,6 +547,11 @@ public:
             return r;
         }
         report(0.0);
+        // Where the rounds start on the bar: on a sea that changes in time
+        // they are most of the work. On the 10-day benchmark the table and
+        // bound took 14 s of 361 s at 21 nodes a side, 12 s of 38 s at 10
+        // (the bar stood at 70 % after them when this was 0.4).
+        const double roundsFrom = timeDependent_ ? 0.15 : 0.4;
         const RouteGraph& graph = *ctx_.routeGraph;
         std::vector<double> rps;
         for (double l : levels)
@@ -564,7 +572,7 @@ public:
         throwIfCancelled(costs->cancelled());
         if (timeDependent_)
             tightenToWindows(*costs, rps.back());
-        report(0.3);
+        report(0.75 * roundsFrom);
         LagrangianBound bound = computeLagrangianBound(*costs, T_s_, 50, keepGoing());
         throwIfCancelled(bound.cancelled);
         if (!bound.timeFeasible) {
@@ -600,10 +608,10 @@ public:
                 bestPath = p;
             }
         }
-        report(0.4);
+        report(roundsFrom);
         double lowerBound = bound.lowerBound_kg;
         if (v_.search.kind == SearchKind::Buckets) {
-            lowerBound = closeGap(*costs, bound, incumbent, bestPath, 0.4, 1.0);
+            lowerBound = closeGap(*costs, bound, incumbent, bestPath, roundsFrom, 1.0);
         } else {
             LabelSearchResult found = search(*costs, bound, incumbent);
             if (found.found && found.fuel_kg < incumbent) {
@@ -676,37 +684,59 @@ private:
         auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
         // With a sea that changes in time every label looks the weather up
         // again for each edge, so buckets start at 0.1 h and a finer round
-        // runs only while its searches would keep at most
-        // kTimeDependentLabelBudget labels: there the lower-bound mode costs
-        // each leg over the span of times its paths can be there, a bucket
-        // wide, and its cut pieces let a path's fuel move up to a bucket
-        // earlier at each node (on the 10-day benchmark the bound is 1.2 %,
-        // 0.19 % and 0.04 % below the route at 360, 90 and 22.5 s, and a
-        // fourth round would keep about 3.2 M labels); the gap reported is
-        // what they did prove.
+        // runs only while its searches fit the budgets above: there the
+        // lower-bound mode costs each leg over the span of times its paths
+        // can be there, a bucket wide, and its cut pieces let a path's fuel
+        // move up to a bucket earlier at each node, so the slack grows with
+        // the stages as well as the bucket (on the 10-day benchmark the
+        // bound is 1.2 %, 0.19 % and 0.04 % below the route at 360, 90 and
+        // 22.5 s with 80 stages, 0.18 % at 22.5 s and 0.04 % at 5.6 s with
+        // 320); the gap reported is what they did prove. The time a round
+        // takes follows the pieces of legs it reads, not its labels: a leg
+        // of 320 stages has 3 pieces, one of 80 has 12.
         double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
         const int rounds = timeDependent_ ? kTimeDependentRounds : kBucketRounds;
-        // Progress on a sea that changes in time counts labels, not rounds:
-        // each round keeps about four times the last one's, and the label
-        // budget ends the rounds long before the sixth (three on the 10-day
-        // benchmark), so a round's share of the bar is its labels' share of
-        // those done and those the rounds left within the budget would keep.
-        double labelsDone = 0.0, lastLabels = 0.0;
-        // The budget's rule: the next round keeps about four times the labels.
-        auto nextRoundFits = [](double labels) { return 4.0 * labels <= kTimeDependentLabelBudget; };
+        // Progress on a sea that changes in time counts the pieces of sea
+        // read, not rounds: each round reads about four times the last one's,
+        // so a round's share of the bar is its pieces' share of those done
+        // and those the rounds still to come would read. The rounds to come
+        // are those the gap still needs, narrowing as the last round did (by
+        // 4 before there are two), within the budgets: on the 10-day
+        // benchmark the gap went 1.2 %, 0.19 %, 0.04 %, and counting every
+        // round the budgets allow left the bar at a third when the last round
+        // began, which took two thirds of the time.
+        double piecesDone = 0.0, lastPieces = 0.0, lastLabels = 0.0, gapBefore = kNaN;
+        // The budgets' rule: the next round reads and keeps about four times
+        // as many.
+        auto nextRoundFits = [](double pieces, double labels) {
+            return 4.0 * pieces <= kTimeDependentPieceBudget && 4.0 * labels <= kTimeDependentLabelBudget;
+        };
         auto fractionAt = [&](int round) {
             if (!timeDependent_ || round == 0)
                 return static_cast<double>(round) / rounds;
+            const double gap = gapOf(lower, incumbent), goal = 100.0 * tol;
+            int needed = rounds;
+            if (std::isfinite(gap) && goal > 0.0 && gap > goal) {
+                const double narrowing = std::isfinite(gapBefore) && gapBefore > 2.0 * gap ? gapBefore / gap : 4.0;
+                needed = static_cast<int>(std::ceil(std::log(gap / goal) / std::log(narrowing)));
+            }
             double toCome = 0.0;
-            double last = lastLabels;
-            for (int r = round; r < rounds && nextRoundFits(last); ++r, last *= 4.0)
-                toCome += 4.0 * last;
-            return labelsDone + toCome > 0.0 ? labelsDone / (labelsDone + toCome) : static_cast<double>(round) / rounds;
+            double pieces = lastPieces, labels = lastLabels;
+            for (int r = round; r < rounds && needed > 0 && nextRoundFits(pieces, labels);
+                 ++r, --needed, pieces *= 4.0, labels *= 4.0)
+                toCome += 4.0 * pieces;
+            return piecesDone + toCome > 0.0 ? piecesDone / (piecesDone + toCome) : static_cast<double>(round) / rounds;
         };
+        // A round that narrows the gap less than the last adds rounds to
+        // come; the bar then waits rather than going back.
+        double shown = 0.0;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
-            report(from + (to - from) * fractionAt(round), gapOf(lower, incumbent));
+            shown = std::max(shown, fractionAt(round));
+            report(from + (to - from) * shown, gapOf(lower, incumbent));
+            if (round > 0)
+                gapBefore = gapOf(lower, incumbent);
             BucketSearchOptions o;
             o.timeLimit_s = limit_s;
             o.resolution_s = resolution_s;
@@ -746,13 +776,14 @@ private:
             throwIfCancelled(low.cancelled);
             expanded_ += low.labels;
             lastLabels = static_cast<double>(std::max(upper.labels, low.labels));
-            labelsDone += lastLabels;
+            lastPieces = static_cast<double>(std::max(upper.piecesCosted, low.piecesCosted));
+            piecesDone += lastPieces;
             lower = std::max(lower, low.found ? std::min(low.fuel_kg, incumbent) : incumbent);
             resolution_s /= 4.0;
             // No label of the lower search arrives in time: no path does.
             if (incumbent == kInfinity && !low.found)
                 break;
-            if (timeDependent_ && !nextRoundFits(lastLabels))
+            if (timeDependent_ && !nextRoundFits(lastPieces, lastLabels))
                 break;
         }
         if (closed() || incumbent == kInfinity || timeDependent_)
@@ -992,8 +1023,10 @@ private:
                               trimmedFixedText(v_.search.optimalityGap_pct, 6) + " % of optimality_gap_pct: " +
                               (timeDependent_ ? "on a sea that changes in time the bucket search stops after " +
                                                     std::to_string(kTimeDependentRounds) +
-                                                    " rounds, or before a round whose searches would keep over " +
-                                                    std::to_string(kTimeDependentLabelBudget) + " labels"
+                                                    " rounds, or before a round whose searches would read the sea for over " +
+                                                    std::to_string(static_cast<long long>(kTimeDependentPieceBudget)) +
+                                                    " leg pieces or keep over " +
+                                                    std::to_string(static_cast<long long>(kTimeDependentLabelBudget)) + " labels"
                                               : std::string("the search could not close it")));
         if (outside > 0)
             r.notes.push_back("BN above 6 on " + std::to_string(outside) +
