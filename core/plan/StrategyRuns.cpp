@@ -1,6 +1,7 @@
 #include "plan/StrategyRuns.h"
 
 #include "plan/DerivedResults.h"
+#include "search/RouteGraph.h"
 #include "util/NumberFormat.h"
 
 #include <algorithm>
@@ -23,6 +24,14 @@ public:
         : order_(order), unreachable_(unreachable), context_(context), progress_(progress),
           fractions_(order.size(), 0.0), solved_(order.size())
     {
+        // A strategy's share of the bar is its share of the edges solved
+        // over: a great-circle strategy sails one line of the grid and takes
+        // a few seconds where variable-rpm on a forecast takes minutes, but
+        // with equal shares it filled half the bar.
+        for (Strategy s : order_) {
+            const RouteGraph* g = isGreatCircle(s) ? context_.greatCircleGraph : context_.routeGraph;
+            weights_.push_back(g ? std::max(1.0, static_cast<double>(g->edgeCount())) : 1.0);
+        }
     }
 
     std::optional<std::vector<StrategyResult>> run()
@@ -80,13 +89,15 @@ private:
             return true;
         std::lock_guard<std::mutex> lock(mutex_);
         fractions_[i] = fraction;
-        double total = 0.0;
-        for (double x : fractions_)
-            total += x;
+        double total = 0.0, weights = 0.0;
+        for (size_t k = 0; k < fractions_.size(); ++k) {
+            total += weights_[k] * fractions_[k];
+            weights += weights_[k];
+        }
         std::string what(strategyName(order_[i]));
         if (std::isfinite(gap_pct))
             what += ", gap " + fixedText(gap_pct, 2) + " %";
-        const bool go = progress_(total / static_cast<double>(order_.size()), what);
+        const bool go = progress_(total / weights, what);
         if (!go)
             cancelled_.store(true);
         return go;
@@ -98,6 +109,7 @@ private:
     const ProgressCallback& progress_;
     std::mutex mutex_;
     std::vector<double> fractions_;
+    std::vector<double> weights_; // per strategy: the edges of its graph
     std::atomic<bool> cancelled_{false};
     std::vector<StrategyResult> solved_;
     std::exception_ptr failure_;

@@ -1,9 +1,11 @@
 // The time-bucket search against the exact label searches on whole plans,
 // and the fuel–ETA curve against separate solves.
 #include "plan/Planner.h"
+#include "support/SyntheticForecast.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -153,4 +155,61 @@ TEST(BucketPlans, ProgressReportsTheGapAsItCloses)
             EXPECT_LE(seen[i], seen[i - 1] + 0.005) << name; // printed to 0.01 %
         EXPECT_GE(seen.front() + 0.005, r->gap_pct) << name;
     }
+}
+
+// On a sea that changes in time the bar never goes back, and it moves
+// through the bucket rounds rather than jumping: a gale band moving north
+// across the track (the sweep tests' storm) keeps the rounds going. The
+// great circle at fixed rpm sails one line of the grid, so it takes its
+// share of the edges, not half the bar.
+TEST(BucketPlans, ProgressOnASeaThatChangesInTimeNeverGoesBack)
+{
+    const std::string dir = passage::test::scratchDirectory("bucket_plans_progress");
+    const std::vector<std::string> files =
+        passage::test::writeWesterly(dir, passage::test::SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, 72.0,
+                                     [](double lat, double t_h) {
+                                         return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+                                     });
+    nlohmann::json doc = {{"departure", {{"lat", 30.0}, {"lon", -160.0}}},
+                          {"arrival", {{"lat", 30.0}, {"lon", -150.0}}},
+                          {"time_limit_h", 26.0},
+                          {"strategies", {"variable-rpm"}},
+                          {"rpm", {{"min", 65.0}, {"max", 90.0}, {"step", 1.0}}},
+                          {"grid", {{"stages", 10}, {"lateral_nodes", 2}, {"lateral_spacing_nm", 10.0}, {"max_lateral_step", 1}}},
+                          {"refinement", {{"max_rounds", 0}}},
+                          {"environment", {{"source", "files"}, {"files", files}, {"bn_from", "wind"}}},
+                          {"departure_time", "2026-06-01T06:00:00Z"}};
+    const Planner planner(voyageFromJson(doc, "test"));
+    ASSERT_TRUE(planner.environment()->timeDependent());
+    std::vector<std::pair<double, std::string>> seen;
+    std::mutex mutex;
+    const Plan p = planner.run([&](double fraction, const std::string& what) {
+        std::lock_guard<std::mutex> lock(mutex);
+        seen.emplace_back(fraction, what);
+        return true;
+    });
+    const StrategyResult* r = p.find("variable-rpm");
+    ASSERT_NE(r, nullptr);
+    ASSERT_TRUE(r->feasible) << r->infeasibleReason;
+    int rounds = 0;
+    double greatCircleDone = 0.0;
+    for (size_t i = 0; i < seen.size(); ++i) {
+        if (i > 0)
+            EXPECT_GE(seen[i].first, seen[i - 1].first) << seen[i].second << " after " << seen[i - 1].second;
+        if (seen[i].second.rfind("variable-rpm, gap ", 0) == 0)
+            ++rounds;
+        if (seen[i].second.rfind("great-circle-fixed-rpm", 0) == 0)
+            greatCircleDone = std::max(greatCircleDone, seen[i].first);
+    }
+    EXPECT_GE(rounds, 2) << "the gale should take more than one bucket round";
+    // Its share is its edges' share of the two graphs' (10 of 120); the
+    // variable-rpm solve beside it is still on its table then, under 0.15 ×
+    // its own share. Equal shares gave the great circle's reports 0.3 of the bar.
+    const double gcEdges = planner.passage()->greatCircleGraph().edgeCount();
+    const double gridEdges = planner.passage()->routeGraph().edgeCount();
+    EXPECT_LT(greatCircleDone, gcEdges / (gcEdges + gridEdges) + 0.15 * gridEdges / (gcEdges + gridEdges))
+        << gcEdges << " and " << gridEdges << " edges";
+    // Before the end no report says the plan is done.
+    ASSERT_GE(seen.size(), 2u);
+    EXPECT_LT(seen[seen.size() - 2].first, 1.0);
 }
