@@ -23,13 +23,16 @@ constexpr double kCo2PerFuel = 3.114;
 constexpr double kFirstBuckets = 8000.0;
 constexpr int kBucketRounds = 4;
 constexpr double kTimeDependentBucket_s = 360.0;
-// A sea that changes in time: at most this many rounds, and none whose
-// searches would read the sea for more leg pieces than the first budget (the
-// time a round takes) or keep more labels than the second (its memory), each
-// about four times the last round's.
+// A sea that changes in time: at most this many rounds, each keeping and
+// reading about four times the last round's. A round runs when its searches
+// would keep at most kTimeDependentLabelBudget labels, or, where labels are
+// cheap (short legs of few pieces), up to kTimeDependentLabelCap labels while
+// they read the sea for at most kTimeDependentPieceBudget leg pieces: the
+// time a round takes follows the pieces it reads, its memory the labels.
 constexpr int kTimeDependentRounds = 6;
+constexpr double kTimeDependentLabelBudget = 2e6;
 constexpr double kTimeDependentPieceBudget = 64e6;
-constexpr double kTimeDependentLabelBudget = 8e6;
+constexpr double kTimeDependentLabelCap = 8e6;
 // The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
 // steps over three decades.
 constexpr int kCurveSweep = 48;
@@ -709,7 +712,8 @@ private:
         // The budgets' rule: the next round reads and keeps about four times
         // as many.
         auto nextRoundFits = [](double pieces, double labels) {
-            return 4.0 * pieces <= kTimeDependentPieceBudget && 4.0 * labels <= kTimeDependentLabelBudget;
+            return 4.0 * labels <= kTimeDependentLabelBudget ||
+                   (4.0 * labels <= kTimeDependentLabelCap && 4.0 * pieces <= kTimeDependentPieceBudget);
         };
         auto fractionAt = [&](int round) {
             if (!timeDependent_ || round == 0)
@@ -1023,10 +1027,12 @@ private:
                               trimmedFixedText(v_.search.optimalityGap_pct, 6) + " % of optimality_gap_pct: " +
                               (timeDependent_ ? "on a sea that changes in time the bucket search stops after " +
                                                     std::to_string(kTimeDependentRounds) +
-                                                    " rounds, or before a round whose searches would read the sea for over " +
+                                                    " rounds, or before a round whose searches would keep over " +
+                                                    std::to_string(static_cast<long long>(kTimeDependentLabelBudget)) +
+                                                    " labels and either read the sea for over " +
                                                     std::to_string(static_cast<long long>(kTimeDependentPieceBudget)) +
                                                     " leg pieces or keep over " +
-                                                    std::to_string(static_cast<long long>(kTimeDependentLabelBudget)) + " labels"
+                                                    std::to_string(static_cast<long long>(kTimeDependentLabelCap)) + " labels"
                                               : std::string("the search could not close it")));
         if (outside > 0)
             r.notes.push_back("BN above 6 on " + std::to_string(outside) +
