@@ -57,9 +57,7 @@ nlohmann::json stormVoyage(const std::string& windDir)
 /// `limit_h`; returns the voyage file's path.
 std::string galeVoyage(const std::string& dir, double limit_h)
 {
-    writeWind(dir, 72.0, [](double lat, double t_h) {
-        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
-    });
+    passage::test::writeMovingGale(dir);
     nlohmann::json v = stormVoyage(dir);
     v["departure_time"] = "2026-06-01T06:00:00Z";
     v["time_limit_h"] = limit_h;

@@ -147,4 +147,11 @@ std::vector<std::string> writeWesterly(const std::string& dir, const SyntheticGr
     return {dir + "/u10.nc", dir + "/v10.nc"};
 }
 
+std::vector<std::string> writeMovingGale(const std::string& dir)
+{
+    return writeWesterly(dir, SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, 72.0, [](double lat, double t_h) {
+        return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
+    });
+}
+
 } // namespace passage::test

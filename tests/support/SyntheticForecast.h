@@ -53,6 +53,12 @@ void writeGrib2(const std::string& path, const SyntheticGrid& grid, int discipli
 std::vector<std::string> writeWesterly(const std::string& dir, const SyntheticGrid& grid, double hours_h,
                                        const std::function<double(double lat_deg, double t_h)>& speed);
 
+/// The moving gale of the forecast tests, as writeWesterly on 20N..40N,
+/// 170W..140W every 1° for 72 h: a band 4° of latitude wide blowing 17 m/s,
+/// its centre at 22N at 00Z moving north at 0.5°/h (over 30N from 12 to
+/// 20 h), and outside it a breeze of 3 m/s freshening by 0.02 m/s an hour.
+std::vector<std::string> writeMovingGale(const std::string& dir);
+
 /// A fresh directory under the build tree for one test's files.
 std::string scratchDirectory(const std::string& testName);
 

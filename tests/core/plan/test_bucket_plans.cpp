@@ -1,11 +1,10 @@
 // The time-bucket search against the exact label searches on whole plans,
-// and the fuel–ETA curve against separate solves.
+// the fuel–ETA curve against separate solves, and progress as it closes.
 #include "plan/Planner.h"
 #include "support/SyntheticForecast.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -159,17 +158,13 @@ TEST(BucketPlans, ProgressReportsTheGapAsItCloses)
 
 // On a sea that changes in time the bar never goes back, and it moves
 // through the bucket rounds rather than jumping: a gale band moving north
-// across the track (the sweep tests' storm) keeps the rounds going. The
+// across the track (the forecast tests' moving gale) keeps the rounds going. The
 // great circle at fixed rpm sails one line of the grid, so it takes its
 // share of the edges, not half the bar.
 TEST(BucketPlans, ProgressOnASeaThatChangesInTimeNeverGoesBack)
 {
     const std::string dir = passage::test::scratchDirectory("bucket_plans_progress");
-    const std::vector<std::string> files =
-        passage::test::writeWesterly(dir, passage::test::SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, 72.0,
-                                     [](double lat, double t_h) {
-                                         return std::fabs(lat - (22.0 + 0.5 * t_h)) < 2.0 ? 17.0 : 3.0 + 0.02 * t_h;
-                                     });
+    const std::vector<std::string> files = passage::test::writeMovingGale(dir);
     nlohmann::json doc = {{"departure", {{"lat", 30.0}, {"lon", -160.0}}},
                           {"arrival", {{"lat", 30.0}, {"lon", -150.0}}},
                           {"time_limit_h", 26.0},
