@@ -704,10 +704,11 @@ private:
         // so a round's share of the bar is its pieces' share of those done
         // and those the rounds still to come would read. The rounds to come
         // are those the gap still needs, narrowing as the last round did (by
-        // 4 before there are two), within the budgets: on the 10-day
-        // benchmark the gap went 1.2 %, 0.19 %, 0.04 %, and counting every
-        // round the budgets allow left the bar at a third when the last round
-        // began, which took two thirds of the time.
+        // 4 before there are two, or when the last did not halve it), within
+        // the budgets: on the 10-day benchmark the gap went 1.2 %, 0.19 %,
+        // 0.04 %, and counting every round the budgets allow left the bar at
+        // a third when the last round began, which took two thirds of the
+        // time.
         double piecesDone = 0.0, lastPieces = 0.0, lastLabels = 0.0, gapBefore = kNaN;
         // The budgets' rule: the next round reads and keeps about four times
         // as many.
