@@ -52,7 +52,7 @@ nlohmann::json stormVoyage(const std::string& windDir)
             {"departure_time", "2026-06-01T00:00:00Z"}};
 }
 
-/// Writes the moving gale of the sweep test into `dir` and, beside it, the
+/// Writes the moving gale (writeMovingGale) into `dir` and, beside it, the
 /// voyage that meets it by leaving at 06Z (5 rpm steps, no refinement), with
 /// `limit_h`; returns the voyage file's path.
 std::string galeVoyage(const std::string& dir, double limit_h)
@@ -81,16 +81,12 @@ TEST(ForecastCli, SweepFindsTheDepartureThatLetsAMovingStormPass)
     const std::string dir = passage::test::scratchDirectory("forecast_cli_storm");
     std::filesystem::create_directories(dir + "/calm");
     std::filesystem::create_directories(dir + "/storm");
-    // A light breeze freshening slowly: without a storm, the earlier the better.
-    auto breeze = [](double, double t_h) { return 3.0 + 0.02 * t_h; };
-    // A band of gale 4° of latitude wide moving north at 0.5°/h: over the
+    // A light breeze freshening slowly (the moving gale's, without the gale):
+    // without a storm, the earlier the better.
+    writeWind(dir + "/calm", 72.0, [](double, double t_h) { return 3.0 + 0.02 * t_h; });
+    // The gale band, 4° of latitude wide moving north at 0.5°/h: over the
     // track's 30N from t = 12 h to 20 h, so every departure before 20 h meets it.
-    auto storm = [&](double lat, double t_h) {
-        const double centre = 22.0 + 0.5 * t_h;
-        return std::fabs(lat - centre) < 2.0 ? 17.0 : breeze(lat, t_h);
-    };
-    writeWind(dir + "/calm", 72.0, breeze);
-    writeWind(dir + "/storm", 72.0, storm);
+    passage::test::writeMovingGale(dir + "/storm");
     const std::string voyage = dir + "/voyage.json";
     writeText(voyage, stormVoyage(dir + "/storm").dump(2));
     const std::string window = " --from 2026-06-01T00:00:00Z --to 2026-06-02T06:00:00Z --step 6 ";
