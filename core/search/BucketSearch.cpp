@@ -1,6 +1,7 @@
 #include "search/BucketSearch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -10,9 +11,26 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Lower-bound mode on a sea that changes in time: labels also carry the least
-// fuel + m·λ·time for these m (see tighten()).
-constexpr int kSteep = 2;
-constexpr double kSteepFactor[kSteep] = {2.0, 4.0};
+// fuel + m·λ·time for these m (see tighten()). Each m gives a floor
+// fuel ≥ that less m·λ·time, a line that is tight where the paths' own
+// front has the slope m·λ; read at a cut piece's latest time, a line
+// steeper than the front lets the piece keep an earlier path's floor, one
+// flatter a later path's, and the loss adds up node after node. So the m
+// are dense around the front's slope at the limit (1.7-2 λ on the 10-day
+// benchmark) and span where a node's front may lie. On that benchmark at 640
+// stages × 5 a side the bound after two rounds was 784.76 t with {2, 4},
+// 789.40 t with {0.5, 1.5, 2, 2.5, 3, 4, 6} and 792.90 t with these (the
+// routes then 798.5 t).
+constexpr int kMultipliers = 15;
+constexpr double kMultiplier[kMultipliers] = {0.25, 0.5, 0.75, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0};
+
+constexpr std::array<double, kMultipliers> unreached()
+{
+    std::array<double, kMultipliers> a{};
+    for (double& x : a)
+        x = kInfinity;
+    return a;
+}
 
 // A label: how one node was reached. Candidates waiting in a node's buckets
 // and the labels kept have the same shape.
@@ -37,8 +55,18 @@ struct Label {
     // (see offerPieces).
     double latest_s = 0.0;
     // Lower-bound mode on a sea that changes in time: the least fuel +
-    // kSteepFactor[i]·λ·time of the paths merged, as `value` is for λ.
-    double steep[kSteep] = {kInfinity, kInfinity};
+    // kMultiplier[i]·λ·time of the paths merged, as `value` is for λ.
+    std::array<double, kMultipliers> values = unreached();
+    // Lower-bound mode on a sea that changes in time: one more floor line,
+    // of its own slope: a path merged here at time t in the span burns at
+    // least lineValue - lineSlope·t (kg, kg/s). A leg carries it as it
+    // carries `value`. Merging takes the lower hull of the two labels'
+    // floors (mergeLines()), so the slope follows the front of the paths in
+    // the bucket rather than one of kMultiplier. On the 10-day benchmark
+    // at 640 stages × 5 a side it raised the bound after three rounds from
+    // 794.88 t to 795.58 t (the route 796.03 t).
+    double lineSlope = 0.0;
+    double lineValue = kInfinity;
 };
 
 // The buckets of one node, over the window of times a ship can be there:
@@ -76,7 +104,11 @@ public:
         const int source = graph_.source();
         if (o_.bound->leastTimeToGo_s[static_cast<size_t>(source)] > T_s_)
             return result_;
-        offer(source, {0.0, 0.0, -1, -1, -1, 0.0, 0.0, {0.0, 0.0}});
+        Label start{0.0, 0.0, -1, -1, -1, 0.0, 0.0};
+        start.values.fill(0.0);
+        start.lineSlope = 2.0 * lambda_;
+        start.lineValue = 0.0;
+        offer(source, start);
         for (int v = 0; v < graph_.nodeCount(); ++v) {
             // On a sea that changes in time a node's labels look the weather
             // up again and take milliseconds, so every node asks.
@@ -146,21 +178,79 @@ private:
 
     /// Lower-bound mode on a sea that changes in time, where a label's span
     /// holds the times of all its paths: each of them burns at least the
-    /// label's value less λ times its latest time (and so for each steeper
-    /// multiplier), and its fuel + λ·time is at least the label's fuel + λ
-    /// times its earliest. A cut candidate's pieces each carry the least fuel
-    /// and values of all its paths, which may be at the other pieces' times;
-    /// this raises them. On the 10-day benchmark the floors from λ took the
-    /// gap from 0.64 % to 0.33 % after two rounds, those of 2λ and 4λ to
-    /// 0.19 %. (Raising a merged label as well changed nothing.)
+    /// label's value less λ times its latest time (and so for each other
+    /// multiplier), and at least its floor line at either end; its
+    /// fuel + λ·time is at least the label's fuel + λ times its earliest, and
+    /// at least the line's + λ·time at either end. A cut candidate's pieces
+    /// each carry the least fuel and values of all its paths, which may be at
+    /// the other pieces' times; this raises them. On the 10-day benchmark the
+    /// floors from λ took the gap from 0.64 % to 0.33 % after two rounds,
+    /// those of 2λ and 4λ to 0.19 %. (Raising a merged label as well changed
+    /// nothing.)
     void tighten(Label& l) const
     {
         l.fuel_kg = std::max(l.fuel_kg, l.value - lambda_ * l.latest_s);
-        for (int i = 0; i < kSteep; ++i)
-            l.fuel_kg = std::max(l.fuel_kg, l.steep[i] - kSteepFactor[i] * lambda_ * l.latest_s);
-        l.value = std::max(l.value, l.fuel_kg + lambda_ * l.time_s);
-        for (int i = 0; i < kSteep; ++i)
-            l.steep[i] = std::max(l.steep[i], l.fuel_kg + kSteepFactor[i] * lambda_ * l.time_s);
+        for (int i = 0; i < kMultipliers; ++i)
+            l.fuel_kg = std::max(l.fuel_kg, l.values[i] - kMultiplier[i] * lambda_ * l.latest_s);
+        l.fuel_kg = std::max(l.fuel_kg, std::min(lineAt(l, l.time_s), lineAt(l, l.latest_s)));
+        l.value = std::max({l.value, l.fuel_kg + lambda_ * l.time_s, lineLeast(l, lambda_)});
+        for (int i = 0; i < kMultipliers; ++i)
+            l.values[i] = std::max({l.values[i], l.fuel_kg + kMultiplier[i] * lambda_ * l.time_s,
+                                   lineLeast(l, kMultiplier[i] * lambda_)});
+        // The floor line may be raised to any of the others (each a line
+        // under the paths too): the one highest at the span's middle.
+        const double mid = 0.5 * (l.time_s + l.latest_s);
+        auto consider = [&](double slope, double value) {
+            if (value - slope * mid > lineAt(l, mid)) {
+                l.lineSlope = slope;
+                l.lineValue = value;
+            }
+        };
+        consider(0.0, l.fuel_kg);
+        consider(lambda_, l.value);
+        for (int i = 0; i < kMultipliers; ++i)
+            consider(kMultiplier[i] * lambda_, l.values[i]);
+    }
+
+    /// The floor line of a label at time t.
+    static double lineAt(const Label& l, double t) { return l.lineValue - l.lineSlope * t; }
+
+    /// The least, over a label's span, of its floor line + m·time (m in kg/s):
+    /// a floor on fuel + m·time of its paths.
+    static double lineLeast(const Label& l, double m)
+    {
+        return std::min(lineAt(l, l.time_s) + m * l.time_s, lineAt(l, l.latest_s) + m * l.latest_s);
+    }
+
+    /// A line under the floors of two labels, each over its own span: the
+    /// lower convex hull of the four ends' floors, at the middle of the
+    /// merged span (the edge of the hull there lies under every end, so
+    /// under each floor over its span). Sets `into`'s line.
+    static void mergeLines(Label& into, const Label& a, const Label& b, double earliest_s, double latest_s)
+    {
+        const double t[4] = {a.time_s, a.latest_s, b.time_s, b.latest_s};
+        const double y[4] = {lineAt(a, a.time_s), lineAt(a, a.latest_s), lineAt(b, b.time_s), lineAt(b, b.latest_s)};
+        const double mid = 0.5 * (earliest_s + latest_s);
+        if (!(latest_s - earliest_s > 1e-9)) {
+            // One instant: a level floor at the least.
+            into.lineSlope = 0.0;
+            into.lineValue = *std::min_element(y, y + 4);
+            return;
+        }
+        double best = kInfinity, bestSlope = 0.0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                if (!(t[i] <= mid && mid <= t[j] && t[j] - t[i] > 1e-9))
+                    continue;
+                const double slope = (y[i] - y[j]) / (t[j] - t[i]);
+                const double at = y[i] - slope * (mid - t[i]);
+                if (at < best) {
+                    best = at;
+                    bestSlope = slope;
+                }
+            }
+        into.lineSlope = bestSlope;
+        into.lineValue = best + bestSlope * mid;
     }
 
     /// A candidate label at `node`: kept in its bucket when it improves it.
@@ -175,15 +265,22 @@ private:
             // The bucket's label takes the least time and the least fuel of all.
             const double t = std::min(s.time_s, c.time_s), value = std::min(s.value, c.value);
             const double latest = s.fuel_kg == kInfinity ? c.latest_s : std::max(s.latest_s, c.latest_s);
-            double steep[kSteep];
-            for (int i = 0; i < kSteep; ++i)
-                steep[i] = std::min(s.steep[i], c.steep[i]);
+            std::array<double, kMultipliers> values;
+            for (int i = 0; i < kMultipliers; ++i)
+                values[i] = std::min(s.values[i], c.values[i]);
+            Label line;
+            if (spans() && s.fuel_kg < kInfinity)
+                mergeLines(line, s, c, t, latest);
+            else
+                line = c;
             if (c.fuel_kg < s.fuel_kg)
                 s = c;
             s.time_s = t;
             s.value = value;
             s.latest_s = latest;
-            std::copy(steep, steep + kSteep, s.steep);
+            s.values = values;
+            s.lineSlope = line.lineSlope;
+            s.lineValue = line.lineValue;
         } else if (s.fuel_kg == kInfinity || c.fuel_kg + lambda_ * c.time_s < s.fuel_kg + lambda_ * s.time_s) {
             s = c;
         }
@@ -244,18 +341,20 @@ private:
     }
 
     /// An earlier label (no later, by the sweep's order) that burns no more
-    /// and, in lower-bound mode, has no greater value (nor steeper ones, nor a
-    /// span that does not hold the other's, on a sea that changes in time).
+    /// and, in lower-bound mode, has no greater value (nor a greater value of
+    /// another multiplier, nor a higher floor line over the other's span, nor
+    /// a span that does not hold the other's, on a sea that changes in time).
     bool dominates(const Label& earlier, const Label& s) const
     {
         if (!(earlier.fuel_kg <= s.fuel_kg && (!o_.lowerBound || earlier.value <= s.value)))
             return false;
         if (!spans())
             return true;
-        for (int i = 0; i < kSteep; ++i)
-            if (earlier.steep[i] > s.steep[i])
+        for (int i = 0; i < kMultipliers; ++i)
+            if (earlier.values[i] > s.values[i])
                 return false;
-        return earlier.latest_s >= s.latest_s;
+        return earlier.latest_s >= s.latest_s && lineAt(earlier, s.time_s) <= lineAt(s, s.time_s) &&
+               lineAt(earlier, s.latest_s) <= lineAt(s, s.latest_s);
     }
 
     /// Whether lower-bound labels carry the span of times of their paths: on
@@ -314,10 +413,16 @@ private:
     }
 
     /// The less, of a span's two ends, of fuel + m·λ·time (m = 1: the value;
-    /// the steeper ones for `steep`).
+    /// the others for `values`).
     double leastAtEnds(double m, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
     {
-        auto at = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + m * lambda_ * t; };
+        return leastAtEndsPer(m * lambda_, time0_s, fuel0_kg, time1_s, fuel1_kg);
+    }
+
+    /// The same with the multiplier in kg/s.
+    static double leastAtEndsPer(double perSecond, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg)
+    {
+        auto at = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + perSecond * t; };
         return std::min(at(time0_s, fuel0_kg), at(time1_s, fuel1_kg));
     }
 
@@ -379,9 +484,16 @@ private:
                 continue;
             Label candidate{t, f, id, e, k, value, latest};
             if (spans()) {
-                for (int i = 0; i < kSteep; ++i)
-                    candidate.steep[i] = from.steep[i] + leastAtEnds(kSteepFactor[i], timeRow[k], fuelRow[k],
+                for (int i = 0; i < kMultipliers; ++i)
+                    candidate.values[i] = from.values[i] + leastAtEnds(kMultiplier[i], timeRow[k], fuelRow[k],
                                                                      latestTimeRow[k], latestFuelRow[k]);
+                // The floor line at the arrival: a path leaving at τ on
+                // line(τ) arrives at τ + d on line(τ + d) + slope·d, so the
+                // line keeps its slope and rises by the less, at the ends,
+                // of fuel + slope·time.
+                candidate.lineSlope = from.lineSlope;
+                candidate.lineValue = from.lineValue + leastAtEndsPer(from.lineSlope, timeRow[k], fuelRow[k],
+                                                                   latestTimeRow[k], latestFuelRow[k]);
                 offerPieces(w, candidate);
             } else if (worthOffering(w, candidate)) {
                 offer(w, candidate);
@@ -431,9 +543,13 @@ private:
             for (size_t id = arrivalsFrom_; id < labels_.size(); ++id) {
                 const Label& l = labels_[id];
                 double least = std::max(l.fuel_kg, l.value - lambda_ * o_.timeLimit_s);
-                if (spans())
-                    for (int i = 0; i < kSteep; ++i)
-                        least = std::max(least, l.steep[i] - kSteepFactor[i] * lambda_ * o_.timeLimit_s);
+                if (spans()) {
+                    for (int i = 0; i < kMultipliers; ++i)
+                        least = std::max(least, l.values[i] - kMultiplier[i] * lambda_ * o_.timeLimit_s);
+                    // The line at the span's ends, both in time (the buckets
+                    // end at the limit).
+                    least = std::max(least, std::min(lineAt(l, l.time_s), lineAt(l, l.latest_s)));
+                }
                 bound = std::min(bound, least);
             }
             result_.fuel_kg = bound;

@@ -36,8 +36,10 @@ struct BucketSearchOptions {
     /// buckets are shifted so that the limit is the edge of one, and a
     /// candidate whose span crosses buckets' edges is cut into one piece per
     /// bucket, so no span is wider than a bucket. Labels there also carry the
-    /// least fuel + 2λ·time and + 4λ·time, a piece's fuel is raised to each
-    /// value less its multiplier × the piece's latest time (no path it holds
+    /// least fuel + m·λ·time for fifteen m from 0.25 to 8, and a floor line
+    /// of their own slope (fuel ≥ a - b·time, the lower hull of the labels
+    /// merged); a piece's fuel is raised to each value less its multiplier ×
+    /// the piece's latest time and to the line at its ends (no path it holds
     /// burns less), and the answer takes the largest of these bounds too.
     /// The bound holds where a leg's cost over a span of departure times is
     /// no less than the lesser at its ends.

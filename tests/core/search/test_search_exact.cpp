@@ -303,3 +303,72 @@ TEST(ExactSearch, ALimitBelowTheLeastTimeIsInfeasible)
     EXPECT_FALSE(b.timeFeasible);
     EXPECT_GT(b.leastTime_s, 10.0 * 3600.0);
 }
+
+/// A swell whose Beaufort number runs 1-8 in waves about 19° of longitude
+/// long that travel east at 0.5° an hour, slower than the ship: the sea a
+/// leg meets depends smoothly on when it is sailed.
+class SwellEnvironment : public Environment {
+public:
+    Conditions at(const LatLon& p, double time_s) const override
+    {
+        Conditions c;
+        c.beaufort =
+            4.5 + 3.5 * std::sin((p.lon_deg - 140.0) / 3.0 - time_s / (6.0 * 3600.0)) * std::cos((p.lat_deg - 37.0) / 2.0);
+        return c;
+    }
+    bool timeDependent() const override { return true; }
+    std::string describe() const override { return "a swell moving east"; }
+};
+
+TEST(ExactSearch, OnASwellThatChangesInTimeTheBucketsStillBracketBruteForce)
+{
+    auto c = smallCase(200.0, {5, 2, 40.0, 1}, std::make_shared<SwellEnvironment>());
+    const double least = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    for (double factor : {1.15, 1.3, 1.6}) {
+        const double T = factor * least;
+        const double truth = bruteForce(*c->costs, T);
+        ASSERT_LT(truth, kInfinity);
+        const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+        for (double resolution_s : {14400.0, 3600.0, 900.0, 225.0, 60.0, 10.0}) {
+            SCOPED_TRACE("limit " + std::to_string(factor) + " x the least time, buckets of " +
+                         std::to_string(resolution_s) + " s");
+            BucketSearchOptions o;
+            o.timeLimit_s = T;
+            o.resolution_s = resolution_s;
+            o.bound = &b;
+            const BucketSearchResult upper = bucketSearch(*c->costs, o);
+            o.lowerBound = true;
+            const BucketSearchResult lower = bucketSearch(*c->costs, o);
+            ASSERT_TRUE(upper.found);
+            ASSERT_TRUE(lower.found);
+            EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
+            EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
+        }
+    }
+}
+
+// Over many stages a cut piece of a lower-bound label keeps floors that its
+// paths' place in time does not earn, and the loss adds up stage after
+// stage. With floors of fifteen slopes and one that follows the paths' own
+// front it stays small: at 120 stages and 225 s buckets the bound is 0.18 %
+// below a route found at 5 s buckets; with the slopes λ, 2λ and 4λ alone it
+// was 2.05 % below (0.90 % at 60 stages), as far as with buckets 16 times
+// as wide.
+TEST(ExactSearch, OnASwellOverManyStagesTheBoundStaysNearARoute)
+{
+    auto c = smallCase(1000.0, {120, 3, 20.0, 1}, std::make_shared<SwellEnvironment>());
+    const double T = 1.15 * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+    BucketSearchOptions o;
+    o.timeLimit_s = T;
+    o.bound = &b;
+    o.resolution_s = 5.0;
+    const BucketSearchResult route = bucketSearch(*c->costs, o);
+    ASSERT_TRUE(route.found);
+    o.resolution_s = 225.0;
+    o.lowerBound = true;
+    const BucketSearchResult lower = bucketSearch(*c->costs, o);
+    ASSERT_TRUE(lower.found);
+    EXPECT_LE(lower.fuel_kg, route.fuel_kg);
+    EXPECT_GE(lower.fuel_kg, route.fuel_kg * (1.0 - 0.003));
+}
