@@ -81,7 +81,8 @@ class BucketSearch {
 public:
     BucketSearch(const ArcCosts& costs, const BucketSearchOptions& options)
         : costs_(costs), graph_(costs.graph()), o_(options), T_s_(options.timeLimit_s * (1.0 + 1e-12)),
-          lambda_(options.bound->lambda), bucketShift_s_(spans() ? bucketShift(options) : 0.0),
+          lambda_(options.bound->lambda), keepSlope_(options.keepSlope_kg_per_s > 0.0 ? options.keepSlope_kg_per_s : lambda_),
+          bucketShift_s_(spans() ? bucketShift(options) : 0.0),
           earliest_s_(leastTimeFromSource(costs)), nodes_(static_cast<size_t>(graph_.nodeCount())),
           dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options()))
     {
@@ -281,7 +282,7 @@ private:
             s.values = values;
             s.lineSlope = line.lineSlope;
             s.lineValue = line.lineValue;
-        } else if (s.fuel_kg == kInfinity || c.fuel_kg + lambda_ * c.time_s < s.fuel_kg + lambda_ * s.time_s) {
+        } else if (s.fuel_kg == kInfinity || c.fuel_kg + keepSlope_ * c.time_s < s.fuel_kg + keepSlope_ * s.time_s) {
             s = c;
         }
     }
@@ -296,7 +297,7 @@ private:
         const Label& s = b.slots[static_cast<size_t>(k)];
         if (s.time_s <= time_s && dominates(s, c))
             return false;
-        if (!o_.lowerBound && s.fuel_kg + lambda_ * s.time_s <= fuel_kg + lambda_ * time_s)
+        if (!o_.lowerBound && s.fuel_kg + keepSlope_ * s.time_s <= fuel_kg + keepSlope_ * time_s)
             return false;
         if (o_.useFuelBound && fuel_kg + o_.bound->fuelToGoBound(node, o_.timeLimit_s - time_s) >= o_.prune_kg)
             return false;
@@ -564,11 +565,15 @@ private:
     const RouteGraph& graph_;
     const BucketSearchOptions& o_;
     const double T_s_;
-    // Upper-bound mode keeps, of the labels in one bucket, the one least in
-    // fuel + λ·time: with the bound's multiplier λ (fuel per second saved)
-    // that is the one worth most to the rest of the voyage; keeping the
-    // least fuel alone would keep the latest and drift late stage by stage.
+    // The bound's multiplier λ: fuel per second saved at the limit.
     const double lambda_;
+    // Upper-bound mode keeps, of the labels in one bucket, the one least in
+    // fuel + this × time: with λ (the default) that is the one worth most to
+    // the rest of the voyage; keeping the least fuel alone would keep the
+    // latest and drift late stage by stage. On a sea that changes in time the
+    // planner asks for a flatter slope, which found better routes there
+    // (BucketSearchOptions::keepSlope_kg_per_s).
+    const double keepSlope_;
     // Lower-bound mode on a sea that changes in time: how far the buckets are
     // shifted (bucketShift()); 0 otherwise.
     const double bucketShift_s_;

@@ -44,6 +44,9 @@ struct BucketSearchOptions {
     /// The bound holds where a leg's cost over a span of departure times is
     /// no less than the lesser at its ends.
     bool lowerBound = false;
+    /// Upper-bound mode: a bucket keeps the label least in fuel + this ×
+    /// time (kg/s); 0 for the bound's multiplier λ.
+    double keepSlope_kg_per_s = 0.0;
     /// Labels that cannot come under this fuel (the bound's fuel to go added)
     /// are dropped; kInfinity for none.
     double prune_kg = kInfinity;

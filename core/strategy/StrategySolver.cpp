@@ -33,6 +33,12 @@ constexpr int kTimeDependentRounds = 6;
 constexpr double kTimeDependentLabelBudget = 2e6;
 constexpr double kTimeDependentPieceBudget = 64e6;
 constexpr double kTimeDependentLabelCap = 8e6;
+// A sea that changes in time: the upper-bound buckets keep the label least in
+// fuel + this × λ × time. On the 10-day benchmark at 640 stages × 5 a side,
+// 0.6 found a route of 797.02 t after the second round where λ found
+// 798.48 t (0.3: 797.05 t; 1.8: 800.38 t), and 796.03 t after the third
+// where λ found 796.50 t; at 80 stages 796.12 t against 796.13 t.
+constexpr double kTimeDependentKeepFactor = 0.6;
 // The fuel–ETA curve's first sweep of the Lagrangian multiplier: this many
 // steps over three decades.
 constexpr int kCurveSweep = 48;
@@ -748,6 +754,8 @@ private:
             o.bound = &bound;
             o.prune_kg = incumbent;
             o.keepGoing = keepGoing();
+            if (timeDependent_)
+                o.keepSlope_kg_per_s = kTimeDependentKeepFactor * bound.lambda;
             BucketSearchResult upper, low;
             auto takeUpper = [&] {
                 throwIfCancelled(upper.cancelled);
