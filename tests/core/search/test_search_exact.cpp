@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 
 using namespace passage::core;
 
@@ -90,6 +91,71 @@ double bruteForce(const ArcCosts& c, double T)
     };
     go(g.source(), 0.0, 0.0);
     return best;
+}
+
+/// A swell whose Beaufort number runs 1-8 in waves about 19° of longitude
+/// long that travel east at 0.5° an hour, slower than the ship: the sea a
+/// leg meets depends smoothly on when it is sailed.
+class SwellEnvironment : public Environment {
+public:
+    Conditions at(const LatLon& p, double time_s) const override
+    {
+        Conditions c;
+        c.beaufort =
+            4.5 + 3.5 * std::sin((p.lon_deg - 140.0) / 3.0 - time_s / (6.0 * 3600.0)) * std::cos((p.lat_deg - 37.0) / 2.0);
+        return c;
+    }
+    bool timeDependent() const override { return true; }
+    std::string describe() const override { return "a swell moving east"; }
+};
+
+/// On a sea that changes in time, at each limit (a multiple of the least
+/// time) and bucket width: the lower mode bounds the brute-force optimum
+/// (each leg costed when it is sailed), also pruned against the route as the
+/// planner runs it, and the upper mode's route is a real one that meets the
+/// limit.
+void expectBucketsBracketBruteForce(const EnvironmentPtr& env, std::initializer_list<double> factors)
+{
+    auto c = smallCase(200.0, {5, 2, 40.0, 1}, env);
+    ASSERT_TRUE(c->costs->timeDependent());
+    const double least = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    for (double factor : factors) {
+        const double T = factor * least;
+        const double truth = bruteForce(*c->costs, T);
+        ASSERT_LT(truth, kInfinity);
+        const LagrangianBound b = computeLagrangianBound(*c->costs, T);
+        EXPECT_LE(b.lowerBound_kg, truth * (1.0 + 1e-12));
+        for (double resolution_s : {14400.0, 7200.0, 3600.0, 1800.0, 360.0, 60.0, 10.0}) {
+            SCOPED_TRACE("limit " + std::to_string(factor) + " x the least time, buckets of " +
+                         std::to_string(resolution_s) + " s");
+            BucketSearchOptions o;
+            o.timeLimit_s = T;
+            o.resolution_s = resolution_s;
+            o.bound = &b;
+            const BucketSearchResult upper = bucketSearch(*c->costs, o);
+            o.lowerBound = true;
+            const BucketSearchResult lower = bucketSearch(*c->costs, o);
+            ASSERT_TRUE(upper.found);
+            ASSERT_TRUE(lower.found);
+            EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
+            EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
+            // Pruned against the route, as the planner runs it: what it
+            // proves (its least, or the route when nothing comes under it)
+            // still bounds the optimum.
+            o.prune_kg = upper.fuel_kg;
+            const BucketSearchResult pruned = bucketSearch(*c->costs, o);
+            EXPECT_LE(pruned.found ? std::min(pruned.fuel_kg, upper.fuel_kg) : upper.fuel_kg, truth * (1.0 + 1e-12));
+            double t = 0.0, f = 0.0;
+            for (const auto& s : upper.path) {
+                double dt = 0.0, df = 0.0;
+                ASSERT_TRUE(c->costs->evaluate(s.edge, s.option, t, dt, df));
+                t += dt;
+                f += df;
+            }
+            EXPECT_NEAR(f, upper.fuel_kg, 1e-6);
+            EXPECT_LE(t, T * (1.0 + 1e-12));
+        }
+    }
 }
 
 } // namespace
@@ -253,98 +319,14 @@ TEST(ExactSearch, CoarseBucketsStillBoundTightlyOnALongVoyage)
 // "bound" 1.8 % above this optimum (180.1 t against 176.9 t) at coarse buckets.
 TEST(ExactSearch, OnASeaThatChangesInTimeTheBucketsStillBracketBruteForce)
 {
-    const auto storm = std::make_shared<StormEnvironment>();
-    auto c = smallCase(200.0, {5, 2, 40.0, 1}, storm);
-    ASSERT_TRUE(c->costs->timeDependent());
-    const double least = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
-    for (double factor : {1.05, 1.2, 1.5}) {
-        const double T = factor * least;
-        const double truth = bruteForce(*c->costs, T);
-        ASSERT_LT(truth, kInfinity);
-        const LagrangianBound b = computeLagrangianBound(*c->costs, T);
-        EXPECT_LE(b.lowerBound_kg, truth * (1.0 + 1e-12));
-        for (double resolution_s : {14400.0, 7200.0, 3600.0, 1800.0, 360.0, 60.0, 10.0}) {
-            SCOPED_TRACE("limit " + std::to_string(factor) + " x the least time, buckets of " +
-                         std::to_string(resolution_s) + " s");
-            BucketSearchOptions o;
-            o.timeLimit_s = T;
-            o.resolution_s = resolution_s;
-            o.bound = &b;
-            const BucketSearchResult upper = bucketSearch(*c->costs, o);
-            o.lowerBound = true;
-            const BucketSearchResult lower = bucketSearch(*c->costs, o);
-            ASSERT_TRUE(upper.found);
-            ASSERT_TRUE(lower.found);
-            EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
-            EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
-            // Pruned against the route, as the planner runs it: what it
-            // proves (its least, or the route when nothing comes under it)
-            // still bounds the optimum.
-            o.prune_kg = upper.fuel_kg;
-            const BucketSearchResult pruned = bucketSearch(*c->costs, o);
-            EXPECT_LE(pruned.found ? std::min(pruned.fuel_kg, upper.fuel_kg) : upper.fuel_kg, truth * (1.0 + 1e-12));
-            double t = 0.0, f = 0.0;
-            for (const auto& s : upper.path) {
-                double dt = 0.0, df = 0.0;
-                ASSERT_TRUE(c->costs->evaluate(s.edge, s.option, t, dt, df));
-                t += dt;
-                f += df;
-            }
-            EXPECT_NEAR(f, upper.fuel_kg, 1e-6);
-            EXPECT_LE(t, T * (1.0 + 1e-12));
-        }
-    }
+    expectBucketsBracketBruteForce(std::make_shared<StormEnvironment>(), {1.05, 1.2, 1.5});
 }
-
-TEST(ExactSearch, ALimitBelowTheLeastTimeIsInfeasible)
-{
-    auto c = smallCase(10.0);
-    const LagrangianBound b = computeLagrangianBound(*c->costs, 10.0 * 3600.0);
-    EXPECT_FALSE(b.timeFeasible);
-    EXPECT_GT(b.leastTime_s, 10.0 * 3600.0);
-}
-
-/// A swell whose Beaufort number runs 1-8 in waves about 19° of longitude
-/// long that travel east at 0.5° an hour, slower than the ship: the sea a
-/// leg meets depends smoothly on when it is sailed.
-class SwellEnvironment : public Environment {
-public:
-    Conditions at(const LatLon& p, double time_s) const override
-    {
-        Conditions c;
-        c.beaufort =
-            4.5 + 3.5 * std::sin((p.lon_deg - 140.0) / 3.0 - time_s / (6.0 * 3600.0)) * std::cos((p.lat_deg - 37.0) / 2.0);
-        return c;
-    }
-    bool timeDependent() const override { return true; }
-    std::string describe() const override { return "a swell moving east"; }
-};
 
 TEST(ExactSearch, OnASwellThatChangesInTimeTheBucketsStillBracketBruteForce)
 {
-    auto c = smallCase(200.0, {5, 2, 40.0, 1}, std::make_shared<SwellEnvironment>());
-    const double least = computeLagrangianBound(*c->costs, 1e12).leastTime_s;
-    for (double factor : {1.15, 1.3, 1.6}) {
-        const double T = factor * least;
-        const double truth = bruteForce(*c->costs, T);
-        ASSERT_LT(truth, kInfinity);
-        const LagrangianBound b = computeLagrangianBound(*c->costs, T);
-        for (double resolution_s : {14400.0, 3600.0, 900.0, 225.0, 60.0, 10.0}) {
-            SCOPED_TRACE("limit " + std::to_string(factor) + " x the least time, buckets of " +
-                         std::to_string(resolution_s) + " s");
-            BucketSearchOptions o;
-            o.timeLimit_s = T;
-            o.resolution_s = resolution_s;
-            o.bound = &b;
-            const BucketSearchResult upper = bucketSearch(*c->costs, o);
-            o.lowerBound = true;
-            const BucketSearchResult lower = bucketSearch(*c->costs, o);
-            ASSERT_TRUE(upper.found);
-            ASSERT_TRUE(lower.found);
-            EXPECT_LE(lower.fuel_kg, truth * (1.0 + 1e-12));
-            EXPECT_GE(upper.fuel_kg, truth * (1.0 - 1e-12));
-        }
-    }
+    // The least time on the optimistic table is well under what the swell
+    // allows, so the limits start higher than the storm's.
+    expectBucketsBracketBruteForce(std::make_shared<SwellEnvironment>(), {1.15, 1.3, 1.6});
 }
 
 // Over many stages a cut piece of a lower-bound label keeps floors that its
@@ -352,8 +334,7 @@ TEST(ExactSearch, OnASwellThatChangesInTimeTheBucketsStillBracketBruteForce)
 // stage. With floors of fifteen slopes and one that follows the paths' own
 // front it stays small: at 120 stages and 225 s buckets the bound is 0.18 %
 // below a route found at 5 s buckets; with the slopes λ, 2λ and 4λ alone it
-// was 2.05 % below (0.90 % at 60 stages), as far as with buckets 16 times
-// as wide.
+// was 2.05 % below (0.90 % at 60 stages).
 TEST(ExactSearch, OnASwellOverManyStagesTheBoundStaysNearARoute)
 {
     auto c = smallCase(1000.0, {120, 3, 20.0, 1}, std::make_shared<SwellEnvironment>());
@@ -371,4 +352,12 @@ TEST(ExactSearch, OnASwellOverManyStagesTheBoundStaysNearARoute)
     ASSERT_TRUE(lower.found);
     EXPECT_LE(lower.fuel_kg, route.fuel_kg);
     EXPECT_GE(lower.fuel_kg, route.fuel_kg * (1.0 - 0.003));
+}
+
+TEST(ExactSearch, ALimitBelowTheLeastTimeIsInfeasible)
+{
+    auto c = smallCase(10.0);
+    const LagrangianBound b = computeLagrangianBound(*c->costs, 10.0 * 3600.0);
+    EXPECT_FALSE(b.timeFeasible);
+    EXPECT_GT(b.leastTime_s, 10.0 * 3600.0);
 }
