@@ -695,12 +695,12 @@ private:
         // again for each edge, so buckets start at 0.1 h and a finer round
         // runs only while its searches fit the budgets above: there the
         // lower-bound mode costs each leg over the span of times its paths
-        // can be there, a bucket wide, and its cut pieces let a path's fuel
-        // move up to a bucket earlier at each node, so the slack grows with
+        // can be there, a bucket wide, and its cut pieces keep floors that
+        // may belong to paths in the other piece, so the slack grows with
         // the stages as well as the bucket (on the 10-day benchmark the
-        // bound is 1.2 %, 0.19 % and 0.04 % below the route at 360, 90 and
-        // 22.5 s with 80 stages, 0.18 % at 22.5 s and 0.04 % at 5.6 s with
-        // 320); the gap reported is what they did prove. The time a round
+        // gap is 0.35 % and 0.069 % at 360 and 90 s with 80 stages, 1.85 %,
+        // 0.43 % and 0.057 % at 360, 90 and 22.5 s with 640); the gap
+        // reported is what they did prove. The time a round
         // takes follows the pieces of legs it reads, not its labels: a leg
         // of 320 stages has 3 pieces, one of 80 has 12.
         double resolution_s = timeDependent_ ? kTimeDependentBucket_s : limit_s / kFirstBuckets;
