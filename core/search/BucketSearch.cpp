@@ -32,6 +32,12 @@ constexpr std::array<double, kMultipliers> unreached()
     return a;
 }
 
+// A floor on fuel that follows time: value - slope·t (kg, kg/s).
+struct FloorLine {
+    double slope = 0.0;
+    double value = kInfinity;
+};
+
 // A label: how one node was reached. Candidates waiting in a node's buckets
 // and the labels kept have the same shape.
 struct Label {
@@ -59,14 +65,13 @@ struct Label {
     std::array<double, kMultipliers> values = unreached();
     // Lower-bound mode on a sea that changes in time: one more floor line,
     // of its own slope: a path merged here at time t in the span burns at
-    // least lineValue - lineSlope·t (kg, kg/s). A leg carries it as it
+    // least line.value - line.slope·t (kg, kg/s). A leg carries it as it
     // carries `value`. Merging takes the lower hull of the two labels'
     // floors (mergeLines()), so the slope follows the front of the paths in
     // the bucket rather than one of kMultiplier. On the 10-day benchmark
     // at 640 stages × 5 a side it raised the bound after three rounds from
     // 794.88 t to 795.58 t (the route 796.03 t).
-    double lineSlope = 0.0;
-    double lineValue = kInfinity;
+    FloorLine line{};
 };
 
 // The buckets of one node, over the window of times a ship can be there:
@@ -107,8 +112,7 @@ public:
             return result_;
         Label start{0.0, 0.0, -1, -1, -1, 0.0, 0.0};
         start.values.fill(0.0);
-        start.lineSlope = 2.0 * lambda_;
-        start.lineValue = 0.0;
+        start.line = {2.0 * lambda_, 0.0}; // one instant: any slope
         offer(source, start);
         for (int v = 0; v < graph_.nodeCount(); ++v) {
             // On a sea that changes in time a node's labels look the weather
@@ -203,8 +207,7 @@ private:
         const double mid = 0.5 * (l.time_s + l.latest_s);
         auto consider = [&](double slope, double value) {
             if (value - slope * mid > lineAt(l, mid)) {
-                l.lineSlope = slope;
-                l.lineValue = value;
+                l.line = {slope, value};
             }
         };
         consider(0.0, l.fuel_kg);
@@ -214,7 +217,7 @@ private:
     }
 
     /// The floor line of a label at time t.
-    static double lineAt(const Label& l, double t) { return l.lineValue - l.lineSlope * t; }
+    static double lineAt(const Label& l, double t) { return l.line.value - l.line.slope * t; }
 
     /// The least, over a label's span, of its floor line + m·time (m in kg/s):
     /// a floor on fuel + m·time of its paths.
@@ -226,17 +229,15 @@ private:
     /// A line under the floors of two labels, each over its own span: the
     /// lower convex hull of the four ends' floors, at the middle of the
     /// merged span (the edge of the hull there lies under every end, so
-    /// under each floor over its span). Sets `into`'s line.
-    static void mergeLines(Label& into, const Label& a, const Label& b, double earliest_s, double latest_s)
+    /// under each floor over its span).
+    static FloorLine mergeLines(const Label& a, const Label& b, double earliest_s, double latest_s)
     {
         const double t[4] = {a.time_s, a.latest_s, b.time_s, b.latest_s};
         const double y[4] = {lineAt(a, a.time_s), lineAt(a, a.latest_s), lineAt(b, b.time_s), lineAt(b, b.latest_s)};
         const double mid = 0.5 * (earliest_s + latest_s);
         if (!(latest_s - earliest_s > 1e-9)) {
             // One instant: a level floor at the least.
-            into.lineSlope = 0.0;
-            into.lineValue = *std::min_element(y, y + 4);
-            return;
+            return {0.0, *std::min_element(y, y + 4)};
         }
         double best = kInfinity, bestSlope = 0.0;
         for (int i = 0; i < 4; ++i)
@@ -250,8 +251,7 @@ private:
                     bestSlope = slope;
                 }
             }
-        into.lineSlope = bestSlope;
-        into.lineValue = best + bestSlope * mid;
+        return {bestSlope, best + bestSlope * mid};
     }
 
     /// A candidate label at `node`: kept in its bucket when it improves it.
@@ -269,19 +269,14 @@ private:
             std::array<double, kMultipliers> values;
             for (int i = 0; i < kMultipliers; ++i)
                 values[i] = std::min(s.values[i], c.values[i]);
-            Label line;
-            if (spans() && s.fuel_kg < kInfinity)
-                mergeLines(line, s, c, t, latest);
-            else
-                line = c;
+            const FloorLine line = spans() && s.fuel_kg < kInfinity ? mergeLines(s, c, t, latest) : c.line;
             if (c.fuel_kg < s.fuel_kg)
                 s = c;
             s.time_s = t;
             s.value = value;
             s.latest_s = latest;
             s.values = values;
-            s.lineSlope = line.lineSlope;
-            s.lineValue = line.lineValue;
+            s.line = line;
         } else if (s.fuel_kg == kInfinity || c.fuel_kg + keepSlope_ * c.time_s < s.fuel_kg + keepSlope_ * s.time_s) {
             s = c;
         }
@@ -492,9 +487,9 @@ private:
                 // line(τ) arrives at τ + d on line(τ + d) + slope·d, so the
                 // line keeps its slope and rises by the less, at the ends,
                 // of fuel + slope·time.
-                candidate.lineSlope = from.lineSlope;
-                candidate.lineValue = from.lineValue + leastAtEndsPer(from.lineSlope, timeRow[k], fuelRow[k],
-                                                                   latestTimeRow[k], latestFuelRow[k]);
+                candidate.line = {from.line.slope,
+                                  from.line.value + leastAtEndsPer(from.line.slope, timeRow[k], fuelRow[k],
+                                                                   latestTimeRow[k], latestFuelRow[k])};
                 offerPieces(w, candidate);
             } else if (worthOffering(w, candidate)) {
                 offer(w, candidate);
