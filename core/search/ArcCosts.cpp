@@ -18,14 +18,7 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
     time_.reset(new double[n]);
     fuel_.reset(new double[n]);
     std::vector<double> times = timeDependent && !boundTimes_s.empty() ? boundTimes_s : std::vector<double>{0.0};
-    // Every 32nd edge of a thread asks whether to go on.
-    auto stop = [&](int e, int first, int step) {
-        if (((e - first) / step) % 32 != 31 || !keepGoing)
-            return cancelled_.load();
-        if (!cancelled_.load() && !keepGoing())
-            cancelled_.store(true);
-        return cancelled_.load();
-    };
+    auto stop = [&](int e, int first, int step) { return stopAt(e, first, step, keepGoing); };
     auto work = [&](int first, int step) {
         if (batch_) {
             std::vector<LegOutcome> out(static_cast<size_t>(options_));
@@ -73,6 +66,32 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
     }
 }
 
+ArcCosts::ArcCosts(const ArcCosts& other)
+    : graph_(other.graph_), options_(other.options_), evaluator_(other.evaluator_), batch_(other.batch_),
+      timeDependent_(other.timeDependent_)
+{
+    const size_t n = static_cast<size_t>(graph_->edgeCount()) * static_cast<size_t>(options_);
+    time_.reset(new double[n]);
+    fuel_.reset(new double[n]);
+    std::copy(other.time_.get(), other.time_.get() + n, time_.get());
+    std::copy(other.fuel_.get(), other.fuel_.get() + n, fuel_.get());
+}
+
+std::unique_ptr<ArcCosts> ArcCosts::clone() const
+{
+    return std::unique_ptr<ArcCosts>(new ArcCosts(*this));
+}
+
+bool ArcCosts::stopAt(int edge, int first, int step, const std::function<bool()>& keepGoing)
+{
+    // Every 32nd edge of a thread asks whether to go on.
+    if (((edge - first) / step) % 32 != 31 || !keepGoing)
+        return cancelled_.load();
+    if (!cancelled_.load() && !keepGoing())
+        cancelled_.store(true);
+    return cancelled_.load();
+}
+
 bool ArcCosts::evaluate(int edge, int option, double departure_s, double& time_s, double& fuel_kg) const
 {
     if (!timeDependent_) {
@@ -87,13 +106,14 @@ bool ArcCosts::evaluate(int edge, int option, double departure_s, double& time_s
 }
 
 void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
-                                 const std::vector<double>& boundTimes_s, int threads)
+                                 const std::vector<double>& boundTimes_s, int threads,
+                                 const std::function<bool()>& keepGoing)
 {
     if (!timeDependent_ || boundTimes_s.empty())
         return;
     auto work = [&](int first, int step) {
         std::vector<LegOutcome> outcomes(static_cast<size_t>(options_));
-        for (int e = first; e < graph_->edgeCount(); e += step) {
+        for (int e = first; e < graph_->edgeCount() && !stopAt(e, first, step, keepGoing); e += step) {
             const int from = graph_->edge(e).from;
             const double lo = earliest_s[static_cast<size_t>(from)];
             const double hi = latest_s[static_cast<size_t>(from)];

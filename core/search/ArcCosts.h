@@ -54,8 +54,14 @@ public:
     /// either side). The table becomes a much tighter bound, since a leg met
     /// on day 3 no longer borrows the calm of day 9. Edges whose node cannot
     /// be left in time become kInfinity.
+    /// `keepGoing`, when given, is asked as in the constructor; once it
+    /// returns false the table is left unfinished and cancelled() is true.
     void restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
-                           const std::vector<double>& boundTimes_s, int threads = 1);
+                           const std::vector<double>& boundTimes_s, int threads = 1,
+                           const std::function<bool()>& keepGoing = nullptr);
+    /// A copy with its own table, to restrict to narrower windows while this
+    /// one's still bounds every path (StrategySolver's rounds).
+    std::unique_ptr<ArcCosts> clone() const;
     /// The cost departing at `departure_s`; false when infeasible.
     bool evaluate(int edge, int option, double departure_s, double& time_s, double& fuel_kg) const;
     /// Every option of an edge departing at `departure_s`: time_s[o] and
@@ -67,6 +73,11 @@ public:
     const RouteGraph& graph() const { return *graph_; }
 
 private:
+    ArcCosts(const ArcCosts& other);
+    ArcCosts& operator=(const ArcCosts&) = delete;
+    /// Whether a worker at `edge` (its `step`-th from `first`) stops: every
+    /// 32nd edge asks `keepGoing`.
+    bool stopAt(int edge, int first, int step, const std::function<bool()>& keepGoing);
     size_t slot(int edge, int option) const { return static_cast<size_t>(edge) * static_cast<size_t>(options_) + static_cast<size_t>(option); }
 
     const RouteGraph* graph_;

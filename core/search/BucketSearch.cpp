@@ -106,6 +106,10 @@ public:
                 r.fuel_kg.resize(static_cast<size_t>(costs_.options()));
             }
         }
+        if (spans()) {
+            result_.windowFrom_s.assign(static_cast<size_t>(graph_.nodeCount()), kInfinity);
+            result_.windowTo_s.assign(static_cast<size_t>(graph_.nodeCount()), -kInfinity);
+        }
         prepareCurveCut();
         const int source = graph_.source();
         if (o_.bound->leastTimeToGo_s[static_cast<size_t>(source)] > T_s_)
@@ -307,6 +311,14 @@ private:
         if (b.filled.empty())
             return;
         std::sort(b.filled.begin(), b.filled.end());
+        if (spans()) {
+            double& from = result_.windowFrom_s[static_cast<size_t>(v)];
+            double& to = result_.windowTo_s[static_cast<size_t>(v)];
+            for (int k : b.filled) {
+                from = std::min(from, b.slots[static_cast<size_t>(k)].time_s);
+                to = std::max(to, b.slots[static_cast<size_t>(k)].latest_s);
+            }
+        }
         arrivalsFrom_ = labels_.size();
         for (CostedRow& r : costed_)
             r.departure_s = kNaN; // rows of the node swept before

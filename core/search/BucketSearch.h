@@ -80,6 +80,15 @@ struct BucketSearchResult {
     /// a departure time (every option of a leg shares one reading), the work
     /// a label costs there.
     long long piecesCosted = 0;
+    /// Lower-bound mode on a sea that changes in time: per node, the hull of
+    /// the spans of the labels offered there (kInfinity and -kInfinity where
+    /// none was); empty otherwise. Every path that arrives in time burning
+    /// less than prune_kg passes each node of its way within it, where a leg
+    /// left later arrives no earlier: some label holds it at every node (a
+    /// leg carries a span to one that holds every arrival from it, a label is
+    /// dominated only by one whose span holds its own), unless a bound drops
+    /// it, and the bounds drop only paths that cannot come under prune_kg.
+    std::vector<double> windowFrom_s, windowTo_s;
 };
 
 /// Time-limited least-fuel path by dynamic programming over (node, arrival

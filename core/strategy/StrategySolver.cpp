@@ -22,14 +22,19 @@ constexpr double kCo2PerFuel = 3.114;
 // four times finer, this many rounds before the exact label search.
 constexpr double kFirstBuckets = 8000.0;
 constexpr int kBucketRounds = 4;
-constexpr double kTimeDependentBucket_s = 360.0;
+// A sea that changes in time: the first round's buckets. The first round
+// does little more than narrow the table to the times its lower search holds
+// each node at (closeGap), so it is coarse: on the 10-day benchmark at 80
+// stages × 20 a side, starting at 1 440 s took 58 s where 360 s took 71 s
+// (the same route and gap), and 93 s against 96 s at 640 stages × 5 a side.
+constexpr double kTimeDependentBucket_s = 1440.0;
 // A sea that changes in time: at most this many rounds, each keeping and
 // reading about four times the last round's. A round runs when its searches
 // would keep at most kTimeDependentLabelBudget labels, or, where labels are
 // cheap (short legs of few pieces), up to kTimeDependentLabelCap labels while
 // they read the sea for at most kTimeDependentPieceBudget leg pieces: the
 // time a round takes follows the pieces it reads, its memory the labels.
-constexpr int kTimeDependentRounds = 6;
+constexpr int kTimeDependentRounds = 7;
 constexpr double kTimeDependentLabelBudget = 2e6;
 constexpr double kTimeDependentPieceBudget = 64e6;
 constexpr double kTimeDependentLabelCap = 8e6;
@@ -68,6 +73,15 @@ std::vector<double> boundSampleTimes(const StrategySettings& v, const Environmen
     for (double s = 0.0; s <= horizon_s(v) + step_s; s += step_s)
         t.push_back(s);
     return t;
+}
+
+/// A gap in % for "proven within": rounded up, so the text stays true (a gap
+/// of 4e-7 % is within 0.000001 %, not within 0 %).
+std::string gapWithinText(double gap_pct)
+{
+    const int decimals = gap_pct >= 0.001 ? 3 : 6;
+    const double scale = std::pow(10.0, decimals);
+    return trimmedFixedText(std::ceil(gap_pct * scale * (1.0 - 1e-12)) / scale, decimals);
 }
 
 /// The rpm levels whose calm-water speed lies in the voyage's speed range.
@@ -692,7 +706,7 @@ private:
         double lower = bound.lowerBound_kg;
         auto closed = [&] { return incumbent < kInfinity && lower >= incumbent * (1.0 - tol) * (1.0 - 1e-12); };
         // With a sea that changes in time every label looks the weather up
-        // again for each edge, so buckets start at 0.1 h and a finer round
+        // again for each edge, so buckets start at 0.4 h and a finer round
         // runs only while its searches fit the budgets above: there the
         // lower-bound mode costs each leg over the span of times its paths
         // can be there, a bucket wide, and its cut pieces keep floors that
@@ -741,6 +755,13 @@ private:
         // A round that narrows the gap less than the last adds rounds to
         // come; the bar then waits rather than going back.
         double shown = 0.0;
+        // The costs and bound a round searches with: on a sea that changes
+        // in time, after the first round, a copy of the table narrowed to
+        // the times the last round's lower search held each node at.
+        const ArcCosts* roundCosts = &costs;
+        const LagrangianBound* roundBound = &bound;
+        std::unique_ptr<ArcCosts> narrowed;
+        LagrangianBound narrowedBound;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
@@ -751,11 +772,11 @@ private:
             BucketSearchOptions o;
             o.timeLimit_s = limit_s;
             o.resolution_s = resolution_s;
-            o.bound = &bound;
+            o.bound = roundBound;
             o.prune_kg = incumbent;
             o.keepGoing = keepGoing();
             if (timeDependent_)
-                o.keepSlope_kg_per_s = kTimeDependentKeepFactor * bound.lambda;
+                o.keepSlope_kg_per_s = kTimeDependentKeepFactor * roundBound->lambda;
             BucketSearchResult upper, low;
             auto takeUpper = [&] {
                 throwIfCancelled(upper.cancelled);
@@ -773,18 +794,18 @@ private:
                 // keeps a few more labels, and is a bound all the same.
                 BucketSearchOptions lowerOptions = o;
                 lowerOptions.lowerBound = true;
-                auto lowerRun = std::async(std::launch::async, [&] { return bucketSearch(costs, lowerOptions); });
-                upper = bucketSearch(costs, o);
+                auto lowerRun = std::async(std::launch::async, [&] { return bucketSearch(*roundCosts, lowerOptions); });
+                upper = bucketSearch(*roundCosts, o);
                 low = lowerRun.get();
                 takeUpper();
             } else {
-                upper = bucketSearch(costs, o);
+                upper = bucketSearch(*roundCosts, o);
                 takeUpper();
                 if (closed())
                     break;
                 o.lowerBound = true;
                 o.prune_kg = incumbent;
-                low = bucketSearch(costs, o);
+                low = bucketSearch(*roundCosts, o);
             }
             throwIfCancelled(low.cancelled);
             expanded_ += low.labels;
@@ -798,6 +819,25 @@ private:
                 break;
             if (timeDependent_ && !nextRoundFits(lastPieces, lastLabels))
                 break;
+            // Every path that can still beat the incumbent passes each node
+            // within the hull of the spans this lower search held there
+            // (BucketSearchResult::windowFrom_s), so the table narrowed to
+            // those windows still bounds every such path, and its sea is
+            // read over hours rather than the days a ship could be there.
+            // The next round's bound prunes on it. On the 10-day benchmark
+            // at 80 stages the bound rose from 763.5 t to 772.0 t after the
+            // first round, and the second round read 3.1 M pieces instead of
+            // 8.1 M at 20 a side.
+            if (timeDependent_ && low.found && round + 1 < rounds && !closed()) {
+                if (!narrowed)
+                    narrowed = costs.clone();
+                narrowed->restrictToWindows(low.windowFrom_s, low.windowTo_s, boundTimes_, ctx_.threads, keepGoing());
+                throwIfCancelled(narrowed->cancelled());
+                narrowedBound = computeLagrangianBound(*narrowed, limit_s, 50, keepGoing());
+                throwIfCancelled(narrowedBound.cancelled);
+                roundCosts = narrowed.get();
+                roundBound = &narrowedBound;
+            }
         }
         if (closed() || incumbent == kInfinity || timeDependent_)
             return std::min(lower, incumbent);
@@ -1031,7 +1071,7 @@ private:
         r.gap_pct = fuel > 0 ? 100.0 * (fuel / 1000.0 - r.lowerBoundFuel_t) / (fuel / 1000.0) : 0.0;
         r.expandedNodes = expanded_;
         if (!exhausted_ && r.gap_pct > v_.search.optimalityGap_pct + 1e-9)
-            r.notes.push_back("proven within " + trimmedFixedText(r.gap_pct, r.gap_pct >= 0.001 ? 3 : 6) +
+            r.notes.push_back("proven within " + gapWithinText(r.gap_pct) +
                               " % of the optimum over the grid, not the " +
                               trimmedFixedText(v_.search.optimalityGap_pct, 6) + " % of optimality_gap_pct: " +
                               (timeDependent_ ? "on a sea that changes in time the bucket search stops after " +

@@ -121,11 +121,16 @@ TEST(ForecastCli, SweepFindsTheDepartureThatLetsAMovingStormPass)
 // A plan on a sea that changes in time whose bucket rounds stop before the
 // gap asked says so in its notes, with the gap it did prove; one that closes
 // it says nothing of the kind.
+// On the gale voyage: at 26 h the gap asked, 0.1 % or 0 %, is proven, and at
+// 0 % the JSON's bound is the route's own fuel (the narrowed table prunes
+// every label that could come under it). At 24 h, about the least time, the
+// rounds stop short of 0 % and the note says how far they got, rounded up.
 TEST(ForecastCli, APlanNotProvenWithinTheGapAskedSaysSo)
 {
     const std::string dir = passage::test::scratchDirectory("forecast_cli_gap_note");
-    const std::string voyage = galeVoyage(dir, 26.0); // binding: the least time is about 24 h
-    for (const double asked : {0.1, 0.0}) {
+    const std::vector<std::pair<double, double>> cases = {{26.0, 0.1}, {26.0, 0.0}, {24.0, 0.0}};
+    for (const auto& [limit_h, asked] : cases) {
+        const std::string voyage = galeVoyage(dir, limit_h);
         const std::string out = dir + "/plan.json";
         const CliRun planned = run("plan " + voyage + " --set optimality_gap_pct=" + std::to_string(asked) +
                                    " --json " + out);
@@ -136,22 +141,29 @@ TEST(ForecastCli, APlanNotProvenWithinTheGapAskedSaysSo)
         for (const auto& n : r["notes"])
             if (n.get<std::string>().find("proven within") != std::string::npos)
                 note = n;
-        SCOPED_TRACE("optimality_gap_pct " + std::to_string(asked) + ", gap " + std::to_string(gap) + " %");
-        if (asked == 0.0) {
-            // Exact closure is out of reach here: the bound's pieces lose a
-            // little to a bucket of weather at every node, even after six
-            // rounds.
+        SCOPED_TRACE("limit " + std::to_string(limit_h) + " h, optimality_gap_pct " + std::to_string(asked) +
+                     ", gap " + std::to_string(gap) + " %");
+        if (limit_h == 24.0) {
             ASSERT_GT(gap, 0.0);
             EXPECT_NE(note.find("not the 0 % of optimality_gap_pct"), std::string::npos) << note;
-            EXPECT_NE(note.find("stops after 6 rounds"), std::string::npos) << note;
+            EXPECT_NE(note.find("stops after 7 rounds"), std::string::npos) << note;
+            // The gap rounded up, at 3 decimals from 0.001 % and 6 below.
+            const int decimals = gap >= 0.001 ? 3 : 6;
+            const double scale = std::pow(10.0, decimals);
+            const double shown = std::ceil(gap * scale) / scale;
+            ASSERT_GT(shown, 0.0);
             char proven[32];
-            std::snprintf(proven, sizeof proven, "within %.*f", gap >= 0.001 ? 3 : 6, gap);
+            std::snprintf(proven, sizeof proven, "within %.*f", decimals, shown);
             std::string expected = proven;
             expected.erase(expected.find_last_not_of('0') + 1);
             EXPECT_NE(note.find(expected + " %"), std::string::npos) << note;
         } else {
             EXPECT_LE(gap, asked);
             EXPECT_EQ(note, "");
+            if (asked == 0.0) {
+                EXPECT_EQ(gap, 0.0);
+                EXPECT_EQ(r["lower_bound_fuel_t"].get<double>(), r["fuel_t"].get<double>());
+            }
         }
     }
 }

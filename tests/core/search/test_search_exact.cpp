@@ -26,6 +26,7 @@ struct Case {
     std::unique_ptr<LegModel> legs;
     std::vector<double> rpm;
     std::unique_ptr<ArcCosts> costs;
+    std::vector<double> boundTimes;
 };
 
 /// A storm on the route: Beaufort 2 with a bump to 9 a degree or so wide
@@ -60,7 +61,7 @@ std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 4
     c->rpm = {66.0, 72.0, 78.0, 84.0};
     const auto* legs = c->legs.get();
     const auto levels = c->rpm;
-    std::vector<double> boundTimes;
+    std::vector<double>& boundTimes = c->boundTimes;
     for (double t_h = 0.0; t_h <= timeLimit_h; t_h += 1.0)
         boundTimes.push_back(t_h * 3600.0);
     c->costs = std::make_unique<ArcCosts>(*c->graph, 4, [legs, levels](const LegGeometry& g, int o, double t) {
@@ -327,6 +328,107 @@ TEST(ExactSearch, OnASwellThatChangesInTimeTheBucketsStillBracketBruteForce)
     // The least time on the optimistic table is well under what the swell
     // allows, so the limits start higher than the storm's.
     expectBucketsBracketBruteForce(std::make_shared<SwellEnvironment>(), {1.15, 1.3, 1.6});
+}
+
+/// On a sea that changes in time the planner narrows the table, before each
+/// round after the first, to the hull of the spans its last lower search
+/// held at each node (BucketSearchResult::windowFrom_s), and the next round
+/// searches on that. Checked on every path, round after round as the planner
+/// runs them (each on the table the last narrowed, the buckets four times
+/// finer): each path that arrives in time under the prune fuel passes every
+/// node of its way inside the windows; the narrowed table (a copy) still
+/// bounds the brute-force optimum, and the rounds' lower searches too. With
+/// the prune fuel a hair over the optimum only the optimum is left to hold.
+/// The first narrowing bounds no less tightly than the whole table, by
+/// `tighterBy` of the optimum at least.
+void expectWindowsHoldEveryPathUnderThePrune(const EnvironmentPtr& env, double factor, double tighterBy)
+{
+    auto c = smallCase(200.0, {5, 2, 40.0, 1}, env);
+    const RouteGraph& g = c->costs->graph();
+    const double T = factor * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const double truth = bruteForce(*c->costs, T);
+    ASSERT_LT(truth, kInfinity);
+    const LagrangianBound whole = computeLagrangianBound(*c->costs, T);
+    for (double margin : {0.03, 1e-9}) {
+        const double prune = (1.0 + margin) * truth;
+        const ArcCosts* costs = c->costs.get();
+        const LagrangianBound* bound = &whole;
+        std::unique_ptr<ArcCosts> narrowed;
+        LagrangianBound tight;
+        double resolution_s = 3600.0;
+        for (int round = 0; round < 4; ++round, resolution_s /= 4.0) {
+            SCOPED_TRACE("prune " + std::to_string(margin) + " over the optimum, round " + std::to_string(round));
+            BucketSearchOptions o;
+            o.timeLimit_s = T;
+            o.resolution_s = resolution_s;
+            o.bound = bound;
+            o.lowerBound = true;
+            o.prune_kg = prune;
+            const BucketSearchResult lower = bucketSearch(*costs, o);
+            EXPECT_LE(lower.found ? std::min(lower.fuel_kg, prune) : prune, truth * (1.0 + 1e-12));
+            ASSERT_EQ(lower.windowFrom_s.size(), static_cast<size_t>(g.nodeCount()));
+            // Every path in time under the prune fuel, node by node.
+            int paths = 0;
+            std::vector<std::pair<int, double>> way;
+            std::function<void(int, double, double)> go = [&](int v, double t, double f) {
+                if (t > T || f >= prune)
+                    return;
+                way.emplace_back(v, t);
+                if (v == g.target()) {
+                    ++paths;
+                    for (const auto& [node, at] : way) {
+                        EXPECT_GE(at, lower.windowFrom_s[static_cast<size_t>(node)] - 1e-6) << "node " << node;
+                        EXPECT_LE(at, lower.windowTo_s[static_cast<size_t>(node)] + 1e-6) << "node " << node;
+                    }
+                } else {
+                    for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
+                        for (int k = 0; k < c->costs->options(); ++k) {
+                            double dt = 0.0, df = 0.0;
+                            if (c->costs->evaluate(e, k, t, dt, df))
+                                go(g.edge(e).to, t + dt, f + df);
+                        }
+                }
+                way.pop_back();
+            };
+            go(g.source(), 0.0, 0.0);
+            // Many ways to check, or at the hair only the optimum.
+            EXPECT_GT(paths, margin > 0.01 ? 20 : 0);
+            if (!lower.found)
+                break; // nothing can come under the prune fuel: proven
+            if (!narrowed)
+                narrowed = c->costs->clone();
+            narrowed->restrictToWindows(lower.windowFrom_s, lower.windowTo_s, c->boundTimes);
+            tight = computeLagrangianBound(*narrowed, T);
+            EXPECT_LE(tight.lowerBound_kg, truth * (1.0 + 1e-12));
+            if (round == 0) {
+                EXPECT_GE(tight.lowerBound_kg, whole.lowerBound_kg + tighterBy * truth);
+                // The window of a node a ship can be at over hours, not the
+                // whole voyage.
+                double widest = 0.0;
+                for (int v = 0; v < g.nodeCount(); ++v)
+                    if (lower.windowFrom_s[static_cast<size_t>(v)] < kInfinity)
+                        widest = std::max(widest, lower.windowTo_s[static_cast<size_t>(v)] -
+                                                      lower.windowFrom_s[static_cast<size_t>(v)]);
+                EXPECT_LT(widest, 0.25 * T);
+            }
+            costs = narrowed.get();
+            bound = &tight;
+        }
+        // The copy was narrowed, not the table it came from.
+        EXPECT_EQ(computeLagrangianBound(*c->costs, T).lowerBound_kg, whole.lowerBound_kg);
+    }
+}
+
+TEST(ExactSearch, InAStormEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSearchsWindows)
+{
+    // The storm's bound is 1.4 % under the optimum with the whole table and
+    // with the windows alike: a ship meets it on one day or the next.
+    expectWindowsHoldEveryPathUnderThePrune(std::make_shared<StormEnvironment>(), 1.2, 0.0);
+}
+
+TEST(ExactSearch, OnASwellEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSearchsWindows)
+{
+    expectWindowsHoldEveryPathUnderThePrune(std::make_shared<SwellEnvironment>(), 1.3, 1e-3);
 }
 
 // Over many stages a cut piece of a lower-bound label keeps floors that its
