@@ -827,7 +827,15 @@ private:
             // The next round's bound prunes on it. On the 10-day benchmark
             // at 80 stages the bound rose from 763.5 t to 772.0 t after the
             // first round, and the second round read 3.1 M pieces instead of
-            // 8.1 M at 20 a side.
+            // 8.1 M at 20 a side. Like the first table it reads the sea at
+            // the forecast's 3-hourly steps either side of each window, and
+            // so assumes, as the spans do, that a leg costs no less between
+            // two of them than at the cheaper; with the wind interpolated
+            // linearly in time a leg can cost less in between. There the
+            // narrowed table read every 20 min bounds 767.6 t instead of
+            // 772.0 t, but the rounds' own bound moved by 0.03 t (795.60 t
+            // instead of 795.63 t at 80 stages × 20 a side, step 6), for
+            // twice the time.
             if (timeDependent_ && low.found && round + 1 < rounds && !closed()) {
                 if (!narrowed)
                     narrowed = costs.clone();
