@@ -28,6 +28,15 @@ constexpr int kBucketRounds = 4;
 // stages × 20 a side, starting at 1 440 s took 58 s where 360 s took 71 s
 // (the same route and gap), and 93 s against 96 s at 640 stages × 5 a side.
 constexpr double kTimeDependentBucket_s = 1440.0;
+// A sea that changes in time: the narrowed table of a round after the first
+// (closeGap) reads the sea every this many seconds over each window, not at
+// the forecast's 3-hourly steps only: with the wind interpolated linearly in
+// time a leg can cost less between two steps than at either, and a window of
+// a few hours then holds too few steps to bound it. Read at the steps, the
+// 10-day benchmark at 320 stages "proved" 796.28 t optimal (gap 0) where a
+// route of 795.88 t exists; read every 20 min, as the first round's 0.4 h
+// spans are costed at their ends, it proves 795.88 t within 0.019 %.
+constexpr double kNarrowedSample_s = 1200.0;
 // A sea that changes in time: at most this many rounds, each keeping and
 // reading about four times the last round's. A round runs when its searches
 // would keep at most kTimeDependentLabelBudget labels, or, where labels are
@@ -762,6 +771,7 @@ private:
         const LagrangianBound* roundBound = &bound;
         std::unique_ptr<ArcCosts> narrowed;
         LagrangianBound narrowedBound;
+        std::vector<double> narrowedTimes;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
@@ -827,19 +837,18 @@ private:
             // The next round's bound prunes on it. On the 10-day benchmark
             // at 80 stages the bound rose from 763.5 t to 772.0 t after the
             // first round, and the second round read 3.1 M pieces instead of
-            // 8.1 M at 20 a side. Like the first table it reads the sea at
-            // the forecast's 3-hourly steps either side of each window, and
-            // so assumes, as the spans do, that a leg costs no less between
-            // two of them than at the cheaper; with the wind interpolated
-            // linearly in time a leg can cost less in between. There the
-            // narrowed table read every 20 min bounds 767.6 t instead of
-            // 772.0 t, but the rounds' own bound moved by 0.03 t (795.60 t
-            // instead of 795.63 t at 80 stages × 20 a side, step 6), for
-            // twice the time.
+            // 8.1 M at 20 a side (read at the forecast's steps; every 20 min,
+            // kNarrowedSample_s, the bound is 767.6 t and the plan takes
+            // 74 s where no narrowing took 103 s). It assumes, as the spans
+            // do, that a leg costs no less between two samples than at the
+            // cheaper.
             if (timeDependent_ && low.found && round + 1 < rounds && !closed()) {
-                if (!narrowed)
+                if (!narrowed) {
                     narrowed = costs.clone();
-                narrowed->restrictToWindows(low.windowFrom_s, low.windowTo_s, boundTimes_, ctx_.threads, keepGoing());
+                    for (double t = 0.0; t <= boundTimes_.back() + 1e-9; t += kNarrowedSample_s)
+                        narrowedTimes.push_back(t);
+                }
+                narrowed->restrictToWindows(low.windowFrom_s, low.windowTo_s, narrowedTimes, ctx_.threads, keepGoing());
                 throwIfCancelled(narrowed->cancelled());
                 narrowedBound = computeLagrangianBound(*narrowed, limit_s, 50, keepGoing());
                 throwIfCancelled(narrowedBound.cancelled);

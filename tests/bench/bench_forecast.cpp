@@ -154,23 +154,30 @@ static void BM_ForecastRpmStep(benchmark::State& state)
 BENCHMARK(BM_ForecastRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Cancel latency on the 10-day voyage: the time from asking the plan to stop
-// until it returns, asked 60 s in (the first round's bucket searches) and
-// 150 s in (the second's). The counter cancel_ms is the longest of the runs.
+// until it returns, asked 20 s and 50 s in (the whole plan takes about
+// 65 s, its bucket rounds most of it). The
+// counter cancel_ms is the longest of the runs. A plan that ends before the
+// cancel is asked measures nothing, and fails the run.
 static void BM_ForecastCancelLatency(benchmark::State& state)
 {
     const Planner planner(forecastVoyage());
     double worst_ms = 0.0;
     for (auto _ : state) {
         std::atomic<bool> stop{false};
-        std::thread solve([&] { benchmark::DoNotOptimize(planner.run([&](double, const std::string&) { return !stop.load(); })); });
+        bool cancelled = false;
+        std::thread solve([&] { cancelled = planner.run([&](double, const std::string&) { return !stop.load(); }).cancelled; });
         std::this_thread::sleep_for(std::chrono::seconds(state.range(0)));
         const auto asked = std::chrono::steady_clock::now();
         stop.store(true);
         solve.join();
+        if (!cancelled) {
+            state.SkipWithError("the plan ended before the cancel was asked: ask it earlier");
+            return;
+        }
         worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count());
     }
     state.counters["cancel_ms"] = worst_ms;
 }
-BENCHMARK(BM_ForecastCancelLatency)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ForecastCancelLatency)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -158,8 +158,9 @@ BENCHMARK(BM_Separate81)->Unit(benchmark::kMillisecond)->UseRealTime()->Iteratio
 
 // Cancel latency: the time from asking a solve to stop until it returns,
 // asked 300 ms into the documented largest grid's solve (its table is then
-// being built) and 6 s in (bound and search). The counter cancel_ms is the
-// longest of the runs.
+// being built) and 3 s in (bound and search; the whole solve takes about
+// 4.5 s). The counter cancel_ms is the longest of the runs. A solve that
+// ends before the cancel is asked measures nothing, and fails the run.
 static void BM_CancelLatency(benchmark::State& state)
 {
     const Planner planner(paperVoyage({"strategies=[\"variable-rpm\"]", "grid.stages=400", "grid.lateral_nodes=40",
@@ -168,15 +169,20 @@ static void BM_CancelLatency(benchmark::State& state)
     for (auto _ : state) {
         std::atomic<bool> stop{false};
         std::chrono::steady_clock::time_point asked;
-        std::thread solve([&] { benchmark::DoNotOptimize(planner.run([&](double, const std::string&) { return !stop.load(); })); });
+        bool cancelled = false;
+        std::thread solve([&] { cancelled = planner.run([&](double, const std::string&) { return !stop.load(); }).cancelled; });
         std::this_thread::sleep_for(std::chrono::milliseconds(state.range(0)));
         asked = std::chrono::steady_clock::now();
         stop.store(true);
         solve.join();
+        if (!cancelled) {
+            state.SkipWithError("the solve ended before the cancel was asked: ask it earlier");
+            return;
+        }
         worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count());
     }
     state.counters["cancel_ms"] = worst_ms;
 }
-BENCHMARK(BM_CancelLatency)->Arg(300)->Arg(6000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_CancelLatency)->Arg(300)->Arg(3000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 BENCHMARK_MAIN();
