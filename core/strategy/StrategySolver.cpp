@@ -25,8 +25,8 @@ constexpr int kBucketRounds = 4;
 // A sea that changes in time: the first round's buckets. The first round
 // does little more than narrow the table to the times its lower search holds
 // each node at (closeGap), so it is coarse: on the 10-day benchmark at 80
-// stages × 20 a side, starting at 1 440 s took 58 s where 360 s took 71 s
-// (the same route and gap), and 93 s against 96 s at 640 stages × 5 a side.
+// stages × 20 a side, starting at 1 440 s took 74 s where 360 s took 82 s
+// (the same route; gaps 0.065 % and 0.066 %).
 constexpr double kTimeDependentBucket_s = 1440.0;
 // A sea that changes in time: the narrowed table of a round after the first
 // (closeGap) reads the sea every this many seconds over each window, not at

@@ -158,9 +158,9 @@ BENCHMARK(BM_Separate81)->Unit(benchmark::kMillisecond)->UseRealTime()->Iteratio
 
 // Cancel latency: the time from asking a solve to stop until it returns,
 // asked 300 ms into the documented largest grid's solve (its table is then
-// being built) and 3 s in (bound and search; the whole solve takes about
-// 4.5 s). The counter cancel_ms is the longest of the runs. A solve that
-// ends before the cancel is asked measures nothing, and fails the run.
+// being built) and 1.2 s in (preparing the passage and solving take about
+// 4.5 s together). The counter cancel_ms is the longest of the runs. A solve
+// that ends before the cancel is asked measures nothing, and fails the run.
 static void BM_CancelLatency(benchmark::State& state)
 {
     const Planner planner(paperVoyage({"strategies=[\"variable-rpm\"]", "grid.stages=400", "grid.lateral_nodes=40",
@@ -183,6 +183,6 @@ static void BM_CancelLatency(benchmark::State& state)
     }
     state.counters["cancel_ms"] = worst_ms;
 }
-BENCHMARK(BM_CancelLatency)->Arg(300)->Arg(3000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_CancelLatency)->Arg(300)->Arg(1200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 BENCHMARK_MAIN();
