@@ -87,7 +87,9 @@ struct BucketSearchResult {
     /// left later arrives no earlier: some label holds it at every node (a
     /// leg carries a span to one that holds every arrival from it, a label is
     /// dominated only by one whose span holds its own), unless a bound drops
-    /// it, and the bounds drop only paths that cannot come under prune_kg.
+    /// it, and the bounds drop only paths that cannot come under prune_kg
+    /// (where the bound's table holds: a leg costs no less between two of its
+    /// samples than at the cheaper).
     std::vector<double> windowFrom_s, windowTo_s;
 };
 
