@@ -155,9 +155,9 @@ BENCHMARK(BM_ForecastRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->Us
 
 // Cancel latency on the 10-day voyage: the time from asking the plan to stop
 // until it returns, asked 20 s and 50 s in (the whole plan takes about
-// 65 s, its bucket rounds most of it). The
-// counter cancel_ms is the longest of the runs. A plan that ends before the
-// cancel is asked measures nothing, and fails the run.
+// 80 s, its bucket rounds most of it). The counter cancel_ms is the longest
+// of the runs. A plan that ends before the cancel is asked measures nothing,
+// and fails the run.
 static void BM_ForecastCancelLatency(benchmark::State& state)
 {
     const Planner planner(forecastVoyage());
