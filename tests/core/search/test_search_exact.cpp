@@ -13,6 +13,8 @@
 #include <cmath>
 #include <functional>
 #include <initializer_list>
+#include <utility>
+#include <vector>
 
 using namespace passage::core;
 
@@ -70,27 +72,39 @@ std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 4
     return c;
 }
 
-// Every path and every rpm per leg: 5 stages, 5 nodes a side, 4 levels.
-// Each leg is costed at the time the ship starts it.
-double bruteForce(const ArcCosts& c, double T)
+/// Every path in time and every rpm per leg, each leg costed at the time the
+/// ship starts it, burning less than `below` (read at every step, so the
+/// caller may lower it as paths arrive): `arrived` gets each at the arrival,
+/// with the nodes of its way and the times it was at them, and its fuel.
+void forEachPath(const ArcCosts& c, double T, const double& below,
+                 const std::function<void(const std::vector<std::pair<int, double>>&, double)>& arrived)
 {
     const RouteGraph& g = c.graph();
-    double best = kInfinity;
+    std::vector<std::pair<int, double>> way;
     std::function<void(int, double, double)> go = [&](int v, double t, double f) {
-        if (t > T || f >= best)
+        if (t > T || f >= below)
             return;
+        way.emplace_back(v, t);
         if (v == g.target()) {
-            best = f;
-            return;
+            arrived(way, f);
+        } else {
+            for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
+                for (int o = 0; o < c.options(); ++o) {
+                    double dt = 0.0, df = 0.0;
+                    if (c.evaluate(e, o, t, dt, df))
+                        go(g.edge(e).to, t + dt, f + df);
+                }
         }
-        for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
-            for (int o = 0; o < c.options(); ++o) {
-                double dt = 0.0, df = 0.0;
-                if (c.evaluate(e, o, t, dt, df))
-                    go(g.edge(e).to, t + dt, f + df);
-            }
+        way.pop_back();
     };
     go(g.source(), 0.0, 0.0);
+}
+
+// Every path and every rpm per leg: 5 stages, 5 nodes a side, 4 levels.
+double bruteForce(const ArcCosts& c, double T)
+{
+    double best = kInfinity;
+    forEachPath(c, T, best, [&](const std::vector<std::pair<int, double>>&, double f) { best = f; });
     return best;
 }
 
@@ -369,28 +383,13 @@ void expectWindowsHoldEveryPathUnderThePrune(const EnvironmentPtr& env, double f
             ASSERT_EQ(lower.windowFrom_s.size(), static_cast<size_t>(g.nodeCount()));
             // Every path in time under the prune fuel, node by node.
             int paths = 0;
-            std::vector<std::pair<int, double>> way;
-            std::function<void(int, double, double)> go = [&](int v, double t, double f) {
-                if (t > T || f >= prune)
-                    return;
-                way.emplace_back(v, t);
-                if (v == g.target()) {
-                    ++paths;
-                    for (const auto& [node, at] : way) {
-                        EXPECT_GE(at, lower.windowFrom_s[static_cast<size_t>(node)] - 1e-6) << "node " << node;
-                        EXPECT_LE(at, lower.windowTo_s[static_cast<size_t>(node)] + 1e-6) << "node " << node;
-                    }
-                } else {
-                    for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
-                        for (int k = 0; k < c->costs->options(); ++k) {
-                            double dt = 0.0, df = 0.0;
-                            if (c->costs->evaluate(e, k, t, dt, df))
-                                go(g.edge(e).to, t + dt, f + df);
-                        }
+            forEachPath(*c->costs, T, prune, [&](const std::vector<std::pair<int, double>>& way, double) {
+                ++paths;
+                for (const auto& [node, at] : way) {
+                    EXPECT_GE(at, lower.windowFrom_s[static_cast<size_t>(node)] - 1e-6) << "node " << node;
+                    EXPECT_LE(at, lower.windowTo_s[static_cast<size_t>(node)] + 1e-6) << "node " << node;
                 }
-                way.pop_back();
-            };
-            go(g.source(), 0.0, 0.0);
+            });
             // Many ways to check, or at the hair only the optimum.
             EXPECT_GT(paths, margin > 0.01 ? 20 : 0);
             if (!lower.found)
