@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <list>
+#include <mutex>
 
 namespace passage::core {
 namespace {
@@ -117,6 +119,62 @@ double distance_nm(const LatLon& a, const LatLon& b)
     return geodesicInverse(a, b).distance_m / kMetresPerNauticalMile;
 }
 
+bool sameLine(const std::vector<LatLon>& a, const std::vector<LatLon>& b)
+{
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const LatLon& p, const LatLon& q) {
+               return p.lat_deg == q.lat_deg && p.lon_deg == q.lon_deg;
+           });
+}
+
+template <class T, class Same>
+bool sameList(const std::vector<T>& a, const std::vector<T>& b, Same same)
+{
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same);
+}
+
+/// The shipped land with the open canals cut and the closed areas added, for
+/// the last few edits asked. The window plans again on every change, and
+/// each edit re-indexes the whole 1:50m coast, which takes longer than a
+/// static solve of the paper case. An entry is found only by the exact
+/// inputs: the same shipped mask, the same canal lines and the same areas,
+/// vertex for vertex; the oldest of kEditsKept goes when another comes.
+LandMaskPtr editedLandFor(const LandMaskPtr& shipped, const std::vector<std::vector<LatLon>>& canals,
+                          const std::vector<LandPolygon>& closed)
+{
+    constexpr size_t kEditsKept = 8;
+    struct Edit {
+        LandMaskPtr shipped;
+        std::vector<std::vector<LatLon>> canals;
+        std::vector<LandPolygon> closed;
+        LandMaskPtr edited;
+    };
+    static std::mutex mutex;
+    static std::list<Edit> recent;
+    const auto matches = [&](const Edit& e) {
+        return e.shipped == shipped && sameList(e.canals, canals, sameLine) &&
+               sameList(e.closed, closed, [](const LandPolygon& p, const LandPolygon& q) {
+                   return sameList(p, q, sameLine);
+               });
+    };
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (const auto it = std::find_if(recent.begin(), recent.end(), matches); it != recent.end()) {
+            recent.splice(recent.begin(), recent, it);
+            return it->edited;
+        }
+    }
+    // Built outside the lock, so plans of other voyages in other threads go on.
+    auto edited = std::make_shared<const LandMask>(
+        editedLandMask(*shipped, canals, kCanalCutWidth_m, closed, shipped->sourceName()));
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = std::find_if(recent.begin(), recent.end(), matches); it != recent.end())
+        return it->edited;
+    recent.push_front({shipped, canals, closed, edited});
+    if (recent.size() > kEditsKept)
+        recent.pop_back();
+    return edited;
+}
+
 } // namespace
 
 VoyageSea prepareVoyageSea(const Voyage& v, const LandMaskPtr& shippedLand)
@@ -137,8 +195,7 @@ VoyageSea prepareVoyageSea(const Voyage& v, const LandMaskPtr& shippedLand)
         closed.push_back(p);
     if (!closed.empty())
         sea.closures = std::make_shared<const LandMask>(closed, "closed areas");
-    sea.land = std::make_shared<const LandMask>(
-        editedLandMask(*shippedLand, openCanals, kCanalCutWidth_m, closed, shippedLand->sourceName()));
+    sea.land = editedLandFor(shippedLand, openCanals, closed);
     sea.shippedLand = shippedLand;
     sea.canalLinks = canalLinks(passages);
     return sea;

@@ -1,9 +1,13 @@
 // Land on by default: routes keep to the sea, checked against the polygons
 // themselves; the paper's corridor stays open; hard sea limits bind.
+#include "support/SyntheticForecast.h"
+
 #include "geo/Geodesy.h"
 #include "land/LandMask.h"
+#include "plan/BaseRoute.h"
 #include "plan/PlanJson.h"
 #include "plan/Planner.h"
+#include "seaway/SeaPassages.h"
 #include "util/Error.h"
 #include "voyage/Voyage.h"
 
@@ -12,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <regex>
 
 using namespace passage::core;
@@ -328,4 +333,71 @@ TEST(ForecastRouting, BeaufortLimitSaysWhereItBindsAcross180)
     EXPECT_DOUBLE_EQ(l.at("longitude_deg")[1].get<double>(), r.eastLon_deg);
     EXPECT_DOUBLE_EQ(l.at("latitude_deg")[0].get<double>(), r.southLat_deg);
     EXPECT_TRUE(l.at("hours_after_departure").is_null());
+}
+
+// The sea of each voyage is its own, though the planner keeps the last few
+// edited coasts: plans one after another in one process, as the window makes
+// them, each see their own canals and their own closed areas, even when only
+// a closed-area file's contents changed on disk.
+TEST(ForecastRouting, EachVoyageInOneProcessGetsItsOwnCanalsAndClosedAreas)
+{
+    const auto shipped = std::make_shared<const LandMask>(LandMask::load(defaultLandPath()));
+
+    // A point of the Panama canal's line that the 1:50m coast has as land
+    // (the isthmus): cut open only while the canal is open.
+    const auto& canals = SeaPassages::shipped().canals();
+    const auto panama = std::find_if(canals.begin(), canals.end(), [](const Canal& c) { return c.id == "panama"; });
+    ASSERT_NE(panama, canals.end());
+    const auto inCut = std::find_if(panama->path.begin(), panama->path.end(),
+                                    [&](const LatLon& p) { return shipped->isLand(p); });
+    ASSERT_NE(inCut, panama->path.end()) << "no point of the canal's line lies on the shipped land";
+    nlohmann::json colon = {{"departure", {{"port", "PAONX"}}}, {"arrival", {{"port", "PABLB"}}},
+                            {"time_limit_h", 1000.0}, {"environment", {{"source", "calm"}}}};
+    const Voyage open = voyageFromJson(colon, "open");
+    colon["sea_route"] = {{"closed", {"panama"}}};
+    const Voyage closed = voyageFromJson(colon, "closed");
+    // Closed first: an open canal after it must not inherit the uncut coast.
+    for (const Voyage* v : {&closed, &open, &closed, &open}) {
+        const VoyageSea sea = prepareVoyageSea(*v, shipped);
+        SCOPED_TRACE(v == &closed ? "panama closed" : "panama open");
+        EXPECT_EQ(sea.land->isLand(*inCut), v == &closed);
+        EXPECT_EQ(sea.closedCanals.count("panama"), v == &closed ? 1U : 0U);
+    }
+
+    // One closed-area file, rewritten between plans: a 1° box on the gale
+    // voyage's great circle, then one 10° south of it, then the first again.
+    const std::string dir = passage::test::scratchDirectory("land_routes_closed_area_rewritten");
+    const std::string file = dir + "/area.geojson";
+    const auto writeBox = [&](double south, double west) {
+        const nlohmann::json ring = {{west, south}, {west + 1.0, south}, {west + 1.0, south + 1.0}, {west, south + 1.0},
+                                     {west, south}};
+        const nlohmann::json box = {
+            {"type", "FeatureCollection"},
+            {"features", {{{"type", "Feature"}, {"properties", nlohmann::json::object()},
+                           {"geometry", {{"type", "Polygon"}, {"coordinates", {ring}}}}}}}};
+        std::ofstream(file, std::ios::trunc) << box.dump();
+    };
+    const nlohmann::json atSea = {{"departure", {{"name", "west"}, {"lat", 30.0}, {"lon", -160.0}}},
+                                  {"arrival", {{"name", "east"}, {"lat", 30.0}, {"lon", -150.0}}},
+                                  {"time_limit_h", 40.0},
+                                  {"environment", {{"source", "calm"}}},
+                                  {"sea_route", {{"closed_areas", {file}}}}};
+    const LatLon onTheWay{30.0, -155.0}, southOfIt{20.5, -155.0};
+    for (const bool onGreatCircle : {true, false, true}) {
+        writeBox(onGreatCircle ? 29.5 : 20.0, -155.5);
+        const Voyage v = voyageFromJson(atSea, "area");
+        const VoyageSea sea = prepareVoyageSea(v, shipped);
+        EXPECT_EQ(sea.land->isLand(onTheWay), onGreatCircle);
+        EXPECT_EQ(sea.land->isLand(southOfIt), !onGreatCircle);
+        const BaseRoute base = planBaseRoute(v, sea);
+        EXPECT_EQ(base.isGreatCircle, !onGreatCircle);
+        // 10° of longitude at 30N is 519.4 nm on a sphere of 1 nm a minute;
+        // round the box (±30 nm of the line) it is longer.
+        const double greatCircle_nm = geodesicInverse({30.0, -160.0}, {30.0, -150.0}).distance_m / 1852.0;
+        EXPECT_NEAR(greatCircle_nm, 519.4, 1.5);
+        if (onGreatCircle)
+            EXPECT_GT(base.distance_nm, greatCircle_nm + 2.0);
+        else
+            EXPECT_NEAR(base.distance_nm, greatCircle_nm, 1e-6);
+    }
 }
