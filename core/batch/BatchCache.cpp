@@ -4,6 +4,8 @@
 #include "plan/PlanJson.h"
 #include "util/Error.h"
 
+#include <algorithm>
+
 namespace passage::core {
 namespace {
 
@@ -77,12 +79,17 @@ EnvironmentPtr BatchCache::environmentFor(const Voyage& voyage)
     options.departureTime_utc.reset(); // read once for every departure
     const std::string key = forecastKey(options);
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = forecasts_.find(key);
-    if (it == forecasts_.end()) {
-        it = forecasts_.emplace(key, std::make_shared<const GriddedEnvironment>(options)).first;
+    auto it = std::find_if(forecasts_.begin(), forecasts_.end(), [&](const auto& f) { return f.first == key; });
+    if (it != forecasts_.end()) {
+        forecasts_.splice(forecasts_.begin(), forecasts_, it);
+    } else {
+        forecasts_.emplace_front(key, std::make_shared<const GriddedEnvironment>(options));
         ++forecastReads_;
+        if (forecasts_.size() > kMaxForecasts)
+            forecasts_.pop_back();
     }
-    return departure ? environmentAtDeparture(it->second, *departure) : it->second;
+    const EnvironmentPtr& read = forecasts_.front().second;
+    return departure ? environmentAtDeparture(read, *departure) : read;
 }
 
 PreparedPassagePtr BatchCache::passageFor(const Voyage& voyage, const ProgressCallback& progress)

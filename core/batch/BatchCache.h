@@ -10,21 +10,24 @@
 #include <cstddef>
 #include <functional>
 #include <list>
-#include <map>
 #include <mutex>
 #include <string>
+#include <utility>
 
 namespace passage::core {
 
 /// Runs the jobs of a batch in one process, keeping what later jobs can use:
 ///
 /// - forecasts: a voyage's forecast files are read (GriddedEnvironment) once
-///   per process for every job that names the same files with the same
-///   reading settings (variables, bn_from, beaufort_scale, outside_forecast),
-///   keyed by the resolved file paths; each job sees the fields from its own
-///   departure (Environment::atDeparture) without reading them again. The
-///   cached environment is always read without a departure and then seen
-///   from the job's, so a job's sea does not depend on which job read it.
+///   for every job that names the same files with the same reading settings
+///   (variables, bn_from, beaufort_scale, outside_forecast), keyed by the
+///   resolved file paths; each job sees the fields from its own departure
+///   (Environment::atDeparture) without reading them again. The cached
+///   environment is always read without a departure and then seen from the
+///   job's, so a job's sea does not depend on which job read it. The last
+///   kMaxForecasts distinct forecasts are kept, since each holds its
+///   fields in memory and a batch over a season may name hundreds; one used
+///   again after that is read again.
 /// - prepared passages: a job whose voyage differs from an earlier one at
 ///   most in departure time, time limit and strategies reuses its grid and
 ///   graphs (PreparedPassage::reuseOrPrepare / withDepartureTime). The last
@@ -36,6 +39,7 @@ namespace passage::core {
 class BatchCache {
 public:
     static constexpr std::size_t kMaxPassages = 8;
+    static constexpr std::size_t kMaxForecasts = 4;
 
     /// The job's result line:
     ///   {"id", "status": "ok", "plan": planToJson(plan)} when every strategy found a route,
@@ -55,7 +59,7 @@ public:
 
     /// How many times forecast files were read (GriddedEnvironment built)
     /// since this cache was made: one per distinct forecast, however many
-    /// jobs used it.
+    /// jobs used it while it was among the last kMaxForecasts used.
     int forecastReads() const;
     /// How many passages were prepared anew (grid and graphs built).
     int passagesPrepared() const;
@@ -65,7 +69,8 @@ private:
     PreparedPassagePtr passageFor(const Voyage& voyage, const ProgressCallback& progress);
 
     mutable std::mutex mutex_;
-    std::map<std::string, EnvironmentPtr> forecasts_; ///< by forecastKey()
+    /// (forecastKey(), the forecast read), most recently used first.
+    std::list<std::pair<std::string, EnvironmentPtr>> forecasts_;
     std::list<PreparedPassagePtr> passages_;          ///< most recently used first
     int forecastReads_ = 0;
     int passagesPrepared_ = 0;

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 using namespace passage;
 using passage::test::batchScratch;
@@ -147,4 +149,41 @@ TEST(BatchCache, AJobStoppedByItsCallerIsCancelled)
         cache.run(job("c", coarseForecastVoyage(shippedForecast(kGfsFile)), ""), [] { return false; });
     EXPECT_EQ(line, nlohmann::json({{"id", "c"}, {"status", "cancelled"}}));
     EXPECT_EQ(cache.run(job("c", coarseForecastVoyage(shippedForecast(kGfsFile)), ""))["status"], "ok");
+}
+
+TEST(BatchCache, OnlyTheLastFourForecastsAreKept)
+{
+    // Five forecasts (the GFS file under five names: five reads), then the
+    // first and the last again on another grid, so that no kept passage
+    // answers the job and the forecast itself is looked up.
+    const std::string dir = batchScratch("last_four_forecasts");
+    const std::string gfs = copyGfs(dir);
+    std::vector<std::string> names;
+    for (int i = 0; i < 5; ++i) {
+        names.push_back("forecast" + std::to_string(i) + ".grib2");
+        std::filesystem::copy_file(dir + "/" + gfs, dir + "/" + names.back());
+    }
+    core::BatchCache cache;
+    std::vector<std::string> firstLines;
+    for (const std::string& name : names) {
+        const nlohmann::json line = cache.run(job(name, coarseForecastVoyage(name), dir));
+        ASSERT_EQ(line["status"], "ok") << line.dump();
+        firstLines.push_back(core::resultLineText(line));
+    }
+    ASSERT_EQ(cache.forecastReads(), 5);
+    const auto onAnotherGrid = [](nlohmann::json v) {
+        v["grid"]["lateral_nodes"] = 2;
+        return v;
+    };
+    // The last one is kept: no read.
+    ASSERT_EQ(cache.run(job("e2", onAnotherGrid(coarseForecastVoyage(names[4])), dir))["status"], "ok");
+    EXPECT_EQ(cache.forecastReads(), 5);
+    // The first is not (four came after it): it is read again.
+    ASSERT_EQ(cache.run(job("a2", onAnotherGrid(coarseForecastVoyage(names[0])), dir))["status"], "ok");
+    EXPECT_EQ(cache.forecastReads(), 6);
+    // The file is gone: a job that needed it read again would fail, one
+    // answered by its kept passage does not.
+    std::filesystem::remove(dir + "/" + names[0]);
+    EXPECT_EQ(core::resultLineText(cache.run(job(names[0], coarseForecastVoyage(names[0]), dir))), firstLines[0]);
+    EXPECT_EQ(cache.forecastReads(), 6);
 }
