@@ -364,8 +364,9 @@ TEST(ForecastRouting, EachVoyageInOneProcessGetsItsOwnCanalsAndClosedAreas)
         EXPECT_EQ(sea.closedCanals.count("panama"), v == &closed ? 1U : 0U);
     }
 
-    // One closed-area file, rewritten between plans: a 1° box on the gale
-    // voyage's great circle, then one 10° south of it, then the first again.
+    // One closed-area file, rewritten between plans: a 1° box on the great
+    // circle from 30N 160W to 30N 150W, then one 9° south of it, then the
+    // first again.
     const std::string dir = passage::test::scratchDirectory("land_routes_closed_area_rewritten");
     const std::string file = dir + "/area.geojson";
     const auto writeBox = [&](double south, double west) {
