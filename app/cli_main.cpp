@@ -2,6 +2,7 @@
 // calls passage_core; all the work is in the library.
 #include "cli/Commands.h"
 
+#include "util/Allocator.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 #include "util/JsonInput.h"
@@ -51,6 +52,7 @@ void printUsage(std::ostream& out)
 int main(int argc, char** argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
+    core::keepFreedMemoryForReuse();
     core::removeTemporaryFilesOnSignals();
     try {
         // Any argument can reach the plan's JSON, which is UTF-8 only: a

@@ -5,6 +5,8 @@
 #include "window/MainWindow.h"
 #include "window/Screenshot.h"
 
+#include "util/Allocator.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 
@@ -14,6 +16,7 @@
 
 int main(int argc, char** argv)
 {
+    passage::core::keepFreedMemoryForReuse();
     // A screenshot needs no display: choose the offscreen platform unless
     // the caller picked one.
     for (int i = 1; i < argc; ++i)
