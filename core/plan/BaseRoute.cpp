@@ -119,17 +119,16 @@ double distance_nm(const LatLon& a, const LatLon& b)
     return geodesicInverse(a, b).distance_m / kMetresPerNauticalMile;
 }
 
-bool sameLine(const std::vector<LatLon>& a, const std::vector<LatLon>& b)
-{
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const LatLon& p, const LatLon& q) {
-               return p.lat_deg == q.lat_deg && p.lon_deg == q.lon_deg;
-           });
-}
-
 template <class T, class Same>
 bool sameList(const std::vector<T>& a, const std::vector<T>& b, Same same)
 {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same);
+}
+
+/// Vertex for vertex, exactly (samePlace() allows for rounding; a cache key must not).
+bool sameLine(const std::vector<LatLon>& a, const std::vector<LatLon>& b)
+{
+    return sameList(a, b, [](const LatLon& p, const LatLon& q) { return p.lat_deg == q.lat_deg && p.lon_deg == q.lon_deg; });
 }
 
 /// The shipped land with the open canals cut and the closed areas added, for

@@ -11,12 +11,13 @@ namespace passage::core {
 /// kernel, and the next one of that size comes back as fresh pages that the
 /// kernel zeroes one fault at a time. The bucket search's slot arrays are
 /// about a megabyte a node, and the fuel–ETA curve runs a few hundred
-/// searches, so the paper case's curve made some 600 000 page faults and took
-/// 4.4–6.7 s, against 1.1 s with the freed blocks kept (18 000 faults, the
-/// same 105–112 MB peak).
+/// searches, so `passage-cli plan --eta-curve 200:280:1` on the paper case
+/// made 380 000–635 000 page faults and took 4.2–6.7 s, against 1.1 s with
+/// the freed blocks kept (18 000 faults; 112 MB peak instead of 105 MB).
 ///
-/// Blocks up to 64 MB are taken from the heap and a free heap top is kept
-/// up to 256 MB. No effect on other C libraries.
+/// Blocks up to 32 MB (glibc's largest mmap threshold) are taken from the
+/// heap, and a free heap top is kept up to 256 MB. No effect on other C
+/// libraries.
 void keepFreedMemoryForReuse();
 
 } // namespace passage::core
