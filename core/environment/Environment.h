@@ -34,6 +34,42 @@ struct Conditions {
     double currentNorth_mps = 0.0;
 };
 
+/// What the sea can do at one place over a span of times: the least and the
+/// most of each thing a leg's physics reads, holding at every time of the
+/// span, not only at samples of it (Environment::rangeOver). Bounds on what
+/// a leg costs when left at any time of a span are built from these.
+struct SeaRange {
+    /// False when no time of the span has data there (land, ice, outside the
+    /// valid times): the place cannot be sailed then.
+    bool data = true;
+    /// The Beaufort numbers met, and whether each is a whole WMO band.
+    double beaufortLeast = 0.0, beaufortMost = 0.0;
+    bool wholeBeaufort = false;
+    /// The bearings the weather comes from: the arc clockwise from
+    /// `fromStart_deg` over `fromWidth_deg` (360: any). NaN start when the
+    /// data give no direction at some time of the span (a head sea then).
+    double fromStart_deg = kNaN, fromWidth_deg = 0.0;
+    /// The significant wave heights met; NaN least when some time of the
+    /// span has none (which breaks no limit).
+    double waveHeightLeast = kNaN;
+    /// The box the current's east and north parts lie in (a missing current
+    /// is still water, as LegModel reads it).
+    double currentEastLeast = 0.0, currentEastMost = 0.0;
+    double currentNorthLeast = 0.0, currentNorthMost = 0.0;
+
+    /// The range of one time: those conditions alone.
+    static SeaRange of(const Conditions& c);
+    /// No time with data.
+    static SeaRange none();
+    /// Widened to hold another span's range too (one without data adds nothing).
+    void add(const SeaRange& other);
+};
+
+/// The shorter arc of bearings from `a_deg` to `b_deg`, as (start, width);
+/// the whole circle when they are opposite. What a direction interpolated
+/// as a vector sweeps between two steps.
+void shorterArc(double a_deg, double b_deg, double& start_deg, double& width_deg);
+
 /// Provenance of one data file feeding an environment.
 struct DataSource {
     std::string path;
@@ -103,6 +139,20 @@ public:
     {
         for (int i = 0; i < count; ++i)
             out[i] = at(position, times_s[i]);
+    }
+    /// What the sea can do at `position` over every time in [from_s, to_s]
+    /// (to_s may be +infinity): a range that holds at every time, so that a
+    /// bound built on it needs no sampling. Only a field that changes in time
+    /// must give it; the default is the one time's conditions and throws
+    /// std::logic_error for a field that changes in time.
+    virtual SeaRange rangeOver(const LatLon& position, double from_s, double to_s) const;
+    /// rangeOver(position, from_s[i], to_s[i]) into out[i]: one place over
+    /// many spans (the rpm levels of a leg reach a piece each over its own).
+    virtual void rangesOver(const LatLon& position, const double* from_s, const double* to_s, int count,
+                            SeaRange* out) const
+    {
+        for (int i = 0; i < count; ++i)
+            out[i] = rangeOver(position, from_s[i], to_s[i]);
     }
     /// True when `at` depends on time_s.
     virtual bool timeDependent() const { return false; }

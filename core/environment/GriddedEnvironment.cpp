@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -26,6 +27,8 @@ struct GriddedEnvironment::Loaded {
 };
 
 namespace {
+
+constexpr double kInfinityTime = std::numeric_limits<double>::infinity();
 
 std::size_t roleIndex(ForecastRole role) { return static_cast<std::size_t>(role); }
 
@@ -473,6 +476,199 @@ void GriddedEnvironment::atTimes(const LatLon& position, const double* times_s, 
     const auto value = [&](size_t role, double t) { return sample(*byRole_[role], *readers[role], t); };
     for (int i = 0; i < count; ++i)
         out[i] = conditionsFrom(value, static_cast<double>(departure_utc_) + times_s[i]);
+}
+
+namespace {
+
+/// The bearing a vector (east, north) points to, [0, 360).
+double bearingOf(double east, double north)
+{
+    const double b = normaliseBearing(std::atan2(east, north) * kRadToDeg);
+    return b >= 360.0 ? 0.0 : b;
+}
+
+/// What a wind moving over a span of times does there: its least and most
+/// speed and the bearings it blows from. `straight`: it moves along the
+/// segment from (u0, v0) to (u1, v1); otherwise each part moves monotonically
+/// within its range, so within the box of the two.
+struct WindSpan {
+    double least = 0.0, most = 0.0, fromStart = 0.0, fromWidth = 360.0;
+};
+WindSpan windOver(double u0, double v0, double u1, double v1, bool straight)
+{
+    WindSpan w;
+    w.most = std::max(std::sqrt(u0 * u0 + v0 * v0), std::sqrt(u1 * u1 + v1 * v1));
+    if (straight) {
+        const double du = u1 - u0, dv = v1 - v0, len2 = du * du + dv * dv;
+        const double s = len2 > 0.0 ? std::clamp(-(u0 * du + v0 * dv) / len2, 0.0, 1.0) : 0.0;
+        const double u = u0 + s * du, v = v0 + s * dv;
+        w.least = std::sqrt(u * u + v * v);
+        if (w.least > 0.0)
+            shorterArc(bearingOf(-u0, -v0), bearingOf(-u1, -v1), w.fromStart, w.fromWidth);
+        return w;
+    }
+    const double uLo = std::min(u0, u1), uHi = std::max(u0, u1), vLo = std::min(v0, v1), vHi = std::max(v0, v1);
+    const double du = uLo > 0.0 ? uLo : (uHi < 0.0 ? -uHi : 0.0);
+    const double dv = vLo > 0.0 ? vLo : (vHi < 0.0 ? -vHi : 0.0);
+    w.least = std::sqrt(du * du + dv * dv);
+    w.most = std::max({std::hypot(uLo, vLo), std::hypot(uLo, vHi), std::hypot(uHi, vLo), std::hypot(uHi, vHi)});
+    if (w.least > 0.0) {
+        // The box does not hold the origin, so its corners lie within half
+        // a turn of its centre's bearing.
+        const double centre = bearingOf(-0.5 * (uLo + uHi), -0.5 * (vLo + vHi));
+        double lo = 0.0, hi = 0.0;
+        for (double u : {uLo, uHi})
+            for (double v : {vLo, vHi}) {
+                const double off = longitudeDifference(centre, bearingOf(-u, -v));
+                lo = std::min(lo, off);
+                hi = std::max(hi, off);
+            }
+        w.fromStart = normaliseBearing(centre + lo);
+        w.fromWidth = hi - lo;
+    }
+    return w;
+}
+
+} // namespace
+
+SeaRange GriddedEnvironment::rangeOver(const LatLon& position, double from_s, double to_s) const
+{
+    SeaRange r;
+    rangesOver(position, &from_s, &to_s, 1, &r);
+    return r;
+}
+
+void GriddedEnvironment::rangesOver(const LatLon& position, const double* from_s, const double* to_s, int count,
+                                    SeaRange* out) const
+{
+    std::optional<GriddedField::PlaceReader> readers[kForecastRoleCount];
+    // The fields the physics reads, and where their steps split a span.
+    std::vector<const Loaded*> used;
+    for (size_t role = 0; role < kForecastRoleCount; ++role) {
+        if (!byRole_[role] || role == roleIndex(ForecastRole::WavePeriod))
+            continue;
+        readers[role].emplace(byRole_[role]->field, position);
+        used.push_back(byRole_[role]);
+    }
+    double firstValid = kInfinityTime, lastValid = -kInfinityTime;
+    // The fields' steps, each list once (u and v of one file share theirs).
+    const std::vector<UtcSeconds>* stepLists[kForecastRoleCount];
+    int lists = 0;
+    for (const Loaded* l : used) {
+        const std::vector<UtcSeconds>& times = l->field.validTimes();
+        if (times.size() < 2)
+            continue;
+        firstValid = std::min(firstValid, static_cast<double>(times.front()));
+        lastValid = std::max(lastValid, static_cast<double>(times.back()));
+        if (std::none_of(stepLists, stepLists + lists, [&](const auto* t) { return *t == times; }))
+            stepLists[lists++] = &times;
+    }
+    // A part of a span (between two cuts) read at its ends, `middle` inside
+    // it: a field outside its valid times there (OutsideForecast::Error) has
+    // no value in the part, but for the instant at its end, which the next
+    // part holds.
+    double middle = 0.0;
+    const auto value = [&](size_t role, double t) {
+        const GriddedField& f = byRole_[role]->field;
+        if (outsideForecast_ == OutsideForecast::Error && !f.coversTime(middle))
+            return kNaN;
+        return sample(*byRole_[role], *readers[role], t);
+    };
+    const bool wind = bnSource_ == BeaufortSource::Wind, waves = bnSource_ == BeaufortSource::Waves;
+    const bool band = scale_ == BeaufortScale::Band;
+    const bool currents = byRole_[4] && byRole_[5];
+    thread_local std::vector<double> cuts;
+    for (int i = 0; i < count; ++i) {
+        double a = static_cast<double>(departure_utc_) + from_s[i];
+        double b = static_cast<double>(departure_utc_) + to_s[i];
+        // Beyond every valid time each field is missing (Error) or held at
+        // its last (Hold): the hour past the last stands for all that.
+        if (firstValid <= lastValid) {
+            b = std::min(b, lastValid + 3600.0);
+            a = std::min(a, b);
+        }
+        cuts.assign({a});
+        for (int j = 0; j < lists; ++j) {
+            const std::vector<UtcSeconds>& times = *stepLists[j];
+            for (auto it = std::upper_bound(times.begin(), times.end(), a,
+                                            [](double t, UtcSeconds v) { return t < static_cast<double>(v); });
+                 it != times.end() && static_cast<double>(*it) < b; ++it)
+                cuts.push_back(static_cast<double>(*it));
+        }
+        cuts.push_back(b);
+        if (lists > 1) {
+            std::sort(cuts.begin(), cuts.end());
+            cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+        } else if (cuts.size() == 2 && cuts[1] == cuts[0]) {
+            cuts.pop_back();
+        }
+        SeaRange range = SeaRange::none();
+        for (size_t k = 0; k + 1 < cuts.size() || k == 0; ++k) {
+            const double p = cuts[k], q = k + 1 < cuts.size() ? cuts[k + 1] : cuts[k];
+            middle = 0.5 * (p + q);
+            // Each value is monotone between two steps, so its ends bound it;
+            // one missing at an end only means data for part of the span,
+            // whose values the ends do not bound.
+            SeaRange part;
+            part.wholeBeaufort = band || bnSource_ == BeaufortSource::None;
+            if (wind) {
+                const double u0 = value(0, p), v0 = value(1, p), u1 = value(0, q), v1 = value(1, q);
+                const bool missing0 = std::isnan(u0) || std::isnan(v0), missing1 = std::isnan(u1) || std::isnan(v1);
+                if (missing0 && missing1)
+                    continue;
+                WindSpan w;
+                if (missing0 || missing1) {
+                    w.least = 0.0;
+                    w.most = kInfinityTime;
+                } else {
+                    w = windOver(u0, v0, u1, v1, readers[0]->linearWithin(p, q) && readers[1]->linearWithin(p, q));
+                }
+                part.beaufortLeast = band ? beaufortBandFromWindSpeed(w.least) : beaufortFromWindSpeed(w.least);
+                part.beaufortMost = band ? beaufortBandFromWindSpeed(w.most) : beaufortFromWindSpeed(w.most);
+                part.fromStart_deg = w.fromStart;
+                part.fromWidth_deg = w.fromWidth;
+            } else if (waves) {
+                const double h0 = value(2, p), h1 = value(2, q);
+                if (std::isnan(h0) && std::isnan(h1))
+                    continue;
+                const double lo = std::isnan(h0) || std::isnan(h1) ? 0.0 : std::min(h0, h1);
+                const double hi = std::isnan(h0) || std::isnan(h1) ? kInfinityTime : std::max(h0, h1);
+                part.beaufortLeast = band ? beaufortBandFromWaveHeight(lo) : beaufortFromWaveHeight(lo);
+                part.beaufortMost = band ? beaufortBandFromWaveHeight(hi) : beaufortFromWaveHeight(hi);
+                part.fromStart_deg = kNaN;
+                if (byRole_[3]) {
+                    const double d0 = value(3, p), d1 = value(3, q);
+                    if (std::isnan(d0) != std::isnan(d1)) {
+                        part.fromStart_deg = 0.0;
+                        part.fromWidth_deg = 360.0;
+                    } else if (!std::isnan(d0)) {
+                        shorterArc(d0, d1, part.fromStart_deg, part.fromWidth_deg);
+                    }
+                }
+            } else {
+                part.beaufortLeast = part.beaufortMost = 0.0;
+            }
+            if (byRole_[2]) {
+                const double h0 = value(2, p), h1 = value(2, q);
+                part.waveHeightLeast = std::isnan(h0) || std::isnan(h1) ? kNaN : std::min(h0, h1);
+            }
+            if (currents) {
+                double e[2] = {value(4, p), value(4, q)}, n[2] = {value(5, p), value(5, q)};
+                const bool partly = std::isnan(e[0]) != std::isnan(e[1]) || std::isnan(n[0]) != std::isnan(n[1]);
+                for (double* x : {e, n})
+                    for (int j = 0; j < 2; ++j)
+                        x[j] = std::isnan(x[j]) ? 0.0 : x[j]; // still water, as LegModel reads a missing current
+                part.currentEastLeast = partly ? -kInfinityTime : std::min(e[0], e[1]);
+                part.currentEastMost = partly ? kInfinityTime : std::max(e[0], e[1]);
+                part.currentNorthLeast = partly ? -kInfinityTime : std::min(n[0], n[1]);
+                part.currentNorthMost = partly ? kInfinityTime : std::max(n[0], n[1]);
+            }
+            range.add(part);
+            if (k + 1 >= cuts.size())
+                break;
+        }
+        out[i] = range;
+    }
 }
 
 bool GriddedEnvironment::timeDependent() const

@@ -112,6 +112,15 @@ public:
 
     Conditions at(const LatLon& position, double time_s) const override;
     void atTimes(const LatLon& position, const double* times_s, int count, Conditions* out) const override;
+    /// Over a span: the span is cut at every field's valid times, and each
+    /// part read at its two ends. Between two steps a value is a ratio of
+    /// two sums linear in time, so monotone, and the ends bound it; a wind
+    /// whose parts are both linear there moves along a straight segment,
+    /// whose least speed (which may be a calm between two winds) is its
+    /// distance from zero.
+    SeaRange rangeOver(const LatLon& position, double from_s, double to_s) const override;
+    void rangesOver(const LatLon& position, const double* from_s, const double* to_s, int count,
+                    SeaRange* out) const override;
     bool timeDependent() const override;
     std::string describe() const override;
     std::vector<DataSource> sources() const override;

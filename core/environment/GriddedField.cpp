@@ -156,21 +156,20 @@ const GriddedField::PlaceReader::StepSums& GriddedField::PlaceReader::sumsAt(std
     return s;
 }
 
-double GriddedField::PlaceReader::at(double time_s)
+void GriddedField::PlaceReader::stepsAround(double time_s, std::size_t& step0, std::size_t& step1, double& timeWeight1)
 {
-    if (!covered_ || !field_->coversTime(time_s))
-        return kNaN;
-    // Time: the two steps around time_s and their weights.
     const std::vector<UtcSeconds>& times = field_->validTimes_;
-    std::size_t step0 = 0, step1 = 0;
-    double timeWeight1 = 0.0;
+    step0 = step1 = 0;
+    timeWeight1 = 0.0;
     if (times.size() > 1) {
         // The first step after time_s: the last call's, while time_s is
         // still between it and the step before (the levels of a leg reach a
         // piece within minutes of each other), else a binary search.
         std::size_t upper = lastUpper_;
+        // (A time on the later step itself may keep the pair: it reads that
+        // step alone either way.)
         if (!(upper > 0 && upper < times.size() && static_cast<double>(times[upper - 1]) <= time_s &&
-              time_s < static_cast<double>(times[upper]))) {
+              time_s <= static_cast<double>(times[upper]))) {
             upper = static_cast<std::size_t>(
                 std::upper_bound(times.begin(), times.end(), time_s,
                                  [](double t, UtcSeconds v) { return t < static_cast<double>(v); }) -
@@ -183,6 +182,28 @@ double GriddedField::PlaceReader::at(double time_s)
         const double t1 = static_cast<double>(times[step1]);
         timeWeight1 = t1 > t0 ? std::clamp((time_s - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
     }
+}
+
+bool GriddedField::PlaceReader::linearWithin(double from_s, double to_s)
+{
+    const double middle = 0.5 * (from_s + to_s);
+    if (!covered_ || !field_->coversTime(middle))
+        return false;
+    std::size_t step0 = 0, step1 = 0;
+    double weight1 = 0.0;
+    stepsAround(middle, step0, step1, weight1);
+    const double w0 = sumsAt(step0).weight;
+    return w0 >= 0.5 && sumsAt(step1).weight == w0;
+}
+
+double GriddedField::PlaceReader::at(double time_s)
+{
+    if (!covered_ || !field_->coversTime(time_s))
+        return kNaN;
+    // Time: the two steps around time_s and their weights.
+    std::size_t step0 = 0, step1 = 0;
+    double timeWeight1 = 0.0;
+    stepsAround(time_s, step0, step1, timeWeight1);
     const std::size_t steps[2] = {step0, step1};
     const double stepWeights[2] = {1.0 - timeWeight1, timeWeight1};
 

@@ -67,8 +67,16 @@ public:
     public:
         PlaceReader(const GriddedField& field, const LatLon& position);
         double at(double time_s);
+        /// Whether the value moves linearly in time over a span that holds no
+        /// valid time inside it: the same cells are present at the steps
+        /// either side, carrying at least half the weight. Otherwise it is
+        /// still monotone there (a ratio of two linear sums), but a pair of
+        /// fields need not trace a straight line.
+        bool linearWithin(double from_s, double to_s);
 
     private:
+        /// The steps either side of a time and the later one's weight.
+        void stepsAround(double time_s, std::size_t& step0, std::size_t& step1, double& weight1);
         /// One step's bilinear sums over the present cells.
         struct StepSums {
             std::size_t step = 0;

@@ -106,6 +106,7 @@ LegGeometry makeLegGeometry(const LatLon& from, const LatLon& to, const SeaSampl
 LegModel::LegModel(const LegModelSettings& v, EnvironmentPtr environment)
     : ship_(v.ship),
       loss_{v.speedLoss.cformK, v.speedLoss.clipGain},
+      lossRange_(v.ship.displacement_m3, v.speedLoss.cformK),
       environment_(std::move(environment)),
       direction_(v.speedLoss.weatherDirection),
       currentModel_(v.currentModel),
@@ -183,6 +184,280 @@ LegModel::Piece LegModel::pieceAtRps(const LegSample& s, const Conditions& c, do
     p.power_W = ship_.propellerPower_W(rps, p.stw_mps);
     p.feasible = p.power_W > 0.0;
     return p;
+}
+
+void LegModel::angleRange(double course_deg, const SeaRange& r, double& least, double& most) const
+{
+    if (direction_ != WeatherDirection::Data || std::isnan(r.fromStart_deg)) {
+        least = most = weatherAngle(course_deg, Conditions{}); // a set direction, or a head sea
+        return;
+    }
+    if (r.fromWidth_deg >= 360.0) {
+        least = 0.0;
+        most = 180.0;
+        return;
+    }
+    // The bearings relative to the course, d0 … d1; the angle is |d| folded
+    // into [0, 180].
+    const double d0 = longitudeDifference(course_deg, r.fromStart_deg), d1 = d0 + r.fromWidth_deg;
+    const double a0 = std::fabs(d0), a1 = std::fabs(longitudeDifference(course_deg, r.fromStart_deg + r.fromWidth_deg));
+    least = std::min(a0, a1);
+    most = std::max(a0, a1);
+    if ((d0 <= 0.0 && d1 >= 0.0) || d1 >= 360.0)
+        least = 0.0; // passes dead ahead
+    if (d0 <= 180.0 && d1 >= 180.0)
+        most = 180.0; // passes dead astern
+}
+
+void LegModel::currentParts(const LegSample& s, const SeaRange& r, double& alongLeast, double& alongMost,
+                            double& acrossLeast, double& acrossMost)
+{
+    if (!std::isfinite(r.currentEastLeast) || !std::isfinite(r.currentEastMost) || !std::isfinite(r.currentNorthLeast) ||
+        !std::isfinite(r.currentNorthMost)) {
+        alongLeast = -std::numeric_limits<double>::infinity();
+        alongMost = acrossMost = std::numeric_limits<double>::infinity();
+        acrossLeast = 0.0;
+        return;
+    }
+    // Both parts are linear in the current, so the box's corners bound them.
+    alongLeast = acrossLeast = std::numeric_limits<double>::infinity();
+    alongMost = -alongLeast;
+    double acrossLo = alongLeast, acrossHi = -alongLeast;
+    for (double e : {r.currentEastLeast, r.currentEastMost})
+        for (double n : {r.currentNorthLeast, r.currentNorthMost}) {
+            const double along = e * s.sinCourse + n * s.cosCourse, across = e * s.cosCourse - n * s.sinCourse;
+            alongLeast = std::min(alongLeast, along);
+            alongMost = std::max(alongMost, along);
+            acrossLo = std::min(acrossLo, across);
+            acrossHi = std::max(acrossHi, across);
+        }
+    acrossLeast = acrossLo <= 0.0 && acrossHi >= 0.0 ? 0.0 : std::min(std::fabs(acrossLo), std::fabs(acrossHi));
+    acrossMost = std::max(std::fabs(acrossLo), std::fabs(acrossHi));
+}
+
+LegModel::SeaBounds LegModel::seaBounds(const LegSample& s, const SeaRange& r) const
+{
+    SeaBounds b;
+    if (!r.data)
+        return b;
+    // The seas the limits let a ship sail in; a range wholly past one is
+    // never sailed.
+    double bnLeast = r.beaufortLeast, bnMost = r.beaufortMost;
+    if (limits_.maxBeaufort) {
+        if (bnLeast > *limits_.maxBeaufort + 1e-9)
+            return b;
+        bnMost = std::min(bnMost, *limits_.maxBeaufort + 1e-9);
+    }
+    if (limits_.maxWaveHeight_m && r.waveHeightLeast > *limits_.maxWaveHeight_m)
+        return b;
+    double angleLeast = 0.0, angleMost = 0.0;
+    angleRange(s.course_deg, r, angleLeast, angleMost);
+    lossRange_.range(angleLeast, angleMost, bnLeast, bnMost, r.wholeBeaufort, b.factorLeast, b.factorMost);
+    currentParts(s, r, b.alongLeast, b.alongMost, b.acrossLeast, b.acrossMost);
+    for (double e : {r.currentEastLeast, r.currentEastMost})
+        for (double n : {r.currentNorthLeast, r.currentNorthMost})
+            b.currentMost = std::max(b.currentMost, std::sqrt(e * e + n * n));
+    b.sailable = true;
+    return b;
+}
+
+LegModel::PieceBounds LegModel::pieceBounds(const SeaBounds& sea, double rps, double calm, double alpha) const
+{
+    PieceBounds b;
+    if (!sea.sailable || !(calm > 0.0))
+        return b;
+    // α > 0 (paper Table 1), so the loss's least and most follow the factor's.
+    double pctLeast = alpha * sea.factorLeast, pctMost = alpha * sea.factorMost;
+    if (loss_.clipGain) {
+        pctLeast = std::max(0.0, pctLeast);
+        pctMost = std::max(0.0, pctMost);
+    }
+    b.stwMost_mps = calm * (1.0 - pctLeast / 100.0);
+    b.stwLeast_mps = calm * (1.0 - pctMost / 100.0);
+    if (!(b.stwMost_mps > 0.0))
+        return b;
+    if (currentModel_ == CurrentModel::Exact) {
+        // sog = √(stw² − across²) + along rises with stw and along and falls with |across|.
+        if (sea.acrossLeast >= b.stwMost_mps)
+            return b;
+        b.sogMost_mps = std::sqrt(b.stwMost_mps * b.stwMost_mps - sea.acrossLeast * sea.acrossLeast) + sea.alongMost;
+        b.sogLeast_mps = b.stwLeast_mps > sea.acrossMost
+                             ? std::sqrt(b.stwLeast_mps * b.stwLeast_mps - sea.acrossMost * sea.acrossMost) + sea.alongLeast
+                             : 0.0;
+    } else {
+        // The linearised model sails the speed through water on a heading
+        // plus the current: its length lies within stw ± |current|.
+        b.sogMost_mps = b.stwMost_mps + sea.currentMost;
+        b.sogLeast_mps = b.stwLeast_mps - sea.currentMost;
+    }
+    if (!(b.sogMost_mps > 0.0))
+        return b;
+    b.powerLeast_W = ship_.leastPropellerPower_W(rps, b.stwLeast_mps, b.stwMost_mps);
+    b.feasible = true;
+    return b;
+}
+
+void LegModel::boundsAtRpsLevels(const LegGeometry& leg, const double* rps, int count, double from_s, double to_s,
+                                 LegBounds* out) const
+{
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    thread_local std::vector<double> leastTime, mostTime, energy, spanFrom, spanTo;
+    thread_local std::vector<int> sailing;
+    thread_local std::vector<SeaRange> ranges;
+    const size_t n = static_cast<size_t>(std::max(0, count));
+    leastTime.assign(n, 0.0);
+    mostTime.assign(n, 0.0);
+    energy.assign(n, 0.0);
+    sailing.resize(n);
+    for (int i = 0; i < count; ++i) {
+        sailing[static_cast<size_t>(i)] = i;
+        out[i] = LegBounds{};
+    }
+    thread_local std::vector<int> group;
+    thread_local std::vector<double> calm, alpha;
+    thread_local std::vector<SeaBounds> seas;
+    calm.resize(n);
+    alpha.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        calm[i] = ship_.calmSpeed_mps(rps[i]);
+        alpha[i] = kwonAlpha(ship_.blockCoefficient, calm[i] / std::sqrt(kGravity_mps2 * ship_.lpp_m));
+    }
+    for (const LegSample& s : leg.samples) {
+        // Levels whose spans at the piece nearly coincide share one range
+        // over their union: it holds each of theirs, and the sea is read
+        // once for them. A group grows while its union is no wider than a
+        // quarter more than its widest span, plus half a minute.
+        spanFrom.clear();
+        spanTo.clear();
+        group.assign(sailing.size(), 0);
+        double groupFrom = 0.0, groupTo = 0.0, widest = 0.0;
+        for (size_t j = 0; j < sailing.size(); ++j) {
+            const size_t i = static_cast<size_t>(sailing[j]);
+            const double a = from_s + leastTime[i], b = to_s + mostTime[i];
+            const double from = std::min(groupFrom, a), to = std::max(groupTo, b);
+            const double wide = std::max(widest, b - a);
+            if (j > 0 && to - from <= 1.25 * wide + 30.0) {
+                groupFrom = spanFrom.back() = from;
+                groupTo = spanTo.back() = to;
+                widest = wide;
+            } else {
+                spanFrom.push_back(groupFrom = a);
+                spanTo.push_back(groupTo = b);
+                widest = b - a;
+            }
+            group[j] = static_cast<int>(spanFrom.size()) - 1;
+        }
+        ranges.resize(spanFrom.size());
+        environment_->rangesOver(s.midpoint, spanFrom.data(), spanTo.data(), static_cast<int>(spanFrom.size()),
+                                 ranges.data());
+        seas.resize(ranges.size());
+        for (size_t k = 0; k < ranges.size(); ++k)
+            seas[k] = seaBounds(s, ranges[k]);
+        size_t kept = 0;
+        for (size_t j = 0; j < sailing.size(); ++j) {
+            const size_t i = static_cast<size_t>(sailing[j]);
+            const PieceBounds p = pieceBounds(seas[static_cast<size_t>(group[j])], rps[i], calm[i], alpha[i]);
+            if (!p.feasible)
+                continue;
+            const double fastest = s.distance_m / p.sogMost_mps;
+            leastTime[i] += fastest;
+            mostTime[i] += p.sogLeast_mps > 0.0 ? s.distance_m / p.sogLeast_mps : kInf;
+            energy[i] += p.powerLeast_W * fastest;
+            sailing[kept++] = static_cast<int>(i);
+        }
+        sailing.resize(kept);
+    }
+    for (int i : sailing) {
+        const size_t k = static_cast<size_t>(i);
+        out[i] = {true, leastTime[k], mostTime[k], fuelForEnergy_kg(energy[k])};
+    }
+}
+
+LegBounds LegModel::boundsAtSpeedOverGround(const LegGeometry& leg, double target_mps, double from_s, double to_s) const
+{
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double leastTime = 0.0, mostTime = 0.0, energy = 0.0;
+    for (const LegSample& s : leg.samples) {
+        const SeaBounds sea = seaBounds(s, environment_->rangeOver(s.midpoint, from_s + leastTime, to_s + mostTime));
+        auto at = [&](double rps) {
+            const double calm = ship_.calmSpeed_mps(rps);
+            return pieceBounds(sea, rps, calm, kwonAlpha(ship_.blockCoefficient, calm / std::sqrt(kGravity_mps2 * ship_.lpp_m)));
+        };
+        // A piece is sailed only where the top rpm sails it (rpsHolding).
+        const PieceBounds top = at(rpsMax_);
+        if (!top.feasible)
+            return {};
+        const PieceBounds bottom = at(rpsMin_);
+        const bool someNeedMore = top.sogLeast_mps < target_mps;
+        const bool someNeedLess = !bottom.feasible || bottom.sogMost_mps > target_mps;
+        if (!clampAtRpmLimit_ && top.sogMost_mps < target_mps)
+            return {}; // no sea of the range lets the top rpm hold the speed
+        // Speed over ground: the target, or at a limit's rpm when clamped.
+        double sogMost = target_mps, sogLeast = target_mps;
+        if (clampAtRpmLimit_) {
+            if (bottom.feasible)
+                sogMost = std::max(sogMost, bottom.sogMost_mps);
+            if (someNeedMore)
+                sogLeast = std::min(sogLeast, top.sogLeast_mps);
+        }
+        // The least rpm any sea of the range holds the target at: below it
+        // even the most favourable sea makes less than the target.
+        double nLeast = rpsMin_;
+        if (!(bottom.feasible && bottom.sogMost_mps >= target_mps)) {
+            if (top.sogMost_mps < target_mps) {
+                nLeast = rpsMax_;
+            } else {
+                double lo = rpsMin_, hi = rpsMax_;
+                for (int it = 0; it < 40 && hi - lo > 1e-9 * rpsMax_; ++it) {
+                    const double mid = 0.5 * (lo + hi);
+                    const PieceBounds m = at(mid);
+                    (m.feasible && m.sogMost_mps >= target_mps ? hi : lo) = mid;
+                }
+                nLeast = lo;
+            }
+        }
+        double powerLeast = 0.0;
+        if (powerModel_ == PowerModel::Paper) {
+            double vLeast = 0.0, vMost = 0.0, pLeast = 0.0, pMost = 0.0;
+            cubicRange(ship_.calmSpeed, nLeast, rpsMax_, vLeast, vMost);
+            cubicRange(ship_.deliveredPower, vLeast, vMost, pLeast, pMost);
+            powerLeast = std::max(0.0, pLeast * 1000.0);
+        } else {
+            // The speed through water of a sea that holds the target: from
+            // the current (sog = √(stw² − across²) + along, or stw ± |current|),
+            // or a limit's own when clamped there.
+            double stwLeast = 0.0, stwMost = 0.0;
+            if (currentModel_ == CurrentModel::Exact) {
+                const double aheadLeast = std::max(0.0, target_mps - sea.alongMost), aheadMost = target_mps - sea.alongLeast;
+                stwLeast = std::sqrt(aheadLeast * aheadLeast + sea.acrossLeast * sea.acrossLeast);
+                stwMost = std::sqrt(aheadMost * aheadMost + sea.acrossMost * sea.acrossMost);
+            } else {
+                stwLeast = std::max(0.0, target_mps - sea.currentMost);
+                stwMost = target_mps + sea.currentMost;
+            }
+            if (clampAtRpmLimit_ && someNeedMore) {
+                stwLeast = std::min(stwLeast, top.stwLeast_mps);
+                stwMost = std::max(stwMost, top.stwMost_mps);
+            }
+            if (clampAtRpmLimit_ && someNeedLess && bottom.feasible) {
+                stwLeast = std::min(stwLeast, bottom.stwLeast_mps);
+                stwMost = std::max(stwMost, bottom.stwMost_mps);
+            }
+            // 2πρD⁵n³K_Q(J): n³ is least at nLeast, K_Q over the advance
+            // ratios of any rpm from nLeast up.
+            const double perSpeed = (1.0 - ship_.wakeFraction) / ship_.propellerDiameter_m;
+            double kqLeast = 0.0, kqMost = 0.0;
+            cubicRange(ship_.torqueCoefficient, std::max(0.0, stwLeast) * perSpeed / rpsMax_,
+                       std::max(0.0, stwMost) * perSpeed / nLeast, kqLeast, kqMost);
+            powerLeast = std::max(0.0, 2.0 * kPi * ship_.waterDensity_kgpm3 * std::pow(ship_.propellerDiameter_m, 5) *
+                                           nLeast * nLeast * nLeast * kqLeast);
+        }
+        const double fastest = s.distance_m / sogMost;
+        leastTime += fastest;
+        mostTime += sogLeast > 0.0 ? s.distance_m / sogLeast : kInf;
+        energy += powerLeast * fastest;
+    }
+    return {true, leastTime, mostTime, fuelForEnergy_kg(energy)};
 }
 
 double LegModel::fuelForEnergy_kg(double energy_J) const

@@ -5,6 +5,7 @@
 #include "ship/SpeedLoss.h"
 #include "sailing/SailingSettings.h"
 
+#include <limits>
 #include <vector>
 
 namespace passage::core {
@@ -59,6 +60,19 @@ struct LegOutcome {
     double currentAlong_mps = 0.0;
 };
 
+/// Bounds on what a leg costs when left at any time of a span of departure
+/// times (LegModel::boundsAtRpsLevels): no such departure sails it faster
+/// than leastTime_s, slower than mostTime_s, or on less fuel than
+/// leastFuel_kg. Built from the sea's range over the times the ship can be
+/// at each piece, not from samples.
+struct LegBounds {
+    bool feasible = false;  ///< false: no departure of the span can sail it
+    double leastTime_s = std::numeric_limits<double>::infinity();
+    /// Of the departures that can sail it; infinite when nothing bounds it.
+    double mostTime_s = std::numeric_limits<double>::infinity();
+    double leastFuel_kg = std::numeric_limits<double>::infinity();
+};
+
 /// The physics of sailing a leg: speed loss (Kwon), current, propeller
 /// power and fuel, per model.md §2-4. Immutable; thread-safe.
 class LegModel {
@@ -80,6 +94,23 @@ public:
     /// limit (voyage setting fixed_speed_at_rpm_limit = "clamp") or the leg
     /// is infeasible ("infeasible").
     LegOutcome atSpeedOverGround(const LegGeometry& leg, double speedOverGround_mps, double departure_s) const;
+
+    /// Bounds on atRps() for every departure time in [from_s, to_s], each
+    /// of `count` levels into out[i]. Piece by piece, a level reaches the
+    /// piece within [from_s + least time so far, to_s + most time so far],
+    /// and the sea's range over those times (Environment::rangeOver) bounds
+    /// the piece: the least loss and the most favourable current give its
+    /// least time and (as power falls with speed through water at a fixed
+    /// rpm, K_Q falling with J) its least power; the worst that the limits
+    /// still allow gives its most time. Exact for an instant.
+    void boundsAtRpsLevels(const LegGeometry& leg, const double* rps, int count, double from_s, double to_s,
+                           LegBounds* out) const;
+    /// Bounds on atSpeedOverGround() likewise. The rpm that holds the speed
+    /// is at least the one that holds it in the most favourable sea of the
+    /// range (speed over ground rises with rpm, as atSpeedOverGround
+    /// assumes), and the power is bounded from it.
+    LegBounds boundsAtSpeedOverGround(const LegGeometry& leg, double speedOverGround_mps, double from_s,
+                                      double to_s) const;
 
     /// Speed made good along the track for a speed through water and a
     /// current split into along/across-track parts (model.md §4). NaN when
@@ -116,6 +147,32 @@ public:
     };
 
 private:
+    /// One piece at a fixed rpm over a range of seas (pieceBounds).
+    struct PieceBounds {
+        bool feasible = false;     ///< false: no sea of the range sails it
+        double sogMost_mps = 0.0;
+        double sogLeast_mps = 0.0; ///< ≤ 0: nothing bounds it from below
+        double stwMost_mps = 0.0;
+        double stwLeast_mps = 0.0;
+        double powerLeast_W = 0.0;
+    };
+    /// What a range of seas gives a piece whatever the rpm: the least and
+    /// most of Kwon's sea factor μ·C_form within the limits, and the
+    /// current's parts on the piece's course.
+    struct SeaBounds {
+        bool sailable = false; ///< false: no sea of the range is within the limits
+        double factorLeast = 0.0, factorMost = 0.0;
+        double alongLeast = 0.0, alongMost = 0.0, acrossLeast = 0.0, acrossMost = 0.0;
+        double currentMost = 0.0;
+    };
+    SeaBounds seaBounds(const LegSample& s, const SeaRange& r) const;
+    /// A piece at `rps` (calm-water speed `calm`, Kwon's α there) over those seas.
+    PieceBounds pieceBounds(const SeaBounds& sea, double rps, double calm, double alpha) const;
+    /// The weather angles (0 head … 180 following) a range's bearings give on a course.
+    void angleRange(double course_deg, const SeaRange& r, double& least_deg, double& most_deg) const;
+    /// Along-track current, and the size of the across-track part, over a range's box.
+    static void currentParts(const LegSample& s, const SeaRange& r, double& alongLeast, double& alongMost,
+                             double& acrossLeast, double& acrossMost);
     Piece pieceAtRps(const LegSample& s, const Conditions& c, double rps) const;
     /// The rps holding `target_mps` over ground on a piece (at a limit when
     /// clamped), searched near `guess` first when it is > 0; false when none.
@@ -127,6 +184,7 @@ private:
 
     ShipModel ship_;
     SpeedLossModel loss_;
+    KwonFactorRange lossRange_;
     EnvironmentPtr environment_;
     WeatherDirection direction_;
     CurrentModel currentModel_;

@@ -40,6 +40,46 @@ Cubic fitCubic(const std::vector<double>& x, const std::vector<double>& y, const
     return {c(0), c(1), c(2), c(3)};
 }
 
+void cubicRange(const Cubic& c, double lo, double hi, double& least, double& most)
+{
+    least = std::min(c(lo), c(hi));
+    most = std::max(c(lo), c(hi));
+    // c'(x) = 3 a3 x² + 2 a2 x + a1.
+    const double qa = 3.0 * c.a3, qb = 2.0 * c.a2, qc = c.a1;
+    double roots[2];
+    int n = 0;
+    if (qa == 0.0) {
+        if (qb != 0.0)
+            roots[n++] = -qc / qb;
+    } else {
+        const double disc = qb * qb - 4.0 * qa * qc;
+        if (disc >= 0.0) {
+            const double r = std::sqrt(disc);
+            roots[n++] = (-qb - r) / (2.0 * qa);
+            roots[n++] = (-qb + r) / (2.0 * qa);
+        }
+    }
+    for (int i = 0; i < n; ++i)
+        if (roots[i] > lo && roots[i] < hi) {
+            least = std::min(least, c(roots[i]));
+            most = std::max(most, c(roots[i]));
+        }
+}
+
+double ShipModel::leastPropellerPower_W(double n_rps, double speedLeast_mps, double speedMost_mps) const
+{
+    const double perSpeed = (1.0 - wakeFraction) / (n_rps * propellerDiameter_m);
+    double kqLeast = 0.0, kqMost = 0.0;
+    cubicRange(torqueCoefficient, std::max(0.0, speedLeast_mps) * perSpeed, std::max(0.0, speedMost_mps) * perSpeed,
+               kqLeast, kqMost);
+    thread_local double lastDiameter_m = std::numeric_limits<double>::quiet_NaN(), lastD5 = 0.0;
+    if (!(propellerDiameter_m == lastDiameter_m)) {
+        lastDiameter_m = propellerDiameter_m;
+        lastD5 = std::pow(propellerDiameter_m, 5);
+    }
+    return std::max(0.0, 2.0 * kPi * waterDensity_kgpm3 * lastD5 * n_rps * n_rps * n_rps * kqLeast);
+}
+
 double ShipModel::propellerPower_W(double n_rps, double speedThroughWater_mps) const
 {
     const double advance = speedThroughWater_mps * (1.0 - wakeFraction);

@@ -17,6 +17,10 @@ struct Cubic {
     double derivative(double x) const { return (3.0 * a3 * x + 2.0 * a2) * x + a1; }
 };
 
+/// The least and most of a cubic over [lo, hi] (lo ≤ hi): at the ends or
+/// where its derivative vanishes inside.
+void cubicRange(const Cubic& c, double lo, double hi, double& least, double& most);
+
 /// Least-squares fit of a cubic through points (Eigen); needs at least 4
 /// points with distinct x. Throws InputError otherwise.
 Cubic fitCubic(const std::vector<double>& x, const std::vector<double>& y, const std::string& what);
@@ -70,6 +74,9 @@ struct ShipModel {
     double calmSpeed_mps(double n_rps) const { return calmSpeed(n_rps); }
     /// Shaft power 2π ρ D⁵ n³ K_Q(J) [W], J from the speed through water.
     double propellerPower_W(double n_rps, double speedThroughWater_mps) const;
+    /// The least shaft power at n rps over speeds through water in [lo, hi]
+    /// (K_Q's least over the advance ratios they give); never below 0.
+    double leastPropellerPower_W(double n_rps, double speedLeast_mps, double speedMost_mps) const;
     /// The paper's eq. 27 in watts.
     double paperPower_W(double speed_mps) const { return deliveredPower(speed_mps) * 1000.0; }
     /// The rps whose calm-water speed is v (the rising branch of V_calm);

@@ -93,6 +93,106 @@ double kwonCForm(double bn, double displacement_m3, double k)
     return 0.7 * bn + bnPower / (k * lastDisplacementPower);
 }
 
+namespace {
+
+/// Kwon's angle classes: head (≤ 30°), bow (≤ 60°), beam (≤ 150°), following.
+int angleClass(double angle_deg)
+{
+    const double a = std::fabs(angle_deg);
+    return a <= 30.0 ? 0 : a <= 60.0 ? 1 : a <= 150.0 ? 2 : 3;
+}
+
+/// μ of a class as ½(c − k (BN − b)²), and its range over [lo, hi].
+void muRange(int cls, double lo, double hi, double& least, double& most)
+{
+    static constexpr double kC[4] = {2.0, 1.7, 0.9, 0.4}, kK[4] = {0.0, 0.03, 0.06, 0.03}, kB[4] = {0.0, 4.0, 6.0, 8.0};
+    auto mu = [&](double bn) { return 0.5 * (kC[cls] - kK[cls] * (bn - kB[cls]) * (bn - kB[cls])); };
+    least = std::min(mu(lo), mu(hi));
+    most = kB[cls] > lo && kB[cls] < hi ? mu(kB[cls]) : std::max(mu(lo), mu(hi));
+}
+
+/// A representative angle of a class, for kwonMu.
+constexpr double kClassAngle[4] = {0.0, 45.0, 90.0, 180.0};
+
+} // namespace
+
+KwonFactorRange::KwonFactorRange(double displacement_m3, double cformK)
+{
+    for (int c = 0; c < kClasses; ++c) {
+        for (int b = 0; b <= 12; ++b)
+            band_[c][b] = kwonMu(kClassAngle[c], b) * kwonCForm(b, displacement_m3, cformK);
+        std::vector<double> lo(kCells), hi(kCells);
+        for (int i = 0; i < kCells; ++i) {
+            const double x0 = static_cast<double>(i) / kCellsPerBn, x1 = static_cast<double>(i + 1) / kCellsPerBn;
+            double m0 = 0.0, m1 = 0.0;
+            muRange(c, x0, x1, m0, m1);
+            // C_form rises on BN ≥ 0, from C(x0) to C(x1), and is ≥ 0 there.
+            const double c0 = kwonCForm(x0, displacement_m3, cformK), c1 = kwonCForm(x1, displacement_m3, cformK);
+            lo[static_cast<size_t>(i)] = m0 >= 0.0 ? m0 * c0 : m0 * c1;
+            hi[static_cast<size_t>(i)] = m1 >= 0.0 ? m1 * c1 : m1 * c0;
+        }
+        least_[c].push_back(std::move(lo));
+        most_[c].push_back(std::move(hi));
+        for (int width = 2; width <= kCells; width *= 2) {
+            const auto& lp = least_[c].back();
+            const auto& mp = most_[c].back();
+            std::vector<double> l(kCells - width + 1), m(kCells - width + 1);
+            for (size_t i = 0; i < l.size(); ++i) {
+                l[i] = std::min(lp[i], lp[i + static_cast<size_t>(width / 2)]);
+                m[i] = std::max(mp[i], mp[i + static_cast<size_t>(width / 2)]);
+            }
+            least_[c].push_back(std::move(l));
+            most_[c].push_back(std::move(m));
+        }
+    }
+}
+
+double KwonFactorRange::cellRange(int cls, int first, int last, bool wantLeast) const
+{
+    int level = 0;
+    while ((2 << level) <= last - first + 1)
+        ++level;
+    const auto& t = wantLeast ? least_[cls][static_cast<size_t>(level)] : most_[cls][static_cast<size_t>(level)];
+    const double a = t[static_cast<size_t>(first)], b = t[static_cast<size_t>(last - (1 << level) + 1)];
+    return wantLeast ? std::min(a, b) : std::max(a, b);
+}
+
+void KwonFactorRange::range(double angleLeast_deg, double angleMost_deg, double bnLeast, double bnMost, bool wholeBands,
+                            double& least, double& most) const
+{
+    least = std::numeric_limits<double>::infinity();
+    most = -least;
+    const int c0 = angleClass(angleLeast_deg), c1 = angleClass(angleMost_deg);
+    bnLeast = std::max(0.0, bnLeast);
+    if (!(bnMost >= bnLeast)) {
+        least = most = 0.0;
+        return;
+    }
+    if (wholeBands) {
+        const int b0 = static_cast<int>(std::ceil(bnLeast - 1e-9));
+        const int b1 = std::min(12, static_cast<int>(std::floor(std::min(bnMost, 12.0) + 1e-9)));
+        for (int c = c0; c <= c1; ++c)
+            for (int b = b0; b <= b1; ++b) {
+                least = std::min(least, band_[c][b]);
+                most = std::max(most, band_[c][b]);
+            }
+        if (least > most) // no whole band inside: the range is of one value
+            least = most = 0.0;
+        return;
+    }
+    if (bnMost >= 16.0) {
+        least = -std::numeric_limits<double>::infinity();
+        most = std::numeric_limits<double>::infinity();
+        return;
+    }
+    const int first = static_cast<int>(std::floor(bnLeast * kCellsPerBn));
+    const int last = std::min(kCells - 1, static_cast<int>(std::floor(bnMost * kCellsPerBn)));
+    for (int c = c0; c <= c1; ++c) {
+        least = std::min(least, cellRange(c, first, last, true));
+        most = std::max(most, cellRange(c, first, last, false));
+    }
+}
+
 double SpeedLossModel::lossPercent(const ShipModel& ship, double calmSpeed_mps, double bn, double angle_deg) const
 {
     if (bn <= 0.0)

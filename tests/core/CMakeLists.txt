@@ -2,11 +2,14 @@
 passage_add_test(NAME test_core_geo SOURCES geo/test_geodesy.cpp)
 passage_add_test(NAME test_core_util SOURCES util/test_coordinate_text.cpp util/test_utf8.cpp)
 passage_add_test(NAME test_core_ship SOURCES ship/test_ship_model.cpp ship/test_speed_loss.cpp)
-passage_add_test(NAME test_core_sailing SOURCES sailing/test_current.cpp sailing/test_sampling_along.cpp)
+passage_add_test(NAME test_core_sailing
+  SOURCES sailing/test_current.cpp sailing/test_sampling_along.cpp sailing/test_leg_bounds.cpp
+          ${PASSAGE_SYNTHETIC_FORECAST}
+  LIBS GDAL::GDAL)
 passage_add_test(NAME test_core_environment
   SOURCES environment/test_environment_paper.cpp environment/test_environment_basics.cpp
           environment/test_forecast_real_files.cpp environment/test_forecast_synthetic.cpp
-          environment/test_outside_forecast.cpp ${PASSAGE_SYNTHETIC_FORECAST}
+          environment/test_outside_forecast.cpp environment/test_sea_range.cpp ${PASSAGE_SYNTHETIC_FORECAST}
   LIBS GDAL::GDAL)
 passage_add_test(NAME test_core_land SOURCES land/test_land_mask.cpp land/test_land_edits.cpp)
 passage_add_test(NAME test_core_seaway SOURCES seaway/test_sea_graph.cpp seaway/test_sea_passages.cpp)
