@@ -1,16 +1,19 @@
 #include "search/ArcCosts.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <thread>
 
 namespace passage::core {
 
 ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
                    const std::vector<double>& boundTimes_s, int threads, BatchEvaluator batch,
-                   const std::function<bool()>& keepGoing)
+                   const std::function<bool()>& keepGoing, SpanEvaluator spans)
     : graph_(&graph), options_(options), evaluator_(std::move(evaluator)), batch_(std::move(batch)),
-      timeDependent_(timeDependent)
+      spans_(std::move(spans)), timeDependent_(timeDependent)
 {
+    if (timeDependent_ && !spans_)
+        throw std::invalid_argument("ArcCosts: a sea that changes in time needs bounds over spans of departure times");
     // Left unset here and filled edge by edge by the workers, which ask to
     // go on as they do: on the largest grids setting the whole table first
     // took longer than a cancel may (a cancelled table is never read).
@@ -20,6 +23,18 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
     std::vector<double> times = timeDependent && !boundTimes_s.empty() ? boundTimes_s : std::vector<double>{0.0};
     auto stop = [&](int e, int first, int step) { return stopAt(e, first, step, keepGoing); };
     auto work = [&](int first, int step) {
+        if (timeDependent_ && times.size() > 1) {
+            // Every departure from the first time to the last, span by span.
+            std::vector<LegBounds> scratch(static_cast<size_t>(options_));
+            for (int e = first; e < graph.edgeCount() && !stop(e, first, step); e += step) {
+                double* bestT = time_.get() + slot(e, 0);
+                double* bestF = fuel_.get() + slot(e, 0);
+                std::fill(bestT, bestT + options_, kInfinity);
+                std::fill(bestF, bestF + options_, kInfinity);
+                leastOverSpans(e, times.front(), times.back(), times, bestT, bestF, scratch);
+            }
+            return;
+        }
         if (batch_) {
             std::vector<LegOutcome> out(static_cast<size_t>(options_));
             for (int e = first; e < graph.edgeCount() && !stop(e, first, step); e += step) {
@@ -68,7 +83,7 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
 
 ArcCosts::ArcCosts(const ArcCosts& other)
     : graph_(other.graph_), options_(other.options_), evaluator_(other.evaluator_), batch_(other.batch_),
-      timeDependent_(other.timeDependent_)
+      spans_(other.spans_), timeDependent_(other.timeDependent_)
 {
     const size_t n = static_cast<size_t>(graph_->edgeCount()) * static_cast<size_t>(options_);
     time_.reset(new double[n]);
@@ -112,7 +127,7 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
     if (!timeDependent_ || boundTimes_s.empty())
         return;
     auto work = [&](int first, int step) {
-        std::vector<LegOutcome> outcomes(static_cast<size_t>(options_));
+        std::vector<LegBounds> scratch(static_cast<size_t>(options_));
         for (int e = first; e < graph_->edgeCount() && !stopAt(e, first, step, keepGoing); e += step) {
             const int from = graph_->edge(e).from;
             const double lo = earliest_s[static_cast<size_t>(from)];
@@ -121,28 +136,8 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
             double* bestF = fuel_.get() + slot(e, 0);
             std::fill(bestT, bestT + options_, kInfinity);
             std::fill(bestF, bestF + options_, kInfinity);
-            if (!(lo <= hi))
-                continue;
-            // The samples bracketing the window, and all inside it.
-            const auto first = std::upper_bound(boundTimes_s.begin(), boundTimes_s.end(), lo);
-            const auto last = std::lower_bound(boundTimes_s.begin(), boundTimes_s.end(), hi);
-            const auto begin = first == boundTimes_s.begin() ? first : first - 1;
-            const auto end = last == boundTimes_s.end() ? last : last + 1;
-            for (auto it = begin; it != end; ++it) {
-                if (batch_) {
-                    batch_(graph_->geometry(e), *it, outcomes.data());
-                } else {
-                    for (int o = 0; o < options_; ++o)
-                        outcomes[static_cast<size_t>(o)] = evaluator_(graph_->geometry(e), o, *it);
-                }
-                for (int o = 0; o < options_; ++o) {
-                    const LegOutcome& r = outcomes[static_cast<size_t>(o)];
-                    if (!r.feasible)
-                        continue;
-                    bestT[o] = std::min(bestT[o], r.time_s);
-                    bestF[o] = std::min(bestF[o], r.fuel_kg);
-                }
-            }
+            if (lo <= hi)
+                leastOverSpans(e, lo, hi, boundTimes_s, bestT, bestF, scratch);
         }
     };
     threads = std::max(1, std::min(threads, graph_->edgeCount() / 64 + 1));
@@ -155,6 +150,41 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
         pool.emplace_back(work, i, threads);
     for (auto& t : pool)
         t.join();
+}
+
+void ArcCosts::leastOverSpans(int edge, double from_s, double to_s, const std::vector<double>& cuts, double* bestT,
+                              double* bestF, std::vector<LegBounds>& scratch) const
+{
+    auto take = [&](double a, double b) {
+        spans_(graph_->geometry(edge), a, b, scratch.data());
+        for (int o = 0; o < options_; ++o) {
+            const LegBounds& r = scratch[static_cast<size_t>(o)];
+            if (!r.feasible)
+                continue;
+            bestT[o] = std::min(bestT[o], r.leastTime_s);
+            bestF[o] = std::min(bestF[o], r.leastFuel_kg);
+        }
+    };
+    double a = from_s;
+    for (auto it = std::upper_bound(cuts.begin(), cuts.end(), from_s); it != cuts.end() && *it < to_s; ++it) {
+        take(a, *it);
+        a = *it;
+    }
+    take(a, to_s);
+}
+
+void ArcCosts::boundAll(int edge, double from_s, double to_s, double* leastTime_s, double* mostTime_s,
+                        double* leastFuel_kg) const
+{
+    thread_local std::vector<LegBounds> out;
+    out.resize(static_cast<size_t>(options_));
+    spans_(graph_->geometry(edge), from_s, to_s, out.data());
+    for (int o = 0; o < options_; ++o) {
+        const LegBounds& r = out[static_cast<size_t>(o)];
+        leastTime_s[o] = r.feasible ? r.leastTime_s : kInfinity;
+        mostTime_s[o] = r.feasible ? r.mostTime_s : kInfinity;
+        leastFuel_kg[o] = r.feasible ? r.leastFuel_kg : kInfinity;
+    }
 }
 
 void ArcCosts::evaluateAll(int edge, double departure_s, double* time_s, double* fuel_kg) const

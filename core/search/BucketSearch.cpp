@@ -56,9 +56,9 @@ struct Label {
     double value = kInfinity;
     // Lower-bound mode on a sea that changes in time: the latest time of the
     // labels merged. Every path merged into this label is at the node
-    // between time_s and latest_s, so a leg is costed at both ends of that
-    // span and the less of each is taken. The span never leaves its bucket
-    // (see offerPieces).
+    // between time_s and latest_s, so a leg is bounded over every departure
+    // of that span (costedOver). The span never leaves its bucket (see
+    // offerPieces).
     double latest_s = 0.0;
     // Lower-bound mode on a sea that changes in time: the least fuel +
     // kMultiplier[i]·λ·time of the paths merged, as `value` is for λ.
@@ -96,14 +96,15 @@ public:
     BucketSearchResult run()
     {
         if (spans()) {
-            // Two rows per out-edge of the most edges any node has (costedAt).
+            // A row per out-edge of the most edges any node has (costedOver).
             int most = 0;
             for (int v = 0; v < graph_.nodeCount(); ++v)
                 most = std::max(most, graph_.outEnd(v) - graph_.outBegin(v));
-            costed_.resize(2 * static_cast<size_t>(most));
+            costed_.resize(static_cast<size_t>(most));
             for (CostedRow& r : costed_) {
-                r.time_s.resize(static_cast<size_t>(costs_.options()));
-                r.fuel_kg.resize(static_cast<size_t>(costs_.options()));
+                r.leastTime_s.resize(static_cast<size_t>(costs_.options()));
+                r.mostTime_s.resize(static_cast<size_t>(costs_.options()));
+                r.leastFuel_kg.resize(static_cast<size_t>(costs_.options()));
             }
         }
         if (spans()) {
@@ -321,7 +322,7 @@ private:
         }
         arrivalsFrom_ = labels_.size();
         for (CostedRow& r : costed_)
-            r.departure_s = kNaN; // rows of the node swept before
+            r.from_s = r.to_s = kNaN; // rows of the node swept before
         // Earlier labels kept: the one least in fuel (the last) and, in
         // lower-bound mode, the one least in value. A label either of them
         // beats in both is dominated.
@@ -377,61 +378,41 @@ private:
             expandEdge(id, from, e);
     }
 
-    /// Every option of an edge departing at one time, in lower-bound mode on
-    /// a sea that changes in time.
+    /// Every option of an edge over the span of times a lower-bound label's
+    /// paths leave at, on a sea that changes in time: the least and most
+    /// time and the least fuel of any departure in the span.
     struct CostedRow {
-        double departure_s = kNaN;
-        std::vector<double> time_s, fuel_kg;
+        double from_s = kNaN, to_s = kNaN;
+        std::vector<double> leastTime_s, mostTime_s, leastFuel_kg;
     };
 
-    /// Edge `e` (out of the node being swept) costed at `departure_s`. Each
-    /// out-edge keeps the two rows it was last costed at: a label's span
-    /// often starts at the bucket edge where the label before it ends, so
-    /// the weather is looked up there once for both. `keep`, the row the
-    /// caller still reads, is not overwritten.
-    const CostedRow& costedAt(int e, double departure_s, const double* keep)
+    /// Edge `e` (out of the node being swept) over the departures in
+    /// [from_s, to_s]: bounded as a whole (ArcCosts::boundAll), or costed at
+    /// the one time of a span that is an instant. Each out-edge keeps the
+    /// row it was last costed for, which labels of equal spans share.
+    const CostedRow& costedOver(int e, double from_s, double to_s)
     {
-        const size_t slot = 2 * static_cast<size_t>(e - graph_.outBegin(graph_.edge(e).from));
-        CostedRow* rows[2] = {&costed_[slot], &costed_[slot + 1]};
-        for (CostedRow* r : rows)
-            if (r->departure_s == departure_s)
-                return *r;
-        // Overwrite a row not used yet or the one costed earlier, unless the
-        // caller reads it.
-        CostedRow* row = std::isnan(rows[0]->departure_s) || rows[0]->departure_s < rows[1]->departure_s ? rows[0] : rows[1];
-        if (row->time_s.data() == keep)
-            row = row == rows[0] ? rows[1] : rows[0];
-        costs_.evaluateAll(e, departure_s, row->time_s.data(), row->fuel_kg.data());
+        CostedRow& row = costed_[static_cast<size_t>(e - graph_.outBegin(graph_.edge(e).from))];
+        if (row.from_s == from_s && row.to_s == to_s)
+            return row;
+        if (to_s > from_s) {
+            costs_.boundAll(e, from_s, to_s, row.leastTime_s.data(), row.mostTime_s.data(), row.leastFuel_kg.data());
+        } else {
+            costs_.evaluateAll(e, from_s, row.leastTime_s.data(), row.leastFuel_kg.data());
+            std::copy(row.leastTime_s.begin(), row.leastTime_s.end(), row.mostTime_s.begin());
+        }
         result_.piecesCosted += static_cast<long long>(graph_.geometry(e).samples.size());
-        row->departure_s = departure_s;
-        return *row;
+        row.from_s = from_s;
+        row.to_s = to_s;
+        return row;
     }
 
-    /// One option of an edge as a lower-bound label spanning two departure
-    /// times sees it: the least time, the least fuel and the least
-    /// fuel + λ·time of the two ends, and the most time (for the span).
-    struct SpanCost {
-        double leastTime_s, leastFuel_kg, leastValue, mostTime_s;
-    };
-    SpanCost spanCost(double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
+    /// The least, over the paths of a span, of fuel + m·time (m in kg/s, of
+    /// either sign) for a leg: its least fuel plus m times its least time,
+    /// or its most when m is negative.
+    static double leastWith(double perSecond, double leastTime_s, double mostTime_s, double leastFuel_kg)
     {
-        auto finite = [](double t) { return t == kInfinity ? 0.0 : t; };
-        return {std::min(time0_s, time1_s), std::min(fuel0_kg, fuel1_kg), leastAtEnds(1.0, time0_s, fuel0_kg, time1_s, fuel1_kg),
-                std::max(finite(time0_s), finite(time1_s))};
-    }
-
-    /// The less, of a span's two ends, of fuel + m·λ·time (m = 1: the value;
-    /// the others for `values`).
-    double leastAtEnds(double m, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg) const
-    {
-        return leastAtEndsPer(m * lambda_, time0_s, fuel0_kg, time1_s, fuel1_kg);
-    }
-
-    /// The same with the multiplier in kg/s.
-    static double leastAtEndsPer(double perSecond, double time0_s, double fuel0_kg, double time1_s, double fuel1_kg)
-    {
-        auto at = [&](double t, double f) { return t == kInfinity || f == kInfinity ? kInfinity : f + perSecond * t; };
-        return std::min(at(time0_s, fuel0_kg), at(time1_s, fuel1_kg));
+        return leastFuel_kg + perSecond * (perSecond >= 0.0 ? leastTime_s : mostTime_s);
     }
 
     void expandEdge(int id, const Label& from, int e)
@@ -462,9 +443,8 @@ private:
             if (!any)
                 return;
             if (spans()) {
-                const CostedRow& early = costedAt(e, from.time_s, nullptr);
-                timeRow = early.time_s.data();
-                fuelRow = early.fuel_kg.data();
+                expandSpan(id, from, e, w, passes);
+                return;
             } else {
                 costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
                 result_.piecesCosted += static_cast<long long>(graph_.geometry(e).samples.size());
@@ -472,40 +452,52 @@ private:
                 fuelRow = dynamicFuel_kg_.data();
             }
         }
-        const double* latestTimeRow = timeRow;
-        const double* latestFuelRow = fuelRow;
-        if (spans() && from.latest_s > from.time_s) {
-            const CostedRow& late = costedAt(e, from.latest_s, timeRow);
-            latestTimeRow = late.time_s.data();
-            latestFuelRow = late.fuel_kg.data();
-        }
         for (int k = 0; k < costs_.options(); ++k) {
-            if (timeRow[k] == kInfinity && latestTimeRow[k] == kInfinity)
+            if (timeRow[k] == kInfinity)
                 continue;
             ++result_.relaxations;
-            const SpanCost c = spanCost(timeRow[k], fuelRow[k], latestTimeRow[k], latestFuelRow[k]);
-            const double t = from.time_s + c.leastTime_s;
-            const double f = from.fuel_kg + c.leastFuel_kg;
-            const double value = o_.lowerBound ? from.value + c.leastValue : f + lambda_ * t;
-            const double latest = std::max(t, from.latest_s + c.mostTime_s);
+            const double t = from.time_s + timeRow[k];
+            const double f = from.fuel_kg + fuelRow[k];
+            const double value = o_.lowerBound ? from.value + fuelRow[k] + lambda_ * timeRow[k] : f + lambda_ * t;
             if (!passes(t, f, value))
                 continue;
-            Label candidate{t, f, id, e, k, value, latest};
-            if (spans()) {
-                for (int i = 0; i < kMultipliers; ++i)
-                    candidate.values[i] = from.values[i] + leastAtEnds(kMultiplier[i], timeRow[k], fuelRow[k],
-                                                                     latestTimeRow[k], latestFuelRow[k]);
-                // The floor line at the arrival: a path leaving at τ on
-                // line(τ) arrives at τ + d on line(τ + d) + slope·d, so the
-                // line keeps its slope and rises by the less, at the ends,
-                // of fuel + slope·time.
-                candidate.line = {from.line.slope,
-                                  from.line.value + leastAtEndsPer(from.line.slope, timeRow[k], fuelRow[k],
-                                                                   latestTimeRow[k], latestFuelRow[k])};
-                offerPieces(w, candidate);
-            } else if (worthOffering(w, candidate)) {
+            Label candidate{t, f, id, e, k, value, t};
+            if (worthOffering(w, candidate))
                 offer(w, candidate);
-            }
+        }
+    }
+
+    /// expandEdge() for a lower-bound label on a sea that changes in time,
+    /// whose paths leave between its time and its latest: each option
+    /// bounded over that span, so that the candidate holds every path.
+    template <typename Passes>
+    void expandSpan(int id, const Label& from, int e, int w, const Passes& passes)
+    {
+        const CostedRow& row = costedOver(e, from.time_s, from.latest_s);
+        const double rest_s = o_.bound->leastTimeToGo_s[static_cast<size_t>(w)];
+        for (int k = 0; k < costs_.options(); ++k) {
+            const double leastTime = row.leastTime_s[static_cast<size_t>(k)];
+            const double mostTime = row.mostTime_s[static_cast<size_t>(k)];
+            const double leastFuel = row.leastFuel_kg[static_cast<size_t>(k)];
+            if (leastTime == kInfinity)
+                continue;
+            ++result_.relaxations;
+            const double t = from.time_s + leastTime;
+            const double f = from.fuel_kg + leastFuel;
+            const double value = from.value + leastWith(lambda_, leastTime, mostTime, leastFuel);
+            if (!passes(t, f, value))
+                continue;
+            // A path arriving after the limit less the least time to go
+            // cannot arrive in time: the span needs to hold no later ones.
+            const double latest = std::max(t, std::min(from.latest_s + mostTime, T_s_ - rest_s));
+            Label candidate{t, f, id, e, k, value, latest};
+            for (int i = 0; i < kMultipliers; ++i)
+                candidate.values[i] = from.values[i] + leastWith(kMultiplier[i] * lambda_, leastTime, mostTime, leastFuel);
+            // The floor line at the arrival: a path leaving at τ on line(τ)
+            // arrives at τ + d on line(τ + d) + slope·d, so the line keeps
+            // its slope and rises by the least of fuel + slope·time.
+            candidate.line = {from.line.slope, from.line.value + leastWith(from.line.slope, leastTime, mostTime, leastFuel)};
+            offerPieces(w, candidate);
         }
     }
 
@@ -588,7 +580,7 @@ private:
     std::vector<NodeBuckets> nodes_;
     std::vector<Label> labels_;
     std::vector<double> dynamicTime_s_, dynamicFuel_kg_;
-    std::vector<CostedRow> costed_; // lower-bound mode on a sea that changes in time: costedAt()
+    std::vector<CostedRow> costed_; // lower-bound mode on a sea that changes in time: costedOver()
     std::vector<double> curveSuffixMax_;
     size_t arrivalsFrom_ = 0; // the first label of the node being swept
     BucketSearchResult result_;

@@ -31,8 +31,9 @@ struct BucketSearchOptions {
     /// labels, of the larger of their fuel and their fuel + λ·time less
     /// λ·limit. The second does not drift as merged times do. On a sea that
     /// changes in time a label also keeps the latest time merged, each leg
-    /// is costed at both ends of that span and the less taken, and a label
-    /// covers another only when its span holds the other's. There the
+    /// is bounded over every departure of that span (ArcCosts::boundAll: its
+    /// least time and fuel, and its most time, which the next span ends at),
+    /// and a label covers another only when its span holds the other's. There the
     /// buckets are shifted so that the limit is the edge of one, and a
     /// candidate whose span crosses buckets' edges is cut into one piece per
     /// bucket, so no span is wider than a bucket. Labels there also carry the
@@ -41,8 +42,6 @@ struct BucketSearchOptions {
     /// merged); a piece's fuel is raised to each value less its multiplier ×
     /// the piece's latest time and to the line at its ends (no path it holds
     /// burns less), and the answer takes the largest of these bounds too.
-    /// The bound holds where a leg's cost over a span of departure times is
-    /// no less than the lesser at its ends.
     bool lowerBound = false;
     /// Upper-bound mode: a bucket keeps the label least in fuel + this ×
     /// time (kg/s); 0 for the bound's multiplier λ.
@@ -83,13 +82,12 @@ struct BucketSearchResult {
     /// Lower-bound mode on a sea that changes in time: per node, the hull of
     /// the spans of the labels offered there (kInfinity and -kInfinity where
     /// none was); empty otherwise. Every path that arrives in time burning
-    /// less than prune_kg passes each node of its way within it, where a leg
-    /// left later arrives no earlier: some label holds it at every node (a
-    /// leg carries a span to one that holds every arrival from it, a label is
+    /// less than prune_kg passes each node of its way within it: some label
+    /// holds it at every node (a leg carries a span to one that holds every
+    /// arrival from it, bounded by the leg's most time, a label is
     /// dominated only by one whose span holds its own), unless a bound drops
     /// it, and the bounds drop only paths that cannot come under prune_kg
-    /// (where the bound's table holds: a leg costs no less between two of its
-    /// samples than at the cheaper).
+    /// (the bound's table bounds every departure time of a leg).
     std::vector<double> windowFrom_s, windowTo_s;
 };
 

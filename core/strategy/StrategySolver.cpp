@@ -29,13 +29,13 @@ constexpr int kBucketRounds = 4;
 // (the same route; gaps 0.065 % and 0.066 %).
 constexpr double kTimeDependentBucket_s = 1440.0;
 // A sea that changes in time: the narrowed table of a round after the first
-// (closeGap) reads the sea every this many seconds over each window, not at
-// the forecast's 3-hourly steps only: with the wind interpolated linearly in
-// time a leg can cost less between two steps than at either, and a window of
-// a few hours then holds too few steps to bound it. Read at the steps, the
-// 10-day benchmark at 320 stages "proved" 796.28 t optimal (gap 0) where a
-// route of 795.88 t exists; read every 20 min, as the first round's 0.4 h
-// spans are costed at their ends, it proves 795.88 t within 0.019 %.
+// (closeGap) cuts each window into spans this long, each bounded as a whole
+// (ArcCosts::SpanEvaluator); a shorter span is a tighter bound, the sea's
+// range over it being narrower. (Before spans were bounded the table read
+// the sea at the forecast's 3-hourly steps only, and the 10-day benchmark at
+// 320 stages "proved" 796.28 t optimal, gap 0, where a route of 795.88 t
+// exists: with the wind interpolated linearly in time a leg can cost less
+// between two steps than at either.)
 constexpr double kNarrowedSample_s = 1200.0;
 // A sea that changes in time: at most this many rounds, each keeping and
 // reading about four times the last round's. A round runs when its searches
@@ -558,7 +558,7 @@ public:
         s.level = level;
         s.costs = std::make_unique<ArcCosts>(graph, 1, evaluatorFor(held, level), timeDependent_,
                                              timeDependent_ ? std::vector<double>{0.0} : boundTimes_, ctx_.threads,
-                                             nullptr, keepGoing());
+                                             nullptr, keepGoing(), spansFor(held, level));
         throwIfCancelled(s.costs->cancelled());
         if (timeDependent_) {
             const std::vector<double> rpmLevels = usableRpmLevels(v_);
@@ -600,7 +600,10 @@ public:
             [legModel, rps](const LegGeometry& g, double t, LegOutcome* out) {
                 legModel->atRpsLevels(g, rps.data(), static_cast<int>(rps.size()), t, out);
             },
-            keepGoing());
+            keepGoing(),
+            [legModel, rps](const LegGeometry& g, double from, double to, LegBounds* out) {
+                legModel->boundsAtRpsLevels(g, rps.data(), static_cast<int>(rps.size()), from, to, out);
+            });
         throwIfCancelled(costs->cancelled());
         if (timeDependent_)
             tightenToWindows(*costs, rps.back());
@@ -839,9 +842,8 @@ private:
             // first round, and the second round read 3.1 M pieces instead of
             // 8.1 M at 20 a side (read at the forecast's steps; every 20 min,
             // kNarrowedSample_s, the bound is 767.6 t and the plan takes
-            // 74 s where no narrowing took 103 s). It assumes, as the spans
-            // do, that a leg costs no less between two samples than at the
-            // cheaper.
+            // 74 s where no narrowing took 103 s). Its windows are cut into
+            // spans of kNarrowedSample_s, each bounded as a whole.
             if (timeDependent_ && low.found && round + 1 < rounds && !closed()) {
                 if (!narrowed) {
                     narrowed = costs.clone();
@@ -936,7 +938,8 @@ private:
             costs.restrictToWindows(earliest_, latest_, boundTimes_, ctx_.threads);
             return;
         }
-        const ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, boundTimes_, ctx_.threads);
+        const ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, boundTimes_, ctx_.threads, nullptr,
+                               nullptr, spansFor(Held::Rpm, topRps * 60.0));
         const size_t n = static_cast<size_t>(g.nodeCount());
         std::vector<double> earliest = leastTimeFromSource(fastest), toGo(n, kInfinity);
         toGo[static_cast<size_t>(g.target())] = 0.0;
@@ -963,6 +966,22 @@ private:
         }
         const double rps = level / 60.0;
         return [legs, rps](const LegGeometry& g, int, double t) { return legs->atRps(g, rps, t); };
+    }
+
+    /// evaluatorFor()'s bounds over a span of departure times.
+    ArcCosts::SpanEvaluator spansFor(Held held, double level) const
+    {
+        const LegModel* legs = ctx_.legs;
+        if (held == Held::Speed) {
+            const double v_mps = level * kMpsPerKnot;
+            return [legs, v_mps](const LegGeometry& g, double from, double to, LegBounds* out) {
+                *out = legs->boundsAtSpeedOverGround(g, v_mps, from, to);
+            };
+        }
+        const double rps = level / 60.0;
+        return [legs, rps](const LegGeometry& g, double from, double to, LegBounds* out) {
+            legs->boundsAtRpsLevels(g, &rps, 1, from, to, out);
+        };
     }
 
     LabelSearchResult search(const ArcCosts& costs, const LagrangianBound& bound, double incumbent)
@@ -1024,7 +1043,8 @@ private:
         if (levels.empty())
             return "no " + std::string(held == Held::Speed ? "speed" : "rpm") + " level in the allowed range";
         const double top = levels.back();
-        ArcCosts c(graph, 1, evaluatorFor(held, top), timeDependent_, boundTimes_, ctx_.threads);
+        ArcCosts c(graph, 1, evaluatorFor(held, top), timeDependent_, boundTimes_, ctx_.threads, nullptr, nullptr,
+                   spansFor(held, top));
         const LagrangianBound b = computeLagrangianBound(c, T_s_, 0);
         const std::string unit = held == Held::Speed ? " kn" : " rpm";
         if (b.leastTime_s == kInfinity) {

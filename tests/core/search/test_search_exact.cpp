@@ -45,6 +45,19 @@ public:
         c.beaufort = 2.0 + 7.0 * std::exp(-d * d);
         return c;
     }
+    // d falls as the storm moves east: over [from, to] it runs from d(to)
+    // to d(from), and BN is greatest at d = 0, least at the largest |d|.
+    SeaRange rangeOver(const LatLon& p, double from_s, double to_s) const override
+    {
+        const double dHi = p.lon_deg - 150.0 - 0.25 * from_s / 3600.0, dLo = p.lon_deg - 150.0 - 0.25 * to_s / 3600.0;
+        const double nearest = dLo <= 0.0 && dHi >= 0.0 ? 0.0 : std::min(std::fabs(dLo), std::fabs(dHi));
+        const double farthest = std::max(std::fabs(dLo), std::fabs(dHi));
+        SeaRange r = SeaRange::of(at(p, from_s));
+        r.beaufortMost = 2.0 + 7.0 * std::exp(-nearest * nearest);
+        r.beaufortLeast = 2.0 + 7.0 * std::exp(-farthest * farthest);
+        r.wholeBeaufort = false;
+        return r;
+    }
     bool timeDependent() const override { return true; }
     std::string describe() const override { return "a storm moving east"; }
 };
@@ -66,9 +79,18 @@ std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 4
     std::vector<double>& boundTimes = c->boundTimes;
     for (double t_h = 0.0; t_h <= timeLimit_h; t_h += 1.0)
         boundTimes.push_back(t_h * 3600.0);
-    c->costs = std::make_unique<ArcCosts>(*c->graph, 4, [legs, levels](const LegGeometry& g, int o, double t) {
-        return legs->atRps(g, levels[static_cast<size_t>(o)] / 60.0, t);
-    }, c->env->timeDependent(), boundTimes);
+    std::vector<double> rps;
+    for (double l : levels)
+        rps.push_back(l / 60.0);
+    c->costs = std::make_unique<ArcCosts>(
+        *c->graph, 4,
+        [legs, levels](const LegGeometry& g, int o, double t) {
+            return legs->atRps(g, levels[static_cast<size_t>(o)] / 60.0, t);
+        },
+        c->env->timeDependent(), boundTimes, 1, nullptr, nullptr,
+        [legs, rps](const LegGeometry& g, double from, double to, LegBounds* out) {
+            legs->boundsAtRpsLevels(g, rps.data(), static_cast<int>(rps.size()), from, to, out);
+        });
     return c;
 }
 
@@ -119,6 +141,29 @@ public:
         c.beaufort =
             4.5 + 3.5 * std::sin((p.lon_deg - 140.0) / 3.0 - time_s / (6.0 * 3600.0)) * std::cos((p.lat_deg - 37.0) / 2.0);
         return c;
+    }
+    // The sine's range over the phases of [from, to], which fall with time.
+    SeaRange rangeOver(const LatLon& p, double from_s, double to_s) const override
+    {
+        const double hi = (p.lon_deg - 140.0) / 3.0 - from_s / (6.0 * 3600.0);
+        const double lo = (p.lon_deg - 140.0) / 3.0 - to_s / (6.0 * 3600.0);
+        double least = std::min(std::sin(lo), std::sin(hi)), most = std::max(std::sin(lo), std::sin(hi));
+        const double twoPi = 2.0 * M_PI;
+        if (!(hi - lo < twoPi)) {
+            least = -1.0;
+            most = 1.0;
+        } else {
+            if (std::floor((hi - M_PI / 2.0) / twoPi) * twoPi + M_PI / 2.0 >= lo)
+                most = 1.0;
+            if (std::floor((hi + M_PI / 2.0) / twoPi) * twoPi - M_PI / 2.0 >= lo)
+                least = -1.0;
+        }
+        const double k = 3.5 * std::cos((p.lat_deg - 37.0) / 2.0);
+        SeaRange r = SeaRange::of(at(p, from_s));
+        r.beaufortLeast = 4.5 + std::min(k * least, k * most);
+        r.beaufortMost = 4.5 + std::max(k * least, k * most);
+        r.wholeBeaufort = false;
+        return r;
     }
     bool timeDependent() const override { return true; }
     std::string describe() const override { return "a swell moving east"; }
