@@ -326,7 +326,11 @@ void LegModel::boundsAtRpsLevels(const LegGeometry& leg, const double* rps, int 
         // Levels whose spans at the piece nearly coincide share one range
         // over their union: it holds each of theirs, and the sea is read
         // once for them. A group grows while its union is no wider than a
-        // quarter more than its widest span, plus half a minute.
+        // tenth more than its widest span, plus 5 s. On the 10-day
+        // benchmark at 40 stages × 10 a side the plan took 62 s without
+        // groups, gap 0.059 %; 35 s with these, the same gap; 27 s and
+        // 0.073 % with groups up to a quarter more plus 30 s, which at 21
+        // a side needed a third round (533 s instead of 206 s).
         spanFrom.clear();
         spanTo.clear();
         group.assign(sailing.size(), 0);
@@ -336,7 +340,7 @@ void LegModel::boundsAtRpsLevels(const LegGeometry& leg, const double* rps, int 
             const double a = from_s + leastTime[i], b = to_s + mostTime[i];
             const double from = std::min(groupFrom, a), to = std::max(groupTo, b);
             const double wide = std::max(widest, b - a);
-            if (j > 0 && to - from <= 1.25 * wide + 30.0) {
+            if (j > 0 && to - from <= 1.1 * wide + 5.0) {
                 groupFrom = spanFrom.back() = from;
                 groupTo = spanTo.back() = to;
                 widest = wide;

@@ -550,7 +550,7 @@ public:
         lastCosts_ = best->costs.get();
     }
 
-    /// One level's table (a forecast's sampled only over the times a ship
+    /// One level's table (a forecast's bounded only over the times a ship
     /// can be on each edge, as for variable-rpm) and its Lagrangian bound.
     LevelSolve solveLevelTable(Held held, const RouteGraph& graph, double level)
     {
@@ -592,7 +592,7 @@ public:
         // With a sea that changes in time the optimistic table is first
         // built at one departure only, then over the times each edge can
         // really be sailed (restrictToWindows): a tighter bound, and a table
-        // sampled over ~1/4 of the times.
+        // bounded over ~1/4 of the times.
         auto costs = std::make_unique<ArcCosts>(
             graph, static_cast<int>(levels.size()),
             [legModel, rps](const LegGeometry& g, int o, double t) { return legModel->atRps(g, rps[static_cast<size_t>(o)], t); },
@@ -927,8 +927,8 @@ private:
     /// The times a ship can be at each node: no earlier than the least time
     /// from the departure, no later than the limit less the least time to
     /// go. Both come from the top rpm alone (speed made good rises with rpm,
-    /// LegModel::atSpeedOverGround), sampled at every bound time, which costs
-    /// one option instead of all. The grid is a DAG by stage with node ids
+    /// LegModel::atSpeedOverGround), bounded over the 3-hour spans between
+    /// the bound times, which costs one option instead of all. The grid is a DAG by stage with node ids
     /// in stage order, so one pass each way gives both.
     void tightenToWindows(ArcCosts& costs, double topRps)
     {
