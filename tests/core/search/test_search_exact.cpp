@@ -478,9 +478,10 @@ TEST(ExactSearch, OnASwellEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSe
 // Over many stages a cut piece of a lower-bound label keeps floors that its
 // paths' place in time does not earn, and the loss adds up stage after
 // stage. With floors of fifteen slopes and one that follows the paths' own
-// front it stays small: at 120 stages and 225 s buckets the bound is 0.18 %
-// below a route found at 5 s buckets; with the slopes λ, 2λ and 4λ alone it
-// was 2.05 % below (0.90 % at 60 stages).
+// front it stays small: at 120 stages and 225 s buckets the bound is 0.26 %
+// below a route found at 5 s buckets (0.18 % when each leg was costed at
+// its span's two ends rather than bounded over the span); with the slopes
+// λ, 2λ and 4λ alone it was 2.05 % below (0.90 % at 60 stages).
 TEST(ExactSearch, OnASwellOverManyStagesTheBoundStaysNearARoute)
 {
     auto c = smallCase(1000.0, {120, 3, 20.0, 1}, std::make_shared<SwellEnvironment>());
