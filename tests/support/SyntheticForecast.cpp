@@ -147,6 +147,17 @@ std::vector<std::string> writeWesterly(const std::string& dir, const SyntheticGr
     return {dir + "/u10.nc", dir + "/v10.nc"};
 }
 
+std::vector<std::string> writeTurningWind(const std::string& dir, const SyntheticGrid& grid)
+{
+    const std::vector<double> hours = {0.0, 3.0, 6.0};
+    const double u[3] = {10.0, -10.0, -10.0};
+    writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
+                {"u10", "eastward_wind", "m s-1", [&](double, double, int step) { return u[step]; }});
+    writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
+                {"v10", "northward_wind", "m s-1", [](double, double, int) { return 2.0; }});
+    return {dir + "/u10.nc", dir + "/v10.nc"};
+}
+
 std::vector<std::string> writeMovingGale(const std::string& dir)
 {
     return writeWesterly(dir, SyntheticGrid{-170.0, 1.0, 31, 40.0, -1.0, 21}, 72.0, [](double lat, double t_h) {

@@ -53,6 +53,14 @@ void writeGrib2(const std::string& path, const SyntheticGrid& grid, int discipli
 std::vector<std::string> writeWesterly(const std::string& dir, const SyntheticGrid& grid, double hours_h,
                                        const std::function<double(double lat_deg, double t_h)>& speed);
 
+/// A wind that backs from a westerly of 10 m/s to an easterly of 10 m/s in
+/// 3 h, with a steady 2 m/s from the south (u = 10 − 20·t/3 h, v = 2), then
+/// holds for 3 h more: steps at 0, 3 and 6 h from 2026-06-01T00Z, everywhere
+/// on `grid`. Half-way through the turn it is a calm of 2 m/s from due
+/// south; at either step 10.2 m/s. Written to DIR/u10.nc and DIR/v10.nc;
+/// returns the two paths.
+std::vector<std::string> writeTurningWind(const std::string& dir, const SyntheticGrid& grid);
+
 /// The moving gale of the forecast tests, as writeWesterly on 20N..40N,
 /// 170W..140W every 1° for 72 h: a band 4° of latitude wide blowing 17 m/s,
 /// its centre at 22N at 00Z moving north at 0.5°/h (over 30N from 12 to

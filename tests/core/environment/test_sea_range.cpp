@@ -61,26 +61,12 @@ void expectHoldsAtEveryTime(const Environment& env, const LatLon& p, double from
     }
 }
 
-/// A wind that backs from a westerly of 10 m/s to an easterly of 10 m/s in
-/// 3 h, with a steady 2 m/s from the south: u = 10 − 20·t/3 h, v = 2. Half-way
-/// it is 2 m/s from due south; at either step 10.2 m/s.
-std::vector<std::string> writeTurningWind(const std::string& dir)
-{
-    const SyntheticGrid grid{-170.0, 1.0, 6, 40.0, -1.0, 6};
-    const std::vector<double> hours = {0.0, 3.0, 6.0};
-    const double u[3] = {10.0, -10.0, -10.0};
-    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"u10", "eastward_wind", "m s-1", [&](double, double, int step) { return u[step]; }});
-    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 2.0; }});
-    return {dir + "/u10.nc", dir + "/v10.nc"};
-}
-
 } // namespace
 
 TEST(SeaRange, AWindTurningThroughACalmBetweenTwoStepsIsBoundedByTheCalm)
 {
-    const auto files = writeTurningWind(passage::test::scratchDirectory("sea_range_turning_wind"));
+    const auto files = passage::test::writeTurningWind(passage::test::scratchDirectory("sea_range_turning_wind"),
+                                                       SyntheticGrid{-170.0, 1.0, 6, 40.0, -1.0, 6});
     for (const char* scale : {"band", "continuous"}) {
         SCOPED_TRACE(scale);
         const GriddedEnvironment env(passage::test::forecastOptions(

@@ -120,16 +120,10 @@ TEST(LegBounds, AnInstantsBoundsAreItsSailing)
 TEST(LegBounds, AHeadWindThatTurnsThroughACalmBetweenStepsCostsLessThanAtEitherStep)
 {
     // u from +10 to -10 m/s over 3 h, v = 2 m/s: half-way a calm of 2 m/s.
-    const std::string dir = passage::test::scratchDirectory("leg_bounds_turning_wind");
-    const passage::test::SyntheticGrid grid{-170.0, 0.5, 21, 42.0, -0.5, 13};
-    const std::vector<double> hours = {0.0, 3.0, 6.0};
-    const double u[3] = {10.0, -10.0, -10.0};
-    passage::test::writeNetcdf(dir + "/u10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"u10", "eastward_wind", "m s-1", [&](double, double, int step) { return u[step]; }});
-    passage::test::writeNetcdf(dir + "/v10.nc", grid, hours, "2026-06-01T00:00:00",
-                               {"v10", "northward_wind", "m s-1", [](double, double, int) { return 2.0; }});
-    const EnvironmentPtr env = std::make_shared<GriddedEnvironment>(passage::test::forecastOptions(
-        {{"files", {dir + "/u10.nc", dir + "/v10.nc"}}}, "", std::string("2026-06-01T00:00:00Z")));
+    const auto files = passage::test::writeTurningWind(passage::test::scratchDirectory("leg_bounds_turning_wind"),
+                                                       passage::test::SyntheticGrid{-170.0, 0.5, 21, 42.0, -0.5, 13});
+    const EnvironmentPtr env = std::make_shared<GriddedEnvironment>(
+        passage::test::forecastOptions({{"files", files}}, "", std::string("2026-06-01T00:00:00Z")));
     const LegModel model(settings(CurrentModel::Exact), env);
     // 5 nm due west, into the westerly of the first step: a piece of 15 min.
     const LatLon from{38.0, -162.0};
