@@ -928,8 +928,9 @@ private:
     /// from the departure, no later than the limit less the least time to
     /// go. Both come from the top rpm alone (speed made good rises with rpm,
     /// LegModel::atSpeedOverGround), bounded over the 3-hour spans between
-    /// the bound times, which costs one option instead of all. The grid is a DAG by stage with node ids
-    /// in stage order, so one pass each way gives both.
+    /// the bound times, which costs one option instead of all. The grid is
+    /// a DAG by stage with node ids in stage order, so one pass each way
+    /// gives both.
     void tightenToWindows(ArcCosts& costs, double topRps)
     {
         const RouteGraph& g = costs.graph();
