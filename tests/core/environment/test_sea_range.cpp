@@ -47,11 +47,13 @@ void expectHoldsAtEveryTime(const Environment& env, const LatLon& p, double from
         ASSERT_TRUE(r.data);
         EXPECT_LE(r.beaufortLeast, c.beaufort + 1e-9);
         EXPECT_GE(r.beaufortMost, c.beaufort - 1e-9);
-        if (!std::isnan(c.weatherFrom_deg) && !std::isnan(r.fromStart_deg))
+        if (!std::isnan(c.weatherFrom_deg) && !std::isnan(r.fromStart_deg)) {
             EXPECT_TRUE(onArc(c.weatherFrom_deg, r.fromStart_deg, r.fromWidth_deg))
                 << c.weatherFrom_deg << " not on " << r.fromStart_deg << " + " << r.fromWidth_deg;
-        if (!std::isnan(r.waveHeightLeast) && !std::isnan(c.waveHeight_m))
+        }
+        if (!std::isnan(r.waveHeightLeast) && !std::isnan(c.waveHeight_m)) {
             EXPECT_LE(r.waveHeightLeast, c.waveHeight_m + 1e-9);
+        }
         const double east = std::isnan(c.currentEast_mps) ? 0.0 : c.currentEast_mps;
         const double north = std::isnan(c.currentNorth_mps) ? 0.0 : c.currentNorth_mps;
         EXPECT_LE(r.currentEastLeast, east + 1e-9);
@@ -78,8 +80,9 @@ TEST(SeaRange, AWindTurningThroughACalmBetweenTwoStepsIsBoundedByTheCalm)
         const double atSteps = bn(std::sqrt(104.0));
         EXPECT_DOUBLE_EQ(env.at(p, 0.0).beaufort, atSteps);
         EXPECT_DOUBLE_EQ(env.at(p, 3 * 3600.0).beaufort, atSteps);
-        if (band)
+        if (band) {
             EXPECT_EQ(atSteps, 5.0);
+        }
         // Half-way the calm of 2 m/s (Beaufort 2, 1.6-3.3 m/s): read only at
         // the steps, a bound would take Beaufort 5 for the whole span.
         EXPECT_DOUBLE_EQ(env.at(p, 1.5 * 3600.0).beaufort, bn(2.0));
