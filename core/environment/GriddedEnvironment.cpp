@@ -30,6 +30,10 @@ namespace {
 
 constexpr double kInfinityTime = std::numeric_limits<double>::infinity();
 
+/// Meteorological convention: the bearing a wind (u east, v north) blows
+/// from, [0, 360).
+double windFromBearing(double u, double v) { return normaliseBearing(std::atan2(-u, -v) * kRadToDeg); }
+
 std::size_t roleIndex(ForecastRole role) { return static_cast<std::size_t>(role); }
 
 std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
@@ -442,7 +446,7 @@ Conditions GriddedEnvironment::conditionsFrom(const Value& value, double t) cons
         const double speed = std::sqrt(u * u + v * v);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWindSpeed(speed) : beaufortFromWindSpeed(speed);
         // Meteorological convention: the bearing the wind blows from.
-        c.weatherFrom_deg = std::isnan(speed) ? kNaN : normaliseBearing(std::atan2(-u, -v) * kRadToDeg);
+        c.weatherFrom_deg = std::isnan(speed) ? kNaN : windFromBearing(u, v);
     } else if (bnSource_ == BeaufortSource::Waves) {
         const double hs = value(2, t);
         c.beaufort = scale_ == BeaufortScale::Band ? beaufortBandFromWaveHeight(hs) : beaufortFromWaveHeight(hs);
@@ -480,13 +484,6 @@ void GriddedEnvironment::atTimes(const LatLon& position, const double* times_s, 
 
 namespace {
 
-/// The bearing a vector (east, north) points to, [0, 360).
-double bearingOf(double east, double north)
-{
-    const double b = normaliseBearing(std::atan2(east, north) * kRadToDeg);
-    return b >= 360.0 ? 0.0 : b;
-}
-
 /// What a wind moving over a span of times does there: its least and most
 /// speed and the bearings it blows from. `straight`: it moves along the
 /// segment from (u0, v0) to (u1, v1); otherwise each part moves monotonically
@@ -504,7 +501,7 @@ WindSpan windOver(double u0, double v0, double u1, double v1, bool straight)
         const double u = u0 + s * du, v = v0 + s * dv;
         w.least = std::sqrt(u * u + v * v);
         if (w.least > 0.0)
-            shorterArc(bearingOf(-u0, -v0), bearingOf(-u1, -v1), w.fromStart, w.fromWidth);
+            shorterArc(windFromBearing(u0, v0), windFromBearing(u1, v1), w.fromStart, w.fromWidth);
         return w;
     }
     const double uLo = std::min(u0, u1), uHi = std::max(u0, u1), vLo = std::min(v0, v1), vHi = std::max(v0, v1);
@@ -515,11 +512,11 @@ WindSpan windOver(double u0, double v0, double u1, double v1, bool straight)
     if (w.least > 0.0) {
         // The box does not hold the origin, so its corners lie within half
         // a turn of its centre's bearing.
-        const double centre = bearingOf(-0.5 * (uLo + uHi), -0.5 * (vLo + vHi));
+        const double centre = windFromBearing(0.5 * (uLo + uHi), 0.5 * (vLo + vHi));
         double lo = 0.0, hi = 0.0;
         for (double u : {uLo, uHi})
             for (double v : {vLo, vHi}) {
-                const double off = longitudeDifference(centre, bearingOf(-u, -v));
+                const double off = longitudeDifference(centre, windFromBearing(u, v));
                 lo = std::min(lo, off);
                 hi = std::max(hi, off);
             }
@@ -542,20 +539,16 @@ void GriddedEnvironment::rangesOver(const LatLon& position, const double* from_s
                                     SeaRange* out) const
 {
     std::optional<GriddedField::PlaceReader> readers[kForecastRoleCount];
-    // The fields the physics reads, and where their steps split a span.
-    std::vector<const Loaded*> used;
+    double firstValid = kInfinityTime, lastValid = -kInfinityTime;
+    // The fields the physics reads, and the steps that split a span: each
+    // list once (u and v of one file share theirs).
+    const std::vector<UtcSeconds>* stepLists[kForecastRoleCount];
+    int lists = 0;
     for (size_t role = 0; role < kForecastRoleCount; ++role) {
         if (!byRole_[role] || role == roleIndex(ForecastRole::WavePeriod))
             continue;
         readers[role].emplace(byRole_[role]->field, position);
-        used.push_back(byRole_[role]);
-    }
-    double firstValid = kInfinityTime, lastValid = -kInfinityTime;
-    // The fields' steps, each list once (u and v of one file share theirs).
-    const std::vector<UtcSeconds>* stepLists[kForecastRoleCount];
-    int lists = 0;
-    for (const Loaded* l : used) {
-        const std::vector<UtcSeconds>& times = l->field.validTimes();
+        const std::vector<UtcSeconds>& times = byRole_[role]->field.validTimes();
         if (times.size() < 2)
             continue;
         firstValid = std::min(firstValid, static_cast<double>(times.front()));
@@ -611,6 +604,8 @@ void GriddedEnvironment::rangesOver(const LatLon& position, const double* from_s
             // whose values the ends do not bound.
             SeaRange part;
             part.wholeBeaufort = band || bnSource_ == BeaufortSource::None;
+            // The wave height: BN's source with bn_from waves, and the limits'.
+            const double h0 = byRole_[2] ? value(2, p) : kNaN, h1 = byRole_[2] ? value(2, q) : kNaN;
             if (wind) {
                 const double u0 = value(0, p), v0 = value(1, p), u1 = value(0, q), v1 = value(1, q);
                 const bool missing0 = std::isnan(u0) || std::isnan(v0), missing1 = std::isnan(u1) || std::isnan(v1);
@@ -628,7 +623,6 @@ void GriddedEnvironment::rangesOver(const LatLon& position, const double* from_s
                 part.fromStart_deg = w.fromStart;
                 part.fromWidth_deg = w.fromWidth;
             } else if (waves) {
-                const double h0 = value(2, p), h1 = value(2, q);
                 if (std::isnan(h0) && std::isnan(h1))
                     continue;
                 const double lo = std::isnan(h0) || std::isnan(h1) ? 0.0 : std::min(h0, h1);
@@ -648,10 +642,8 @@ void GriddedEnvironment::rangesOver(const LatLon& position, const double* from_s
             } else {
                 part.beaufortLeast = part.beaufortMost = 0.0;
             }
-            if (byRole_[2]) {
-                const double h0 = value(2, p), h1 = value(2, q);
+            if (byRole_[2])
                 part.waveHeightLeast = std::isnan(h0) || std::isnan(h1) ? kNaN : std::min(h0, h1);
-            }
             if (currents) {
                 double e[2] = {value(4, p), value(4, q)}, n[2] = {value(5, p), value(5, q)};
                 const bool partly = std::isnan(e[0]) != std::isnan(e[1]) || std::isnan(n[0]) != std::isnan(n[1]);

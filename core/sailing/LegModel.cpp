@@ -235,6 +235,11 @@ void LegModel::currentParts(const LegSample& s, const SeaRange& r, double& along
     acrossMost = std::max(std::fabs(acrossLo), std::fabs(acrossHi));
 }
 
+double LegModel::alphaAt(double calmSpeed_mps) const
+{
+    return kwonAlpha(ship_.blockCoefficient, calmSpeed_mps / std::sqrt(kGravity_mps2 * ship_.lpp_m));
+}
+
 LegModel::SeaBounds LegModel::seaBounds(const LegSample& s, const SeaRange& r) const
 {
     SeaBounds b;
@@ -292,7 +297,7 @@ LegModel::PieceBounds LegModel::pieceBounds(const SeaBounds& sea, double rps, do
     }
     if (!(b.sogMost_mps > 0.0))
         return b;
-    b.powerLeast_W = ship_.leastPropellerPower_W(rps, b.stwLeast_mps, b.stwMost_mps);
+    b.powerLeast_W = ship_.leastPropellerPower_W(rps, rps, b.stwLeast_mps, b.stwMost_mps);
     b.feasible = true;
     return b;
 }
@@ -320,7 +325,7 @@ void LegModel::boundsAtRpsLevels(const LegGeometry& leg, const double* rps, int 
     alpha.resize(n);
     for (size_t i = 0; i < n; ++i) {
         calm[i] = ship_.calmSpeed_mps(rps[i]);
-        alpha[i] = kwonAlpha(ship_.blockCoefficient, calm[i] / std::sqrt(kGravity_mps2 * ship_.lpp_m));
+        alpha[i] = alphaAt(calm[i]);
     }
     for (const LegSample& s : leg.samples) {
         // Levels whose spans at the piece nearly coincide share one range
@@ -385,7 +390,7 @@ LegBounds LegModel::boundsAtSpeedOverGround(const LegGeometry& leg, double targe
         const SeaBounds sea = seaBounds(s, environment_->rangeOver(s.midpoint, from_s + leastTime, to_s + mostTime));
         auto at = [&](double rps) {
             const double calm = ship_.calmSpeed_mps(rps);
-            return pieceBounds(sea, rps, calm, kwonAlpha(ship_.blockCoefficient, calm / std::sqrt(kGravity_mps2 * ship_.lpp_m)));
+            return pieceBounds(sea, rps, calm, alphaAt(calm));
         };
         // A piece is sailed only where the top rpm sails it (rpsHolding).
         const PieceBounds top = at(rpsMax_);
@@ -447,14 +452,8 @@ LegBounds LegModel::boundsAtSpeedOverGround(const LegGeometry& leg, double targe
                 stwLeast = std::min(stwLeast, bottom.stwLeast_mps);
                 stwMost = std::max(stwMost, bottom.stwMost_mps);
             }
-            // 2πρD⁵n³K_Q(J): n³ is least at nLeast, K_Q over the advance
-            // ratios of any rpm from nLeast up.
-            const double perSpeed = (1.0 - ship_.wakeFraction) / ship_.propellerDiameter_m;
-            double kqLeast = 0.0, kqMost = 0.0;
-            cubicRange(ship_.torqueCoefficient, std::max(0.0, stwLeast) * perSpeed / rpsMax_,
-                       std::max(0.0, stwMost) * perSpeed / nLeast, kqLeast, kqMost);
-            powerLeast = std::max(0.0, 2.0 * kPi * ship_.waterDensity_kgpm3 * std::pow(ship_.propellerDiameter_m, 5) *
-                                           nLeast * nLeast * nLeast * kqLeast);
+            // At any rpm from nLeast up.
+            powerLeast = ship_.leastPropellerPower_W(nLeast, rpsMax_, stwLeast, stwMost);
         }
         const double fastest = s.distance_m / sogMost;
         leastTime += fastest;

@@ -166,6 +166,8 @@ private:
         double currentMost = 0.0;
     };
     SeaBounds seaBounds(const LegSample& s, const SeaRange& r) const;
+    /// Kwon's α (paper Table 1) at a calm-water speed: its Froude number.
+    double alphaAt(double calmSpeed_mps) const;
     /// A piece at `rps` (calm-water speed `calm`, Kwon's α there) over those seas.
     PieceBounds pieceBounds(const SeaBounds& sea, double rps, double calm, double alpha) const;
     /// The weather angles (0 head … 180 following) a range's bearings give on a course.

@@ -442,15 +442,12 @@ private:
                       passes(from.time_s + timeRow[k], from.fuel_kg + fuelRow[k], valueOf(timeRow[k], fuelRow[k]));
             if (!any)
                 return;
-            if (spans()) {
-                expandSpan(id, from, e, w, passes);
-                return;
-            } else {
-                costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
-                result_.piecesCosted += static_cast<long long>(graph_.geometry(e).samples.size());
-                timeRow = dynamicTime_s_.data();
-                fuelRow = dynamicFuel_kg_.data();
-            }
+            if (spans())
+                return expandSpan(id, from, e, w, passes);
+            costs_.evaluateAll(e, from.time_s, dynamicTime_s_.data(), dynamicFuel_kg_.data());
+            result_.piecesCosted += static_cast<long long>(graph_.geometry(e).samples.size());
+            timeRow = dynamicTime_s_.data();
+            fuelRow = dynamicFuel_kg_.data();
         }
         for (int k = 0; k < costs_.options(); ++k) {
             if (timeRow[k] == kInfinity)

@@ -66,18 +66,19 @@ void cubicRange(const Cubic& c, double lo, double hi, double& least, double& mos
         }
 }
 
-double ShipModel::leastPropellerPower_W(double n_rps, double speedLeast_mps, double speedMost_mps) const
+double ShipModel::leastPropellerPower_W(double nLeast_rps, double nMost_rps, double speedLeast_mps,
+                                        double speedMost_mps) const
 {
-    const double perSpeed = (1.0 - wakeFraction) / (n_rps * propellerDiameter_m);
+    const double perSpeed = (1.0 - wakeFraction) / propellerDiameter_m;
     double kqLeast = 0.0, kqMost = 0.0;
-    cubicRange(torqueCoefficient, std::max(0.0, speedLeast_mps) * perSpeed, std::max(0.0, speedMost_mps) * perSpeed,
-               kqLeast, kqMost);
+    cubicRange(torqueCoefficient, std::max(0.0, speedLeast_mps) * perSpeed / nMost_rps,
+               std::max(0.0, speedMost_mps) * perSpeed / nLeast_rps, kqLeast, kqMost);
     thread_local double lastDiameter_m = std::numeric_limits<double>::quiet_NaN(), lastD5 = 0.0;
     if (!(propellerDiameter_m == lastDiameter_m)) {
         lastDiameter_m = propellerDiameter_m;
         lastD5 = std::pow(propellerDiameter_m, 5);
     }
-    return std::max(0.0, 2.0 * kPi * waterDensity_kgpm3 * lastD5 * n_rps * n_rps * n_rps * kqLeast);
+    return std::max(0.0, 2.0 * kPi * waterDensity_kgpm3 * lastD5 * nLeast_rps * nLeast_rps * nLeast_rps * kqLeast);
 }
 
 double ShipModel::propellerPower_W(double n_rps, double speedThroughWater_mps) const

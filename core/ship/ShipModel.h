@@ -74,9 +74,12 @@ struct ShipModel {
     double calmSpeed_mps(double n_rps) const { return calmSpeed(n_rps); }
     /// Shaft power 2π ρ D⁵ n³ K_Q(J) [W], J from the speed through water.
     double propellerPower_W(double n_rps, double speedThroughWater_mps) const;
-    /// The least shaft power at n rps over speeds through water in [lo, hi]
-    /// (K_Q's least over the advance ratios they give); never below 0.
-    double leastPropellerPower_W(double n_rps, double speedLeast_mps, double speedMost_mps) const;
+    /// The least shaft power 2πρD⁵n³K_Q(J) at any rps in [nLeast, nMost] and
+    /// speed through water in [lo, hi]: n³ at nLeast, K_Q's least over the
+    /// advance ratios they give; never below 0 (a ship sails only on
+    /// positive power).
+    double leastPropellerPower_W(double nLeast_rps, double nMost_rps, double speedLeast_mps,
+                                 double speedMost_mps) const;
     /// The paper's eq. 27 in watts.
     double paperPower_W(double speed_mps) const { return deliveredPower(speed_mps) * 1000.0; }
     /// The rps whose calm-water speed is v (the rising branch of V_calm);
