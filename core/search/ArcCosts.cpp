@@ -122,10 +122,12 @@ bool ArcCosts::evaluate(int edge, int option, double departure_s, double& time_s
 
 void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
                                  const std::vector<double>& boundTimes_s, int threads,
-                                 const std::function<bool()>& keepGoing)
+                                 const std::function<bool()>& keepGoing, TimedToGo* toGo)
 {
     if (!timeDependent_ || boundTimes_s.empty())
         return;
+    if (toGo)
+        return restrictWithToGo(earliest_s, latest_s, boundTimes_s, threads, keepGoing, *toGo);
     auto work = [&](int first, int step) {
         std::vector<LegBounds> scratch(static_cast<size_t>(options_));
         for (int e = first; e < graph_->edgeCount() && !stopAt(e, first, step, keepGoing); e += step) {
@@ -150,6 +152,128 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
         pool.emplace_back(work, i, threads);
     for (auto& t : pool)
         t.join();
+}
+
+void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
+                                const std::vector<double>& cuts_s, int threads,
+                                const std::function<bool()>& keepGoing, TimedToGo& toGo)
+{
+    const RouteGraph& g = *graph_;
+    const int n = g.nodeCount();
+    const size_t K = toGo.lambdas.size();
+    // The states: each span of the sea's cuts divided into `subdivisions`.
+    const int m = std::max(1, toGo.subdivisions);
+    toGo.cuts_s.clear();
+    for (size_t c = 0; c < cuts_s.size(); ++c) {
+        toGo.cuts_s.push_back(cuts_s[c]);
+        if (c + 1 < cuts_s.size())
+            for (int i = 1; i < m; ++i)
+                toGo.cuts_s.push_back(cuts_s[c] + (cuts_s[c + 1] - cuts_s[c]) * i / m);
+    }
+    toGo.target = g.target();
+    toGo.firstSpan.assign(static_cast<size_t>(n), 0);
+    toGo.spanCount.assign(static_cast<size_t>(n), 0);
+    toGo.offset.assign(static_cast<size_t>(n), 0);
+    // A node's states: from the one holding its earliest time to the last
+    // that starts before its latest (one when the window is an instant).
+    const std::vector<double>& fine = toGo.cuts_s;
+    auto lastBefore = [](const std::vector<double>& cuts, double t, int first) {
+        return std::max(first, static_cast<int>(std::lower_bound(cuts.begin(), cuts.end(), t) - cuts.begin()) - 1);
+    };
+    size_t total = 0;
+    for (int v = 0; v < n; ++v) {
+        const size_t i = static_cast<size_t>(v);
+        const double lo = earliest_s[i], hi = latest_s[i];
+        if (v == g.target() || !(lo <= hi) || g.outBegin(v) == g.outEnd(v))
+            continue;
+        const int first = toGo.spanAt(lo);
+        toGo.firstSpan[i] = first;
+        toGo.spanCount[i] = lastBefore(fine, hi, first) - first + 1;
+        toGo.offset[i] = total;
+        total += static_cast<size_t>(toGo.spanCount[i]) * K;
+    }
+    toGo.reduced.assign(total, kInfinity);
+    for (int e = 0; e < g.edgeCount(); ++e) {
+        if (g.stageOf(g.edge(e).to) <= g.stageOf(g.edge(e).from))
+            throw std::logic_error("ArcCosts: a fuel to go by departure span needs every edge to lead to a later stage");
+        std::fill(time_.get() + slot(e, 0), time_.get() + slot(e, options_), kInfinity);
+        std::fill(fuel_.get() + slot(e, 0), fuel_.get() + slot(e, options_), kInfinity);
+    }
+    // One node: the sea's spans of its window, as leastOverSpans() cuts
+    // them, each bounded once for every out-edge; each state in a span takes
+    // those bounds, arriving within [its start + least time, its end + most
+    // time].
+    auto node = [&](int v, std::vector<LegBounds>& bounds, std::vector<double>& rest) {
+        const size_t i = static_cast<size_t>(v);
+        const double lo = earliest_s[i], hi = latest_s[i];
+        const int degree = g.outEnd(v) - g.outBegin(v);
+        bounds.resize(static_cast<size_t>(degree * options_));
+        const int firstCoarse = std::max(0, static_cast<int>(std::upper_bound(cuts_s.begin(), cuts_s.end(), lo) - cuts_s.begin()) - 1);
+        const int lastCoarse = lastBefore(cuts_s, hi, firstCoarse);
+        const int first = toGo.firstSpan[i];
+        int j = first;
+        for (int c = firstCoarse; c <= lastCoarse; ++c) {
+            const double A = c == firstCoarse ? lo : cuts_s[static_cast<size_t>(c)];
+            const double B = c + 1 < static_cast<int>(cuts_s.size()) ? std::min(hi, cuts_s[static_cast<size_t>(c) + 1]) : hi;
+            for (int d = 0; d < degree; ++d) {
+                const int e = g.outBegin(v) + d;
+                LegBounds* row = bounds.data() + static_cast<size_t>(d * options_);
+                spans_(g.geometry(e), A, B, row);
+                double* bestT = time_.get() + slot(e, 0);
+                double* bestF = fuel_.get() + slot(e, 0);
+                for (int o = 0; o < options_; ++o)
+                    if (row[o].feasible) {
+                        bestT[o] = std::min(bestT[o], row[o].leastTime_s);
+                        bestF[o] = std::min(bestF[o], row[o].leastFuel_kg);
+                    }
+            }
+            // The states within [A, B].
+            for (; j < first + toGo.spanCount[i]; ++j) {
+                const double a = j == first ? lo : fine[static_cast<size_t>(j)];
+                if (a > B || (a == B && B < hi))
+                    break;
+                const double b = static_cast<size_t>(j) + 1 < fine.size() ? std::min(hi, fine[static_cast<size_t>(j) + 1]) : hi;
+                double* h = toGo.reduced.data() + toGo.offset[i] + static_cast<size_t>(j - first) * K;
+                for (int d = 0; d < degree; ++d) {
+                    const int w = g.edge(g.outBegin(v) + d).to;
+                    const LegBounds* row = bounds.data() + static_cast<size_t>(d * options_);
+                    for (int o = 0; o < options_; ++o) {
+                        const LegBounds& r = row[o];
+                        if (!r.feasible)
+                            continue;
+                        toGo.leastOver(w, a + r.leastTime_s, b + r.mostTime_s, rest.data());
+                        for (size_t k = 0; k < K; ++k)
+                            h[k] = std::min(h[k], r.leastFuel_kg + toGo.lambdas[k] * r.leastTime_s + rest[k]);
+                    }
+                }
+            }
+        }
+    };
+    const int perStage = n / (g.stageOf(n - 1) + 1);
+    threads = std::max(1, threads);
+    for (int stage = g.stageOf(n - 1); stage >= 0 && !cancelled_.load(); --stage) {
+        const int begin = stage * perStage, end = std::min(n, begin + perStage);
+        auto work = [&](int firstNode, int step) {
+            std::vector<LegBounds> bounds;
+            std::vector<double> rest(K);
+            for (int v = firstNode; v < end && !cancelled_.load(); v += step) {
+                if (toGo.spanCount[static_cast<size_t>(v)] == 0)
+                    continue;
+                node(v, bounds, rest);
+                if (keepGoing && !keepGoing())
+                    cancelled_.store(true);
+            }
+        };
+        if (threads == 1 || end - begin < 8) {
+            work(begin, 1);
+            continue;
+        }
+        std::vector<std::thread> pool;
+        for (int t = 0; t < threads; ++t)
+            pool.emplace_back(work, begin + t, threads);
+        for (auto& t : pool)
+            t.join();
+    }
 }
 
 void ArcCosts::leastOverSpans(int edge, double from_s, double to_s, const std::vector<double>& cuts, double* bestT,

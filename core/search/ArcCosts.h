@@ -1,6 +1,7 @@
 #pragma once
 
 #include "search/RouteGraph.h"
+#include "search/TimedToGo.h"
 
 #include <atomic>
 #include <functional>
@@ -67,9 +68,13 @@ public:
     /// kInfinity.
     /// `keepGoing`, when given, is asked as in the constructor; once it
     /// returns false the table is left unfinished and cancelled() is true.
+    /// With `toGo` (its `lambdas` and `limit_s` set), the same bounds of the
+    /// same spans also fill its fuel to go by departure span (TimedToGo):
+    /// the nodes are then taken stage by stage from the arrival, no sea read
+    /// twice.
     void restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
                            const std::vector<double>& boundTimes_s, int threads = 1,
-                           const std::function<bool()>& keepGoing = nullptr);
+                           const std::function<bool()>& keepGoing = nullptr, TimedToGo* toGo = nullptr);
     /// A copy with its own table, to restrict to narrower windows while this
     /// one's still bounds every path (StrategySolver's rounds).
     std::unique_ptr<ArcCosts> clone() const;
@@ -97,6 +102,10 @@ private:
     bool stopAt(int edge, int first, int step, const std::function<bool()>& keepGoing);
     /// The least time and fuel of each option of an edge over [from_s, to_s]
     /// cut at `cuts` (ascending), into bestT/bestF (already set).
+    /// restrictToWindows() with a TimedToGo to fill.
+    void restrictWithToGo(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
+                          const std::vector<double>& cuts_s, int threads, const std::function<bool()>& keepGoing,
+                          TimedToGo& toGo);
     void leastOverSpans(int edge, double from_s, double to_s, const std::vector<double>& cuts, double* bestT,
                         double* bestF, std::vector<LegBounds>& scratch) const;
     size_t slot(int edge, int option) const { return static_cast<size_t>(edge) * static_cast<size_t>(options_) + static_cast<size_t>(option); }

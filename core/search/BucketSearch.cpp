@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace passage::core {
 namespace {
@@ -91,6 +92,10 @@ public:
           earliest_s_(leastTimeFromSource(costs)), nodes_(static_cast<size_t>(graph_.nodeCount())),
           dynamicTime_s_(static_cast<size_t>(costs.options())), dynamicFuel_kg_(static_cast<size_t>(costs.options()))
     {
+        if (o_.toGo && o_.toGo->lambdas != timedToGoMultipliers(lambda_))
+            throw std::logic_error("bucketSearch: the fuel to go by departure span has other multipliers than the bound");
+        if (o_.toGo && !o_.toGo->empty())
+            toGo_ = o_.toGo;
     }
 
     BucketSearchResult run()
@@ -301,6 +306,25 @@ private:
             return false;
         if (o_.useFuelBound && fuel_kg + o_.bound->fuelToGoBound(node, o_.timeLimit_s - time_s) >= o_.prune_kg)
             return false;
+        return !toGo_ || mayComeUnder(node, c);
+    }
+
+    /// By the fuel to go by departure span: whether some path a label holds
+    /// may still come under prune_kg. Each of them burns at least its fuel
+    /// + λ_k·time so far (the label's value for that multiplier, or its own
+    /// in upper-bound mode), plus reduced(λ_k) from its time, less λ_k·T.
+    bool mayComeUnder(int node, const Label& c) const
+    {
+        std::array<double, kMultipliers + 1> rest;
+        toGo_->leastOver(node, c.time_s, spans() ? c.latest_s : c.time_s, rest.data());
+        for (int k = 0; k <= kMultipliers; ++k) {
+            const double lambda = toGo_->lambdas[static_cast<size_t>(k)];
+            double sofar = c.fuel_kg + lambda * c.time_s;
+            if (o_.lowerBound)
+                sofar = k == 0 ? c.value : (spans() ? c.values[static_cast<size_t>(k - 1)] : sofar);
+            if (sofar + rest[static_cast<size_t>(k)] - lambda * T_s_ >= o_.prune_kg)
+                return false;
+        }
         return true;
     }
 
@@ -560,6 +584,7 @@ private:
     const ArcCosts& costs_;
     const RouteGraph& graph_;
     const BucketSearchOptions& o_;
+    const TimedToGo* toGo_ = nullptr; // o_.toGo unless empty
     const double T_s_;
     // The bound's multiplier λ: fuel per second saved at the limit.
     const double lambda_;
@@ -584,6 +609,14 @@ private:
 };
 
 } // namespace
+
+std::vector<double> timedToGoMultipliers(double lambda)
+{
+    std::vector<double> m{lambda};
+    for (double f : kMultiplier)
+        m.push_back(f * lambda);
+    return m;
+}
 
 std::vector<double> leastTimeFromSource(const ArcCosts& costs)
 {

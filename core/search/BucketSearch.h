@@ -53,6 +53,10 @@ struct BucketSearchOptions {
     /// (when `useFuelBound`).
     const LagrangianBound* bound = nullptr;
     bool useFuelBound = true;
+    /// On a sea that changes in time, optional: a fuel to go by the time a
+    /// node is left, whose multipliers are timedToGoMultipliers(the bound's
+    /// λ). A label that cannot come under prune_kg by it is dropped as well.
+    const TimedToGo* toGo = nullptr;
     /// For a fuel–ETA curve: time limits (ascending) and the fuel a route
     /// already found burns at each. A label is dropped when, at every limit
     /// it can still meet, the bound's line (its multiplier λ) shows it cannot
@@ -98,6 +102,10 @@ struct BucketSearchResult {
 /// (few, once the bound and `prune_kg` have cut those that cannot win).
 /// Paired, the two modes bracket the optimum: see StrategySolver.
 BucketSearchResult bucketSearch(const ArcCosts& costs, const BucketSearchOptions& options);
+
+/// The multipliers a TimedToGo for bucketSearch() is built with: λ, then
+/// the lower-bound labels' others (multiples of λ), in their order.
+std::vector<double> timedToGoMultipliers(double lambda);
 
 /// The least time from the departure to each node on the costs' table (a
 /// lower bound on the real time when the table is optimistic).

@@ -136,6 +136,14 @@ RelaxedPath relaxAt(const ArcCosts& c, double lambda)
     return out;
 }
 
+void pinMultiplier(LagrangianBound& bound, const ArcCosts& costs, double lambda)
+{
+    Relaxed r;
+    relax(costs, lambda, 1.0, r);
+    bound.lambda = lambda;
+    bound.reducedToGo = std::move(r.toGo);
+}
+
 LagrangianBound computeLagrangianBound(const ArcCosts& c, double T, int iterations,
                                        const std::function<bool()>& keepGoing)
 {

@@ -75,6 +75,12 @@ struct RelaxedPath {
 };
 RelaxedPath relaxAt(const ArcCosts& costs, double lambda);
 
+/// Sets a bound's multiplier to `lambda` and its reduced fuel to go
+/// (reducedToGo) to that multiplier's over the costs' table, so that searches
+/// pruned on it share a multiplier chosen elsewhere (a TimedToGo's). Its
+/// envelope and lowerBound_kg stay as they were: they hold for any.
+void pinMultiplier(LagrangianBound& bound, const ArcCosts& costs, double lambda);
+
 /// `keepGoing`, when given, is asked before every relaxation; when it
 /// returns false the bound stops where it is and `cancelled` is set.
 LagrangianBound computeLagrangianBound(const ArcCosts& costs, double timeLimit_s, int iterations = 50,

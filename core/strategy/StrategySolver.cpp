@@ -37,6 +37,17 @@ constexpr double kTimeDependentBucket_s = 1440.0;
 // exists: with the wind interpolated linearly in time a leg can cost less
 // between two steps than at either.)
 constexpr double kNarrowedSample_s = 1200.0;
+// A sea that changes in time: the narrowed table's spans also fill a fuel to
+// go by departure time (TimedToGo), in states of a span divided this many
+// times. Its dynamic programme lets a path reach the next node anywhere from
+// its state's start + the leg's least time to its end + the most time, so
+// wide states let the relaxed route drift late for free, into better sea.
+// On the 10-day benchmark at 80 stages × 10 a side the bound it gives at the
+// departure is 770.4 t with 1 (the spans themselves), 782.4 t with 4,
+// 787.4 t with 10 and 791.4 t with 40 (the route 796.1 t; the narrowed
+// table's bound 767.5 t); at 20 a side the plan took 45.0 s with 10 and
+// 46.5 s with 40, whose programme took 11 s instead of 6 s.
+constexpr int kToGoSubdivisions = 10;
 // A sea that changes in time: at most this many rounds, each keeping and
 // reading about four times the last round's. A round runs when its searches
 // would keep at most kTimeDependentLabelBudget labels, or, where labels are
@@ -775,6 +786,7 @@ private:
         std::unique_ptr<ArcCosts> narrowed;
         LagrangianBound narrowedBound;
         std::vector<double> narrowedTimes;
+        TimedToGo toGo;
         // One round always runs: the bound may prove the start within the gap,
         // but the buckets usually find a better path at little cost.
         for (int round = 0; round < rounds && (round == 0 || !closed()); ++round) {
@@ -788,6 +800,7 @@ private:
             o.bound = roundBound;
             o.prune_kg = incumbent;
             o.keepGoing = keepGoing();
+            o.toGo = toGo.empty() ? nullptr : &toGo;
             if (timeDependent_)
                 o.keepSlope_kg_per_s = kTimeDependentKeepFactor * roundBound->lambda;
             BucketSearchResult upper, low;
@@ -850,10 +863,25 @@ private:
                     for (double t = 0.0; t <= boundTimes_.back() + 1e-9; t += kNarrowedSample_s)
                         narrowedTimes.push_back(t);
                 }
-                narrowed->restrictToWindows(low.windowFrom_s, low.windowTo_s, narrowedTimes, ctx_.threads, keepGoing());
+                // The same spans fill the fuel to go by departure time, which
+                // the next round's searches prune on as well. Its multipliers
+                // are this round's, and the narrowed bound keeps them: a
+                // search's labels carry their values for its bound's λ.
+                // On the 10-day benchmark at 80 stages × 20 a side it cut the
+                // last round's lower search from 109 821 labels to 21 309,
+                // and the plan from 88 s to 45 s (the same 796.12 t, gap
+                // 0.06 %).
+                const double lambda = roundBound->lambda;
+                toGo.lambdas = timedToGoMultipliers(lambda);
+                toGo.limit_s = limit_s;
+                toGo.subdivisions = kToGoSubdivisions;
+                narrowed->restrictToWindows(low.windowFrom_s, low.windowTo_s, narrowedTimes, ctx_.threads, keepGoing(),
+                                            &toGo);
                 throwIfCancelled(narrowed->cancelled());
                 narrowedBound = computeLagrangianBound(*narrowed, limit_s, 50, keepGoing());
                 throwIfCancelled(narrowedBound.cancelled);
+                pinMultiplier(narrowedBound, *narrowed, lambda);
+                lower = std::max(lower, std::min(incumbent, toGoAtDeparture(toGo, costs.graph().source(), limit_s)));
                 roundCosts = narrowed.get();
                 roundBound = &narrowedBound;
             }
@@ -905,6 +933,18 @@ private:
         for (double& p : pruned)
             p = std::min(p, prune_kg);
         return curve.addLowerFront(lower, pruned);
+    }
+
+    /// The fuel to go by departure span's bound on every path that can still
+    /// beat the route found (those that pass each node within its window).
+    static double toGoAtDeparture(const TimedToGo& toGo, int source, double limit_s)
+    {
+        std::vector<double> rest(toGo.lambdas.size());
+        toGo.leastOver(source, 0.0, 0.0, rest.data());
+        double best = 0.0;
+        for (size_t k = 0; k < rest.size(); ++k)
+            best = std::max(best, rest[k] - toGo.lambdas[k] * limit_s * (1.0 + 1e-12));
+        return best;
     }
 
     static double gapOf(double lower, double upper)
