@@ -97,16 +97,22 @@ std::unique_ptr<Case> smallCase(double timeLimit_h, GridSettings grid = {5, 2, 4
 /// Every path in time and every rpm per leg, each leg costed at the time the
 /// ship starts it, burning less than `below` (read at every step, so the
 /// caller may lower it as paths arrive): `arrived` gets each at the arrival,
-/// with the nodes of its way and the times it was at them, and its fuel.
+/// with the nodes of its way, the times it was at them and the fuel burnt by
+/// then, and its fuel.
+struct WayPoint {
+    int node;
+    double time_s;
+    double fuel_kg;
+};
 void forEachPath(const ArcCosts& c, double T, const double& below,
-                 const std::function<void(const std::vector<std::pair<int, double>>&, double)>& arrived)
+                 const std::function<void(const std::vector<WayPoint>&, double)>& arrived)
 {
     const RouteGraph& g = c.graph();
-    std::vector<std::pair<int, double>> way;
+    std::vector<WayPoint> way;
     std::function<void(int, double, double)> go = [&](int v, double t, double f) {
         if (t > T || f >= below)
             return;
-        way.emplace_back(v, t);
+        way.push_back({v, t, f});
         if (v == g.target()) {
             arrived(way, f);
         } else {
@@ -126,7 +132,7 @@ void forEachPath(const ArcCosts& c, double T, const double& below,
 double bruteForce(const ArcCosts& c, double T)
 {
     double best = kInfinity;
-    forEachPath(c, T, best, [&](const std::vector<std::pair<int, double>>&, double f) { best = f; });
+    forEachPath(c, T, best, [&](const std::vector<WayPoint>&, double f) { best = f; });
     return best;
 }
 
@@ -428,9 +434,9 @@ void expectWindowsHoldEveryPathUnderThePrune(const EnvironmentPtr& env, double f
             ASSERT_EQ(lower.windowFrom_s.size(), static_cast<size_t>(g.nodeCount()));
             // Every path in time under the prune fuel, node by node.
             int paths = 0;
-            forEachPath(*c->costs, T, prune, [&](const std::vector<std::pair<int, double>>& way, double) {
+            forEachPath(*c->costs, T, prune, [&](const std::vector<WayPoint>& way, double) {
                 ++paths;
-                for (const auto& [node, at] : way) {
+                for (const auto& [node, at, burnt] : way) {
                     EXPECT_GE(at, lower.windowFrom_s[static_cast<size_t>(node)] - 1e-6) << "node " << node;
                     EXPECT_LE(at, lower.windowTo_s[static_cast<size_t>(node)] + 1e-6) << "node " << node;
                 }
@@ -473,6 +479,101 @@ TEST(ExactSearch, InAStormEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSe
 TEST(ExactSearch, OnASwellEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSearchsWindows)
 {
     expectWindowsHoldEveryPathUnderThePrune(std::make_shared<SwellEnvironment>(), 1.3, 1e-3);
+}
+
+/// The fuel to go by departure time (TimedToGo), filled from a lower
+/// search's windows as the planner does: for every path in time under the
+/// prune fuel and every node of its way, the fuel burnt so far + λ_k × the
+/// time so far, + its value at that node and time, − λ_k × the limit, is at
+/// most the path's fuel, for every multiplier. At the departure, with ten
+/// states a span or more, it bounds the optimum more tightly than the
+/// Lagrangian bound of the table narrowed to the same windows, by
+/// `tighterBy` of the optimum at least. A search pruned on it still brackets
+/// the optimum.
+void expectFuelToGoByTimeBoundsEveryPathUnderThePrune(const EnvironmentPtr& env, double factor, double tighterBy)
+{
+    auto c = smallCase(200.0, {5, 2, 40.0, 1}, env);
+    const RouteGraph& g = c->costs->graph();
+    const double T = factor * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
+    const double truth = bruteForce(*c->costs, T);
+    ASSERT_LT(truth, kInfinity);
+    const LagrangianBound whole = computeLagrangianBound(*c->costs, T);
+    const double prune = 1.03 * truth;
+    BucketSearchOptions o;
+    o.timeLimit_s = T;
+    o.resolution_s = 3600.0;
+    o.bound = &whole;
+    o.lowerBound = true;
+    o.prune_kg = prune;
+    const BucketSearchResult lower = bucketSearch(*c->costs, o);
+    ASSERT_TRUE(lower.found);
+    for (int subdivisions : {1, 10, 30}) {
+        SCOPED_TRACE(std::to_string(subdivisions) + " states a span");
+        auto narrowed = c->costs->clone();
+        TimedToGo toGo;
+        toGo.lambdas = timedToGoMultipliers(whole.lambda);
+        toGo.limit_s = T;
+        toGo.subdivisions = subdivisions;
+        narrowed->restrictToWindows(lower.windowFrom_s, lower.windowTo_s, c->boundTimes, 1, nullptr, &toGo);
+        ASSERT_FALSE(toGo.empty());
+        // The table is the one restrictToWindows fills without it.
+        auto plain = c->costs->clone();
+        plain->restrictToWindows(lower.windowFrom_s, lower.windowTo_s, c->boundTimes);
+        for (int e = 0; e < g.edgeCount(); ++e)
+            for (int k = 0; k < narrowed->options(); ++k) {
+                EXPECT_EQ(narrowed->tableTime_s(e, k), plain->tableTime_s(e, k));
+                EXPECT_EQ(narrowed->tableFuel_kg(e, k), plain->tableFuel_kg(e, k));
+            }
+        std::vector<double> rest(toGo.lambdas.size());
+        int checked = 0;
+        forEachPath(*c->costs, T, prune, [&](const std::vector<WayPoint>& way, double fuel) {
+            for (const auto& [node, at, burnt] : way) {
+                toGo.leastOver(node, at, at, rest.data());
+                for (size_t k = 0; k < rest.size(); ++k) {
+                    ++checked;
+                    EXPECT_LE(burnt + toGo.lambdas[k] * at + rest[k] - toGo.lambdas[k] * T, fuel * (1.0 + 1e-12))
+                        << "node " << node << " at " << at << " s, multiplier " << k;
+                }
+            }
+        });
+        EXPECT_GT(checked, 1000);
+        toGo.leastOver(g.source(), 0.0, 0.0, rest.data());
+        double atDeparture = 0.0;
+        for (size_t k = 0; k < rest.size(); ++k)
+            atDeparture = std::max(atDeparture, rest[k] - toGo.lambdas[k] * T);
+        EXPECT_LE(atDeparture, truth * (1.0 + 1e-12));
+        // One state a span (an hour here) lets a path drift late for free
+        // at every node; ten are what the planner uses.
+        if (subdivisions >= 10)
+            EXPECT_GE(atDeparture, computeLagrangianBound(*narrowed, T).lowerBound_kg + tighterBy * truth);
+        // Searches pruned on it, with the table's bound at its multiplier.
+        LagrangianBound tight = computeLagrangianBound(*narrowed, T);
+        pinMultiplier(tight, *narrowed, whole.lambda);
+        BucketSearchOptions p = o;
+        p.bound = &tight;
+        p.toGo = &toGo;
+        p.resolution_s = 60.0;
+        const BucketSearchResult low = bucketSearch(*narrowed, p);
+        EXPECT_LE(low.found ? std::min(low.fuel_kg, prune) : prune, truth * (1.0 + 1e-12));
+        p.lowerBound = false;
+        p.resolution_s = 10.0;
+        const BucketSearchResult route = bucketSearch(*narrowed, p);
+        ASSERT_TRUE(route.found);
+        EXPECT_GE(route.fuel_kg, truth * (1.0 - 1e-12));
+        EXPECT_LE(route.fuel_kg, truth * 1.001);
+    }
+}
+
+TEST(ExactSearch, InAStormTheFuelToGoByDepartureTimeBoundsEveryPathUnderThePrune)
+{
+    // 195.9 t against the narrowed table's 193.9 t (the optimum 196.6 t).
+    expectFuelToGoByTimeBoundsEveryPathUnderThePrune(std::make_shared<StormEnvironment>(), 1.2, 0.008);
+}
+
+TEST(ExactSearch, OnASwellTheFuelToGoByDepartureTimeBoundsEveryPathUnderThePrune)
+{
+    // 251.9 t against 246.4 t (the optimum 257.2 t).
+    expectFuelToGoByTimeBoundsEveryPathUnderThePrune(std::make_shared<SwellEnvironment>(), 1.3, 0.02);
 }
 
 // Over many stages a cut piece of a lower-bound label keeps floors that its
