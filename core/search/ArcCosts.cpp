@@ -5,6 +5,97 @@
 #include <thread>
 
 namespace passage::core {
+namespace {
+
+/// Range minima over the states of one stage's nodes (TimedToGo), for the
+/// dynamic programme of the stage before: each leg's arrival window takes
+/// the least over a few dozen states, for every option and multiplier, so
+/// the minima over 2, 4, 8 and 16 states are kept and a window reads two.
+class StateMinima {
+public:
+    static constexpr int kLevels = 4;
+
+    void build(const TimedToGo& g, int begin, int end)
+    {
+        g_ = &g;
+        begin_ = begin;
+        K_ = g.lambdas.size();
+        offset_.assign(static_cast<size_t>(std::max(0, end - begin)), 0);
+        size_t total = 0;
+        for (int v = begin; v < end; ++v) {
+            offset_[static_cast<size_t>(v - begin)] = total;
+            total += static_cast<size_t>(g.spanCount[static_cast<size_t>(v)]) * K_ * kLevels;
+        }
+        data_.resize(total);
+        for (int v = begin; v < end; ++v) {
+            const int count = g.spanCount[static_cast<size_t>(v)];
+            for (int L = 1; L <= kLevels; ++L) {
+                const int half = 1 << (L - 1);
+                for (int j = 0; j + 2 * half <= count; ++j) {
+                    const double* x = at(v, L - 1, j);
+                    const double* y = at(v, L - 1, j + half);
+                    double* out = data_.data() + offset_[static_cast<size_t>(v - begin_)] +
+                                  (static_cast<size_t>(L - 1) * static_cast<size_t>(count) + static_cast<size_t>(j)) * K_;
+                    for (size_t k = 0; k < K_; ++k)
+                        out[k] = std::min(x[k], y[k]);
+                }
+            }
+        }
+    }
+
+    /// TimedToGo::leastOver(), for a node of the stage built.
+    void leastOver(int w, double from_s, double to_s, double* out) const
+    {
+        const TimedToGo& g = *g_;
+        if (w == g.target) {
+            std::fill(out, out + K_, from_s <= g.limit_s ? 0.0 : kInfinity);
+            return;
+        }
+        std::fill(out, out + K_, kInfinity);
+        const int first = g.firstSpan[static_cast<size_t>(w)], count = g.spanCount[static_cast<size_t>(w)];
+        if (count == 0)
+            return;
+        const int lo = std::max(first, g.spanAt(from_s)) - first;
+        const int hi = std::min(first + count - 1, g.spanAt(to_s)) - first;
+        for (int j = lo; j <= hi;) {
+            const int n = hi - j + 1;
+            int L = 0;
+            while (L < kLevels && (2 << L) <= n)
+                ++L;
+            // Two overlapping blocks of 2^L when they cover the rest, or one.
+            const int width = 1 << L;
+            const double* x = at(w, L, j);
+            for (size_t k = 0; k < K_; ++k)
+                out[k] = std::min(out[k], x[k]);
+            if (n <= 2 * width - 1 && n > width) {
+                const double* y = at(w, L, hi - width + 1);
+                for (size_t k = 0; k < K_; ++k)
+                    out[k] = std::min(out[k], y[k]);
+                break;
+            }
+            j += width;
+        }
+    }
+
+private:
+    const double* at(int v, int L, int j) const
+    {
+        const TimedToGo& g = *g_;
+        if (L == 0)
+            return g.reduced.data() + g.offset[static_cast<size_t>(v)] + static_cast<size_t>(j) * K_;
+        const size_t count = static_cast<size_t>(g.spanCount[static_cast<size_t>(v)]);
+        return data_.data() + offset_[static_cast<size_t>(v - begin_)] +
+               (static_cast<size_t>(L - 1) * count + static_cast<size_t>(j)) * K_;
+    }
+
+    const TimedToGo* g_ = nullptr;
+    int begin_ = 0;
+    size_t K_ = 0;
+    std::vector<size_t> offset_;
+    std::vector<double> data_;
+};
+
+} // namespace
 
 ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bool timeDependent,
                    const std::vector<double>& boundTimes_s, int threads, BatchEvaluator batch,
@@ -163,13 +254,14 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
     const size_t K = toGo.lambdas.size();
     // The states: each span of the sea's cuts divided into `subdivisions`.
     const int m = std::max(1, toGo.subdivisions);
-    toGo.cuts_s.clear();
+    std::vector<double> states;
     for (size_t c = 0; c < cuts_s.size(); ++c) {
-        toGo.cuts_s.push_back(cuts_s[c]);
+        states.push_back(cuts_s[c]);
         if (c + 1 < cuts_s.size())
             for (int i = 1; i < m; ++i)
-                toGo.cuts_s.push_back(cuts_s[c] + (cuts_s[c + 1] - cuts_s[c]) * i / m);
+                states.push_back(cuts_s[c] + (cuts_s[c + 1] - cuts_s[c]) * i / m);
     }
+    toGo.setCuts(std::move(states));
     toGo.target = g.target();
     toGo.firstSpan.assign(static_cast<size_t>(n), 0);
     toGo.spanCount.assign(static_cast<size_t>(n), 0);
@@ -199,6 +291,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
         std::fill(time_.get() + slot(e, 0), time_.get() + slot(e, options_), kInfinity);
         std::fill(fuel_.get() + slot(e, 0), fuel_.get() + slot(e, options_), kInfinity);
     }
+    StateMinima next; // the states of the stage after the one being filled
     // One node: the sea's spans of its window, as leastOverSpans() cuts
     // them, each bounded once for every out-edge; each state in a span takes
     // those bounds, arriving within [its start + least time, its end + most
@@ -241,7 +334,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
                         const LegBounds& r = row[o];
                         if (!r.feasible)
                             continue;
-                        toGo.leastOver(w, a + r.leastTime_s, b + r.mostTime_s, rest.data());
+                        next.leastOver(w, a + r.leastTime_s, b + r.mostTime_s, rest.data());
                         for (size_t k = 0; k < K; ++k)
                             h[k] = std::min(h[k], r.leastFuel_kg + toGo.lambdas[k] * r.leastTime_s + rest[k]);
                     }
@@ -253,6 +346,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
     threads = std::max(1, threads);
     for (int stage = g.stageOf(n - 1); stage >= 0 && !cancelled_.load(); --stage) {
         const int begin = stage * perStage, end = std::min(n, begin + perStage);
+        next.build(toGo, end, std::min(n, end + perStage));
         auto work = [&](int firstNode, int step) {
             std::vector<LegBounds> bounds;
             std::vector<double> rest(K);

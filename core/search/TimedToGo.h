@@ -27,7 +27,8 @@ namespace passage::core {
 /// route found, so pruning on it against that route is sound. A node left
 /// outside its window has no bound here (infinite): no such path can win.
 struct TimedToGo {
-    std::vector<double> cuts_s;     ///< ascending; span j is [cuts_s[j], cuts_s[j + 1]]
+    std::vector<double> cuts_s;     ///< ascending; span j is [cuts_s[j], cuts_s[j + 1]] (setCuts)
+    double step_s = 0.0;            ///< the cuts' spacing when even, else 0
     std::vector<double> lambdas;    ///< the multipliers λ_k (kg/s)
     /// Set before filling: each span of the sea's cuts is divided into this
     /// many states, so that a state is narrower than the span its legs are
@@ -43,6 +44,10 @@ struct TimedToGo {
     std::vector<double> reduced;
 
     bool empty() const { return reduced.empty(); }
+
+    /// Sets the cuts, and whether they are evenly spaced (then spanAt() is
+    /// a division rather than a search).
+    void setCuts(std::vector<double> cuts);
 
     /// The span index holding time t: the last cut at or before it (0 before
     /// the first).

@@ -44,10 +44,11 @@ constexpr double kNarrowedSample_s = 1200.0;
 // wide states let the relaxed route drift late for free, into better sea.
 // On the 10-day benchmark at 80 stages × 10 a side the bound it gives at the
 // departure is 770.4 t with 1 (the spans themselves), 782.4 t with 4,
-// 787.4 t with 10 and 791.4 t with 40 (the route 796.1 t; the narrowed
-// table's bound 767.5 t); at 20 a side the plan took 45.0 s with 10 and
-// 46.5 s with 40, whose programme took 11 s instead of 6 s.
-constexpr int kToGoSubdivisions = 10;
+// 787.4 t with 10, 791.4 t with 40 and 792.2 t with 100 (the route 796.1 t;
+// the narrowed table's bound 767.5 t). At 40 a side the plan took 169 s with
+// 10 and 149 s with 40 (its last round 63 k labels instead of 93 k); at 20 a
+// side 43.8 s with 40 and 49.2 s with 100.
+constexpr int kToGoSubdivisions = 40;
 // A sea that changes in time: at most this many rounds, each keeping and
 // reading about four times the last round's. A round runs when its searches
 // would keep at most kTimeDependentLabelBudget labels, or, where labels are
