@@ -219,9 +219,26 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
         return;
     if (toGo)
         return restrictWithToGo(earliest_s, latest_s, boundTimes_s, threads, keepGoing, *toGo);
+    restrictRange(0, graph_->edgeCount(), earliest_s, latest_s, boundTimes_s, threads, keepGoing);
+}
+
+void ArcCosts::restrictEdgesToWindows(int firstEdge, int endEdge, const std::vector<double>& earliest_s,
+                                      const std::vector<double>& latest_s, const std::vector<double>& boundTimes_s,
+                                      int threads)
+{
+    if (!timeDependent_ || boundTimes_s.empty())
+        return;
+    restrictRange(std::max(0, firstEdge), std::min(endEdge, graph_->edgeCount()), earliest_s, latest_s, boundTimes_s,
+                  threads, nullptr);
+}
+
+void ArcCosts::restrictRange(int firstEdge, int endEdge, const std::vector<double>& earliest_s,
+                             const std::vector<double>& latest_s, const std::vector<double>& boundTimes_s, int threads,
+                             const std::function<bool()>& keepGoing)
+{
     auto work = [&](int first, int step) {
         std::vector<LegBounds> scratch(static_cast<size_t>(options_));
-        for (int e = first; e < graph_->edgeCount() && !stopAt(e, first, step, keepGoing); e += step) {
+        for (int e = first; e < endEdge && !stopAt(e, first, step, keepGoing); e += step) {
             const int from = graph_->edge(e).from;
             const double lo = earliest_s[static_cast<size_t>(from)];
             const double hi = latest_s[static_cast<size_t>(from)];
@@ -233,14 +250,14 @@ void ArcCosts::restrictToWindows(const std::vector<double>& earliest_s, const st
                 leastOverSpans(e, lo, hi, boundTimes_s, bestT, bestF, scratch);
         }
     };
-    threads = std::max(1, std::min(threads, graph_->edgeCount() / 64 + 1));
+    threads = std::max(1, std::min(threads, (endEdge - firstEdge) / 64 + 1));
     if (threads == 1) {
-        work(0, 1);
+        work(firstEdge, 1);
         return;
     }
     std::vector<std::thread> pool;
     for (int i = 0; i < threads; ++i)
-        pool.emplace_back(work, i, threads);
+        pool.emplace_back(work, firstEdge + i, threads);
     for (auto& t : pool)
         t.join();
 }

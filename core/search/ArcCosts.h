@@ -75,6 +75,12 @@ public:
     void restrictToWindows(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
                            const std::vector<double>& boundTimes_s, int threads = 1,
                            const std::function<bool()>& keepGoing = nullptr, TimedToGo* toGo = nullptr);
+    /// restrictToWindows() for the edges [firstEdge, endEdge) only, the rest
+    /// left as they are: a table filled stage by stage, each stage's windows
+    /// known once the stage before is (StrategySolver's fastest table).
+    void restrictEdgesToWindows(int firstEdge, int endEdge, const std::vector<double>& earliest_s,
+                                const std::vector<double>& latest_s, const std::vector<double>& boundTimes_s,
+                                int threads = 1);
     /// A copy with its own table, to restrict to narrower windows while this
     /// one's still bounds every path (StrategySolver's rounds).
     std::unique_ptr<ArcCosts> clone() const;
@@ -102,6 +108,10 @@ private:
     bool stopAt(int edge, int first, int step, const std::function<bool()>& keepGoing);
     /// The least time and fuel of each option of an edge over [from_s, to_s]
     /// cut at `cuts` (ascending), into bestT/bestF (already set).
+    /// restrictToWindows() over the edges [firstEdge, endEdge).
+    void restrictRange(int firstEdge, int endEdge, const std::vector<double>& earliest_s,
+                       const std::vector<double>& latest_s, const std::vector<double>& boundTimes_s, int threads,
+                       const std::function<bool()>& keepGoing);
     /// restrictToWindows() with a TimedToGo to fill.
     void restrictWithToGo(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
                           const std::vector<double>& cuts_s, int threads, const std::function<bool()>& keepGoing,

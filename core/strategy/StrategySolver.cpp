@@ -980,10 +980,27 @@ private:
             costs.restrictToWindows(earliest_, latest_, boundTimes_, ctx_.threads);
             return;
         }
-        const ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, boundTimes_, ctx_.threads, nullptr,
-                               nullptr, spansFor(Held::Rpm, topRps * 60.0));
+        // Stage by stage from the departure: a node's out-edges are bounded
+        // over the departures from its least time on (no ship leaves it
+        // earlier), which that stage's in-edges have just given; before,
+        // over the whole voyage, the table took 7.0 s of a 44 s plan on the
+        // 10-day benchmark at 20 a side.
+        ArcCosts fastest(g, 1, evaluatorFor(Held::Rpm, topRps * 60.0), true, {0.0}, ctx_.threads, nullptr, nullptr,
+                         spansFor(Held::Rpm, topRps * 60.0));
         const size_t n = static_cast<size_t>(g.nodeCount());
-        std::vector<double> earliest = leastTimeFromSource(fastest), toGo(n, kInfinity);
+        std::vector<double> earliest(n, kInfinity), horizon(n, horizon_s(v_)), toGo(n, kInfinity);
+        earliest[static_cast<size_t>(g.source())] = 0.0;
+        const int perStage = g.nodeCount() / (g.stageOf(g.nodeCount() - 1) + 1);
+        for (int begin = 0; begin < g.nodeCount(); begin += perStage) {
+            const int end = std::min(g.nodeCount(), begin + perStage);
+            fastest.restrictEdgesToWindows(g.outBegin(begin), g.outEnd(end - 1), earliest, horizon, boundTimes_,
+                                           ctx_.threads);
+            for (int v = begin; v < end; ++v)
+                for (int e = g.outBegin(v); e < g.outEnd(v); ++e)
+                    earliest[static_cast<size_t>(g.edge(e).to)] =
+                        std::min(earliest[static_cast<size_t>(g.edge(e).to)],
+                                 earliest[static_cast<size_t>(v)] + fastest.tableTime_s(e, 0));
+        }
         toGo[static_cast<size_t>(g.target())] = 0.0;
         for (int v = g.nodeCount() - 1; v >= 0; --v)
             for (int e = g.outBegin(v); e < g.outEnd(v); ++e)

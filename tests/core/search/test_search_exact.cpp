@@ -543,9 +543,10 @@ void expectFuelToGoByTimeBoundsEveryPathUnderThePrune(const EnvironmentPtr& env,
             atDeparture = std::max(atDeparture, rest[k] - toGo.lambdas[k] * T);
         EXPECT_LE(atDeparture, truth * (1.0 + 1e-12));
         // One state a span (an hour here) lets a path drift late for free
-        // at every node; ten are what the planner uses.
-        if (subdivisions >= 10)
+        // at every node; the planner uses forty.
+        if (subdivisions >= 10) {
             EXPECT_GE(atDeparture, computeLagrangianBound(*narrowed, T).lowerBound_kg + tighterBy * truth);
+        }
         // Searches pruned on it, with the table's bound at its multiplier.
         LagrangianBound tight = computeLagrangianBound(*narrowed, T);
         pinMultiplier(tight, *narrowed, whole.lambda);
