@@ -1,6 +1,7 @@
 #include "search/ArcCosts.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -32,9 +33,9 @@ public:
             for (int L = 1; L <= kLevels; ++L) {
                 const int half = 1 << (L - 1);
                 for (int j = 0; j + 2 * half <= count; ++j) {
-                    const double* x = at(v, L - 1, j);
-                    const double* y = at(v, L - 1, j + half);
-                    double* out = data_.data() + offset_[static_cast<size_t>(v - begin_)] +
+                    const float* x = at(v, L - 1, j);
+                    const float* y = at(v, L - 1, j + half);
+                    float* out = data_.data() + offset_[static_cast<size_t>(v - begin_)] +
                                   (static_cast<size_t>(L - 1) * static_cast<size_t>(count) + static_cast<size_t>(j)) * K_;
                     for (size_t k = 0; k < K_; ++k)
                         out[k] = std::min(x[k], y[k]);
@@ -64,21 +65,23 @@ public:
                 ++L;
             // Two overlapping blocks of 2^L when they cover the rest, or one.
             const int width = 1 << L;
-            const double* x = at(w, L, j);
+            const float* x = at(w, L, j);
             for (size_t k = 0; k < K_; ++k)
-                out[k] = std::min(out[k], x[k]);
+                out[k] = std::min(out[k], static_cast<double>(x[k]));
             if (n <= 2 * width - 1 && n > width) {
-                const double* y = at(w, L, hi - width + 1);
+                const float* y = at(w, L, hi - width + 1);
                 for (size_t k = 0; k < K_; ++k)
-                    out[k] = std::min(out[k], y[k]);
+                    out[k] = std::min(out[k], static_cast<double>(y[k]));
                 break;
             }
             j += width;
         }
+        for (size_t k = 0; k < K_; ++k)
+            out[k] += g.base[static_cast<size_t>(w) * K_ + k];
     }
 
 private:
-    const double* at(int v, int L, int j) const
+    const float* at(int v, int L, int j) const
     {
         const TimedToGo& g = *g_;
         if (L == 0)
@@ -92,7 +95,7 @@ private:
     int begin_ = 0;
     size_t K_ = 0;
     std::vector<size_t> offset_;
-    std::vector<double> data_;
+    std::vector<float> data_;
 };
 
 } // namespace
@@ -301,7 +304,8 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
         toGo.offset[i] = total;
         total += static_cast<size_t>(toGo.spanCount[i]) * K;
     }
-    toGo.reduced.assign(total, kInfinity);
+    toGo.reduced.assign(total, std::numeric_limits<float>::infinity());
+    toGo.base.assign(static_cast<size_t>(n) * K, 0.0);
     for (int e = 0; e < g.edgeCount(); ++e) {
         if (g.stageOf(g.edge(e).to) <= g.stageOf(g.edge(e).from))
             throw std::logic_error("ArcCosts: a fuel to go by departure span needs every edge to lead to a later stage");
@@ -313,7 +317,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
     // them, each bounded once for every out-edge; each state in a span takes
     // those bounds, arriving within [its start + least time, its end + most
     // time].
-    auto node = [&](int v, std::vector<LegBounds>& bounds, std::vector<double>& rest) {
+    auto node = [&](int v, std::vector<LegBounds>& bounds, std::vector<double>& rest, std::vector<double>& best) {
         const size_t i = static_cast<size_t>(v);
         const double lo = earliest_s[i], hi = latest_s[i];
         const int degree = g.outEnd(v) - g.outBegin(v);
@@ -321,6 +325,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
         const int firstCoarse = std::max(0, static_cast<int>(std::upper_bound(cuts_s.begin(), cuts_s.end(), lo) - cuts_s.begin()) - 1);
         const int lastCoarse = lastBefore(cuts_s, hi, firstCoarse);
         const int first = toGo.firstSpan[i];
+        best.resize(static_cast<size_t>(toGo.spanCount[i]) * K);
         int j = first;
         for (int c = firstCoarse; c <= lastCoarse; ++c) {
             const double A = c == firstCoarse ? lo : cuts_s[static_cast<size_t>(c)];
@@ -343,7 +348,8 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
                 if (a > B || (a == B && B < hi))
                     break;
                 const double b = static_cast<size_t>(j) + 1 < fine.size() ? std::min(hi, fine[static_cast<size_t>(j) + 1]) : hi;
-                double* h = toGo.reduced.data() + toGo.offset[i] + static_cast<size_t>(j - first) * K;
+                double* h = best.data() + static_cast<size_t>(j - first) * K;
+                std::fill(h, h + K, kInfinity);
                 for (int d = 0; d < degree; ++d) {
                     const int w = g.edge(g.outBegin(v) + d).to;
                     const LegBounds* row = bounds.data() + static_cast<size_t>(d * options_);
@@ -358,6 +364,19 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
                 }
             }
         }
+        // Stored over the node's least of each multiplier.
+        const size_t count = static_cast<size_t>(toGo.spanCount[i]);
+        double* base = toGo.base.data() + i * K;
+        for (size_t k = 0; k < K; ++k) {
+            double least = kInfinity;
+            for (size_t q = 0; q < count; ++q)
+                least = std::min(least, best[q * K + k]);
+            base[k] = least < kInfinity ? least : 0.0;
+        }
+        float* stored = toGo.reduced.data() + toGo.offset[i];
+        for (size_t q = 0; q < count; ++q)
+            for (size_t k = 0; k < K; ++k)
+                stored[q * K + k] = TimedToGo::floorFloat(best[q * K + k] - base[k]);
     };
     const int perStage = n / (g.stageOf(n - 1) + 1);
     threads = std::max(1, threads);
@@ -366,11 +385,11 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
         next.build(toGo, end, std::min(n, end + perStage));
         auto work = [&](int firstNode, int step) {
             std::vector<LegBounds> bounds;
-            std::vector<double> rest(K);
+            std::vector<double> rest(K), best(K);
             for (int v = firstNode; v < end && !cancelled_.load(); v += step) {
                 if (toGo.spanCount[static_cast<size_t>(v)] == 0)
                     continue;
-                node(v, bounds, rest);
+                node(v, bounds, rest, best);
                 if (keepGoing && !keepGoing())
                     cancelled_.store(true);
             }

@@ -56,10 +56,12 @@ void TimedToGo::leastOver(int node, double from_s, double to_s, double* out) con
     const int lo = std::max(first, spanAt(from_s));
     const int hi = std::min(first + count - 1, spanAt(to_s));
     for (int j = lo; j <= hi; ++j) {
-        const double* row = reduced.data() + offset[v] + static_cast<size_t>(j - first) * K;
+        const float* row = reduced.data() + offset[v] + static_cast<size_t>(j - first) * K;
         for (size_t k = 0; k < K; ++k)
-            out[k] = std::min(out[k], row[k]);
+            out[k] = std::min(out[k], static_cast<double>(row[k]));
     }
+    for (size_t k = 0; k < K; ++k)
+        out[k] += base[v * K + k];
 }
 
 } // namespace passage::core
