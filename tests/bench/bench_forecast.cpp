@@ -154,8 +154,9 @@ static void BM_ForecastRpmStep(benchmark::State& state)
 BENCHMARK(BM_ForecastRpmStep)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Cancel latency on the 10-day voyage: the time from asking the plan to stop
-// until it returns, asked 20 s and 50 s in (the whole plan takes about
-// 80 s, its bucket rounds most of it). The counter cancel_ms is the longest
+// until it returns, asked 20 s and 35 s in (the whole plan takes about
+// 47 s: 20 s in it is filling the narrowed table and its fuel to go by
+// departure time, 35 s in searching the last round). The counter cancel_ms is the longest
 // of the runs. A plan that ends before the cancel is asked measures nothing,
 // and fails the run.
 static void BM_ForecastCancelLatency(benchmark::State& state)
@@ -178,6 +179,6 @@ static void BM_ForecastCancelLatency(benchmark::State& state)
     }
     state.counters["cancel_ms"] = worst_ms;
 }
-BENCHMARK(BM_ForecastCancelLatency)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ForecastCancelLatency)->Arg(20)->Arg(35)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();
