@@ -395,6 +395,25 @@ TEST(ExactSearch, OnASwellThatChangesInTimeTheBucketsStillBracketBruteForce)
     expectBucketsBracketBruteForce(std::make_shared<SwellEnvironment>(), {1.15, 1.3, 1.6});
 }
 
+/// The small grid on a sea that changes in time, with a limit of `factor` ×
+/// its least time, the brute-force optimum there and the whole table's
+/// Lagrangian bound.
+struct TimedCase {
+    std::unique_ptr<Case> c;
+    double T = 0.0;
+    double truth = kInfinity;
+    LagrangianBound whole;
+};
+TimedCase timedCase(const EnvironmentPtr& env, double factor)
+{
+    TimedCase tc;
+    tc.c = smallCase(200.0, {5, 2, 40.0, 1}, env);
+    tc.T = factor * computeLagrangianBound(*tc.c->costs, 1e12).leastTime_s;
+    tc.truth = bruteForce(*tc.c->costs, tc.T);
+    tc.whole = computeLagrangianBound(*tc.c->costs, tc.T);
+    return tc;
+}
+
 /// On a sea that changes in time the planner narrows the table, before each
 /// round after the first, to the hull of the spans its last lower search
 /// held at each node (BucketSearchResult::windowFrom_s), and the next round
@@ -408,12 +427,12 @@ TEST(ExactSearch, OnASwellThatChangesInTimeTheBucketsStillBracketBruteForce)
 /// `tighterBy` of the optimum at least.
 void expectWindowsHoldEveryPathUnderThePrune(const EnvironmentPtr& env, double factor, double tighterBy)
 {
-    auto c = smallCase(200.0, {5, 2, 40.0, 1}, env);
+    const TimedCase tc = timedCase(env, factor);
+    ASSERT_LT(tc.truth, kInfinity);
+    const auto& c = tc.c;
     const RouteGraph& g = c->costs->graph();
-    const double T = factor * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
-    const double truth = bruteForce(*c->costs, T);
-    ASSERT_LT(truth, kInfinity);
-    const LagrangianBound whole = computeLagrangianBound(*c->costs, T);
+    const double T = tc.T, truth = tc.truth;
+    const LagrangianBound& whole = tc.whole;
     for (double margin : {0.03, 1e-9}) {
         const double prune = (1.0 + margin) * truth;
         const ArcCosts* costs = c->costs.get();
@@ -492,12 +511,12 @@ TEST(ExactSearch, OnASwellEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSe
 /// the optimum.
 void expectFuelToGoByTimeBoundsEveryPathUnderThePrune(const EnvironmentPtr& env, double factor, double tighterBy)
 {
-    auto c = smallCase(200.0, {5, 2, 40.0, 1}, env);
+    const TimedCase tc = timedCase(env, factor);
+    ASSERT_LT(tc.truth, kInfinity);
+    const auto& c = tc.c;
     const RouteGraph& g = c->costs->graph();
-    const double T = factor * computeLagrangianBound(*c->costs, 1e12).leastTime_s;
-    const double truth = bruteForce(*c->costs, T);
-    ASSERT_LT(truth, kInfinity);
-    const LagrangianBound whole = computeLagrangianBound(*c->costs, T);
+    const double T = tc.T, truth = tc.truth;
+    const LagrangianBound& whole = tc.whole;
     const double prune = 1.03 * truth;
     BucketSearchOptions o;
     o.timeLimit_s = T;
