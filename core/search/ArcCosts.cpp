@@ -8,6 +8,23 @@
 namespace passage::core {
 namespace {
 
+/// Runs work(first + i, threads) for i in [0, threads), on threads of their
+/// own when there is more than one: each worker takes every threads-th item
+/// from its own first.
+template <typename Work>
+void interleaved(int threads, int first, const Work& work)
+{
+    if (threads <= 1) {
+        work(first, 1);
+        return;
+    }
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i)
+        pool.emplace_back(work, first + i, threads);
+    for (auto& t : pool)
+        t.join();
+}
+
 /// Range minima over the states of one stage's nodes (TimedToGo), for the
 /// dynamic programme of the stage before: each leg's arrival window takes
 /// the least over a few dozen states, for every option and multiplier, so
@@ -48,16 +65,9 @@ public:
     void leastOver(int w, double from_s, double to_s, double* out) const
     {
         const TimedToGo& g = *g_;
-        if (w == g.target) {
-            std::fill(out, out + K_, from_s <= g.limit_s ? 0.0 : kInfinity);
+        int lo = 0, hi = -1;
+        if (!g.statesOver(w, from_s, to_s, out, lo, hi))
             return;
-        }
-        std::fill(out, out + K_, kInfinity);
-        const int first = g.firstSpan[static_cast<size_t>(w)], count = g.spanCount[static_cast<size_t>(w)];
-        if (count == 0)
-            return;
-        const int lo = std::max(first, g.spanAt(from_s)) - first;
-        const int hi = std::min(first + count - 1, g.spanAt(to_s)) - first;
         for (int j = lo; j <= hi;) {
             const int n = hi - j + 1;
             int L = 0;
@@ -163,16 +173,7 @@ ArcCosts::ArcCosts(const RouteGraph& graph, int options, Evaluator evaluator, bo
             }
         }
     };
-    threads = std::max(1, std::min(threads, graph.edgeCount() / 64 + 1));
-    if (threads == 1) {
-        work(0, 1);
-    } else {
-        std::vector<std::thread> pool;
-        for (int i = 0; i < threads; ++i)
-            pool.emplace_back(work, i, threads);
-        for (auto& t : pool)
-            t.join();
-    }
+    interleaved(std::min(threads, graph.edgeCount() / 64 + 1), 0, work);
 }
 
 ArcCosts::ArcCosts(const ArcCosts& other)
@@ -253,16 +254,7 @@ void ArcCosts::restrictRange(int firstEdge, int endEdge, const std::vector<doubl
                 leastOverSpans(e, lo, hi, boundTimes_s, bestT, bestF, scratch);
         }
     };
-    threads = std::max(1, std::min(threads, (endEdge - firstEdge) / 64 + 1));
-    if (threads == 1) {
-        work(firstEdge, 1);
-        return;
-    }
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i)
-        pool.emplace_back(work, firstEdge + i, threads);
-    for (auto& t : pool)
-        t.join();
+    interleaved(std::min(threads, (endEdge - firstEdge) / 64 + 1), firstEdge, work);
 }
 
 void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
@@ -378,8 +370,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
             for (size_t k = 0; k < K; ++k)
                 stored[q * K + k] = TimedToGo::floorFloat(best[q * K + k] - base[k]);
     };
-    const int perStage = n / (g.stageOf(n - 1) + 1);
-    threads = std::max(1, threads);
+    const int perStage = g.nodesPerStage();
     for (int stage = g.stageOf(n - 1); stage >= 0 && !cancelled_.load(); --stage) {
         const int begin = stage * perStage, end = std::min(n, begin + perStage);
         next.build(toGo, end, std::min(n, end + perStage));
@@ -394,15 +385,7 @@ void ArcCosts::restrictWithToGo(const std::vector<double>& earliest_s, const std
                     cancelled_.store(true);
             }
         };
-        if (threads == 1 || end - begin < 8) {
-            work(begin, 1);
-            continue;
-        }
-        std::vector<std::thread> pool;
-        for (int t = 0; t < threads; ++t)
-            pool.emplace_back(work, begin + t, threads);
-        for (auto& t : pool)
-            t.join();
+        interleaved(end - begin < 8 ? 1 : threads, begin, work);
     }
 }
 

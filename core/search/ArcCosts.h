@@ -106,8 +106,6 @@ private:
     /// Whether a worker at `edge` (its `step`-th from `first`) stops: every
     /// 32nd edge asks `keepGoing`.
     bool stopAt(int edge, int first, int step, const std::function<bool()>& keepGoing);
-    /// The least time and fuel of each option of an edge over [from_s, to_s]
-    /// cut at `cuts` (ascending), into bestT/bestF (already set).
     /// restrictToWindows() over the edges [firstEdge, endEdge).
     void restrictRange(int firstEdge, int endEdge, const std::vector<double>& earliest_s,
                        const std::vector<double>& latest_s, const std::vector<double>& boundTimes_s, int threads,
@@ -116,6 +114,8 @@ private:
     void restrictWithToGo(const std::vector<double>& earliest_s, const std::vector<double>& latest_s,
                           const std::vector<double>& cuts_s, int threads, const std::function<bool()>& keepGoing,
                           TimedToGo& toGo);
+    /// The least time and fuel of each option of an edge over [from_s, to_s]
+    /// cut at `cuts` (ascending), into bestT/bestF (already set).
     void leastOverSpans(int edge, double from_s, double to_s, const std::vector<double>& cuts, double* bestT,
                         double* bestF, std::vector<LegBounds>& scratch) const;
     size_t slot(int edge, int option) const { return static_cast<size_t>(edge) * static_cast<size_t>(options_) + static_cast<size_t>(option); }

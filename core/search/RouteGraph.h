@@ -40,6 +40,8 @@ public:
     const Edge& edge(int e) const { return edges_[static_cast<size_t>(e)]; }
     const LegGeometry& geometry(int e) const { return geometry_[static_cast<size_t>(e)]; }
     int stageOf(int node) const { return node / grid_->nodesPerStage(); }
+    /// Node ids run stage by stage, this many a stage.
+    int nodesPerStage() const { return grid_->nodesPerStage(); }
     /// Geodesic distance from a node to the arrival.
     double remaining_m(int node) const { return remaining_m_[static_cast<size_t>(node)]; }
 

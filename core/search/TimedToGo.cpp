@@ -41,22 +41,30 @@ void TimedToGo::setCuts(std::vector<double> cuts)
     step_s = step;
 }
 
-void TimedToGo::leastOver(int node, double from_s, double to_s, double* out) const
+bool TimedToGo::statesOver(int node, double from_s, double to_s, double* out, int& lo, int& hi) const
 {
     const size_t K = lambdas.size();
     if (node == target) {
         std::fill(out, out + K, from_s <= limit_s ? 0.0 : kInfinity);
-        return;
+        return false;
     }
     std::fill(out, out + K, kInfinity);
     const size_t v = static_cast<size_t>(node);
     const int first = firstSpan[v], count = spanCount[v];
-    if (count == 0)
+    lo = std::max(first, spanAt(from_s)) - first;
+    hi = std::min(first + count - 1, spanAt(to_s)) - first;
+    return count > 0 && lo <= hi;
+}
+
+void TimedToGo::leastOver(int node, double from_s, double to_s, double* out) const
+{
+    const size_t K = lambdas.size();
+    int lo = 0, hi = -1;
+    if (!statesOver(node, from_s, to_s, out, lo, hi))
         return;
-    const int lo = std::max(first, spanAt(from_s));
-    const int hi = std::min(first + count - 1, spanAt(to_s));
+    const size_t v = static_cast<size_t>(node);
     for (int j = lo; j <= hi; ++j) {
-        const float* row = reduced.data() + offset[v] + static_cast<size_t>(j - first) * K;
+        const float* row = reduced.data() + offset[v] + static_cast<size_t>(j) * K;
         for (size_t k = 0; k < K; ++k)
             out[k] = std::min(out[k], static_cast<double>(row[k]));
     }

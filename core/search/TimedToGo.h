@@ -75,6 +75,13 @@ struct TimedToGo {
     /// first).
     int spanAt(double t_s) const;
 
+    /// The node's states that meet [from_s, to_s], as lo..hi counted from
+    /// its first: false when there are none, `out` (lambdas.size() values)
+    /// then holding the answer, 0 at the target when from_s is within the
+    /// limit and kInfinity otherwise; true with `out` set to kInfinity, for
+    /// the caller's least over those states and the node's base.
+    bool statesOver(int node, double from_s, double to_s, double* out, int& lo, int& hi) const;
+
     /// The least of reduced(node, k, ·) over the node's states that meet
     /// [from_s, to_s], into out[k] for every k; kInfinity where none does.
     /// At the target: 0 when from_s is within the limit.

@@ -990,9 +990,8 @@ private:
         const size_t n = static_cast<size_t>(g.nodeCount());
         std::vector<double> earliest(n, kInfinity), horizon(n, horizon_s(v_)), toGo(n, kInfinity);
         earliest[static_cast<size_t>(g.source())] = 0.0;
-        const int perStage = g.nodeCount() / (g.stageOf(g.nodeCount() - 1) + 1);
-        for (int begin = 0; begin < g.nodeCount(); begin += perStage) {
-            const int end = std::min(g.nodeCount(), begin + perStage);
+        for (int begin = 0; begin < g.nodeCount(); begin += g.nodesPerStage()) {
+            const int end = std::min(g.nodeCount(), begin + g.nodesPerStage());
             fastest.restrictEdgesToWindows(g.outBegin(begin), g.outEnd(end - 1), earliest, horizon, boundTimes_,
                                            ctx_.threads);
             for (int v = begin; v < end; ++v)

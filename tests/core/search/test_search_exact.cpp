@@ -428,11 +428,9 @@ TimedCase timedCase(const EnvironmentPtr& env, double factor)
 void expectWindowsHoldEveryPathUnderThePrune(const EnvironmentPtr& env, double factor, double tighterBy)
 {
     const TimedCase tc = timedCase(env, factor);
-    ASSERT_LT(tc.truth, kInfinity);
-    const auto& c = tc.c;
+    const auto& [c, T, truth, whole] = tc;
+    ASSERT_LT(truth, kInfinity);
     const RouteGraph& g = c->costs->graph();
-    const double T = tc.T, truth = tc.truth;
-    const LagrangianBound& whole = tc.whole;
     for (double margin : {0.03, 1e-9}) {
         const double prune = (1.0 + margin) * truth;
         const ArcCosts* costs = c->costs.get();
@@ -512,11 +510,9 @@ TEST(ExactSearch, OnASwellEveryPathThatCanBeatThePruneFuelPassesWithinTheLowerSe
 void expectFuelToGoByTimeBoundsEveryPathUnderThePrune(const EnvironmentPtr& env, double factor, double tighterBy)
 {
     const TimedCase tc = timedCase(env, factor);
-    ASSERT_LT(tc.truth, kInfinity);
-    const auto& c = tc.c;
+    const auto& [c, T, truth, whole] = tc;
+    ASSERT_LT(truth, kInfinity);
     const RouteGraph& g = c->costs->graph();
-    const double T = tc.T, truth = tc.truth;
-    const LagrangianBound& whole = tc.whole;
     const double prune = 1.03 * truth;
     BucketSearchOptions o;
     o.timeLimit_s = T;
